@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(wbmppi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WBMPPI_SANITIZE "Sanitizers: address (ASan+UBSan) or thread (TSan); empty for none" "")
+if(WBMPPI_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+elseif(WBMPPI_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -g)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+set(WBMPPI_WARNINGS -Wall -Wextra)
+
+add_library(wbmppi
+  src/config/fields.cc
+  src/config/run_config.cc
+  src/planner/interpolation.cc
+  src/planner/noise.cc
+  src/planner/plan.cc
+  src/planner/thread_pool.cc
+  src/planner/mppi_planner.cc
+  src/task/cost_term.cc
+  src/task/gait.cc
+  src/task/goal_sequence.cc
+  src/task/walk_task.cc
+  src/sim/mujoco_model.cc
+  src/sim/run_log.cc
+  src/sim/run_summary.cc
+  src/sim/sync_runner.cc
+)
+target_include_directories(wbmppi PUBLIC include)
+target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
+target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads
+                      PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_executable(wbmppi_cli apps/wbmppi_main.cc)
+set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
+target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
+target_link_libraries(wbmppi_cli PRIVATE wbmppi CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

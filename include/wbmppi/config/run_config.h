@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// The complete configuration of one closed-loop run, and loading it from YAML with overrides.
+
+#include <string>
+#include <vector>
+
+#include "wbmppi/config/fields.h"
+#include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/task/walk_task.h"
+
+namespace wbmppi {
+
+/// Planner and plant MJCF files. Relative paths are resolved against the config file's folder.
+struct ModelConfig {
+  std::string planner = "../models/go1/flat_planner.xml";
+  std::string plant = "../models/go1/flat_plant.xml";
+  std::string keyframe = "home";  ///< initial state of the plant and initial plan controls
+};
+
+template <class V>
+void Visit(V& v, ModelConfig& c) {
+  v.String("planner", c.planner);
+  v.String("plant", c.plant);
+  v.String("keyframe", c.keyframe);
+}
+
+/// A horizontal push on a body of the plant: force [N] applied from start_s for duration_s.
+struct PushConfig {
+  bool enabled = false;
+  double start_s = 2.0;
+  double duration_s = 0.1;
+  std::vector<double> force = {0.0, 30.0, 0.0};  ///< world frame [N]
+  std::string body = "trunk";
+};
+
+template <class V>
+void Visit(V& v, PushConfig& c) {
+  v.Bool("enabled", c.enabled);
+  v.Double("start_s", c.start_s, 0.0, 1e6);
+  v.Double("duration_s", c.duration_s, 0.0, 1e6);
+  v.Doubles("force", c.force, 3, 3, -1e4, 1e4);
+  v.String("body", c.body);
+}
+
+/// Closed-loop settings and success/failure checks.
+struct RunSettings {
+  double duration_s = 6.0;  ///< simulated time [s]
+  double success_radius =
+      0.1;                    ///< final goal counts as reached within this horizontal distance [m]
+  double fall_height = 0.15;  ///< fallen if the trunk is lower [m]
+  double min_upright = 0.5;   ///< fallen if the trunk z axis' world z component is lower (cos 60°)
+  bool stop_on_fall = true;   ///< end the run at a fall
+  PushConfig push;
+};
+
+template <class V>
+void Visit(V& v, RunSettings& c) {
+  v.Double("duration_s", c.duration_s, 0.0, 1e6);
+  v.Double("success_radius", c.success_radius, 1e-4, 100.0);
+  v.Double("fall_height", c.fall_height, -1e3, 10.0);
+  v.Double("min_upright", c.min_upright, -1.0, 1.0);
+  v.Bool("stop_on_fall", c.stop_on_fall);
+  v.Struct("push", c.push);
+}
+
+struct RunConfig {
+  ModelConfig model;
+  MppiConfig planner;
+  WalkTaskConfig task;
+  RunSettings run;
+};
+
+template <class V>
+void Visit(V& v, RunConfig& c) {
+  v.Struct("model", c.model);
+  v.Struct("planner", c.planner);
+  v.Struct("task", c.task);
+  v.Struct("run", c.run);
+}
+
+/// Loads `path`, applies overrides "key.path=value" (list entries as key[i] or key.i; the value is
+/// parsed as YAML), validates every field and resolves model paths to absolute paths.
+/// Throws ConfigError naming the file, the field and the allowed range.
+RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The resolved config as YAML text (every field, defaults included).
+std::string ToYaml(RunConfig config);
+
+}  // namespace wbmppi

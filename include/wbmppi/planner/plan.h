@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// A time-indexed control plan: knots at absolute times and the spline between them.
+
+#include <vector>
+
+#include "wbmppi/planner/interpolation.h"
+
+namespace wbmppi {
+
+/// The planner's output. Knot j lies at absolute time start_time() + basis.times()[j]; between
+/// knots the controls follow the basis' interpolation; before the first and after the last knot the
+/// end values are held. Evaluate() can be called for any time, which is what a controller running
+/// while plant time moves on needs. Copyable; copying allocates (do it outside hot paths, or into a
+/// Plan of the same shape with CopyFrom()).
+class Plan {
+ public:
+  /// @param basis knot layout relative to the start time. @param nu controls per knot.
+  Plan(const SplineBasis& basis, int nu);
+
+  int nu() const { return nu_; }
+  int knots() const { return basis_.knots(); }
+  double start_time() const { return start_time_; }
+  const SplineBasis& basis() const { return basis_; }
+
+  /// Knot values, knot-major: knot j, control i at [j * nu + i].
+  double* knot_values() { return values_.data(); }
+  const double* knot_values() const { return values_.data(); }
+
+  void set_start_time(double t) { start_time_ = t; }
+
+  /// Writes the nu controls at absolute time t [s] to u. Allocation-free.
+  void Evaluate(double t, double* u) const;
+
+  /// Copies start time and knots from a plan of the same shape, without allocating.
+  void CopyFrom(const Plan& other);
+
+ private:
+  SplineBasis basis_;
+  int nu_;
+  double start_time_ = 0;
+  std::vector<double> values_;
+  mutable std::vector<double> weights_;  // scratch, one per knot
+};
+
+}  // namespace wbmppi

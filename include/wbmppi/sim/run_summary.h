@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The outcome of a closed-loop run and its JSON form (summary.json).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace wbmppi {
+
+/// What a run achieved; written as summary.json.
+struct RunSummary {
+  bool success = false;  ///< final goal within success_radius at the end, reached, and no fall
+  bool fell = false;
+  bool interrupted = false;  ///< stopped by the caller (Ctrl-C) before duration_s
+  double sim_time_s = 0;
+  std::optional<double> time_to_goal_s;  ///< first time the final goal was within success_radius
+  double final_position_error_m = 0;     ///< horizontal distance to the final goal at the end
+  double min_trunk_height_m = 0;
+  double planning_ms_mean = 0;
+  double planning_ms_p99 = 0;
+  long iterations = 0;
+  int threads = 0;
+  int phases_reached = 0;  ///< index of the last active phase + 1
+  int phases_total = 0;
+  std::uint64_t seed = 0;
+};
+
+/// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.
+std::string ToJson(const RunSummary& summary);
+
+/// A few human-readable lines for the terminal.
+std::string ToText(const RunSummary& summary);
+
+}  // namespace wbmppi

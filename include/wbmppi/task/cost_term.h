@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// A cost term = residual r (a named function of the state) -> norm -> weight (Crocoddyl style).
+
+#include <string>
+#include <vector>
+
+#include "wbmppi/config/fields.h"
+
+namespace wbmppi {
+
+/// Norms that turn a residual vector into a scalar, with per-dimension scales s_i.
+enum class Norm {
+  kQuadratic,  ///< sum_i s_i r_i^2
+  kL1,         ///< sum_i s_i |r_i|
+  kSmoothL1,   ///< sum_i s_i (sqrt(r_i^2 + delta^2) - delta): quadratic near 0, L1 far away
+};
+
+inline const EnumNames<Norm>& NormNames() {
+  static const EnumNames<Norm> names = {
+      {"quadratic", Norm::kQuadratic}, {"l1", Norm::kL1}, {"smooth_l1", Norm::kSmoothL1}};
+  return names;
+}
+
+/// Evaluates the norm of r (size n) with scales s (size n, or nullptr for ones). Allocation-free.
+double ApplyNorm(Norm norm, const double* r, const double* s, int n, double delta);
+
+/// Config of one term. `residual` names a residual of the task (validated by the task).
+template <class Residual>
+struct CostTermConfig {
+  Residual residual{};
+  Norm norm = Norm::kQuadratic;
+  double weight = 1.0;
+  std::vector<double> scale;  ///< empty = all ones; otherwise one per residual dimension
+  double delta = 0.1;         ///< smooth_l1 transition [residual units]
+};
+
+}  // namespace wbmppi

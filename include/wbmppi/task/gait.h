@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// Joint-target reference gaits: an online Raibert-heuristic trot and a standing pose (SPEC S5).
+
+#include <array>
+
+#include "wbmppi/config/fields.h"
+
+namespace wbmppi {
+
+/// Leg order FR, FL, RR, RL; each leg's joints (hip, thigh, calf). 12 joint targets in actuator
+/// order.
+inline constexpr int kLegs = 4;
+inline constexpr int kLegJoints = 12;
+using JointTargets = std::array<double, kLegJoints>;
+
+struct GaitConfig {
+  double cycle_s = 0.5;        ///< trot cycle period [s] (paper code: 0.5 / 0.74 / 1.0)
+  double duty = 0.7;           ///< stance fraction of a cycle
+  double swing_height = 0.10;  ///< swing apex above the stance foot height [m]
+  double stance_height =
+      0.2648;  ///< foot-centre depth below the thigh joint in stance [m] (home pose)
+  double thigh_length = 0.213;                  ///< [m]
+  double calf_length = 0.213;                   ///< [m]
+  std::vector<double> home = {0.0, 0.9, -1.8};  ///< standing (hip, thigh, calf) [rad], every leg
+};
+
+template <class V>
+void Visit(V& v, GaitConfig& c) {
+  v.Double("cycle_s", c.cycle_s, 0.1, 5.0);
+  v.Double("duty", c.duty, 0.5, 0.95);
+  v.Double("swing_height", c.swing_height, 0.0, 0.3);
+  v.Double("stance_height", c.stance_height, 0.05, 0.42);
+  v.Double("thigh_length", c.thigh_length, 0.05, 1.0);
+  v.Double("calf_length", c.calf_length, 0.05, 1.0);
+  v.Doubles("home", c.home, 3, 3, -5.0, 5.0);
+}
+
+/// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
+/// @param x foot centre ahead of the thigh joint [m]; @param z foot centre below it (positive down)
+/// [m]. Returns (thigh, calf) angles with the knee bent backwards (calf < 0). Out-of-reach targets
+/// are projected onto the reachable annulus.
+std::array<double, 2> LegIk(double x, double z, double thigh_length, double calf_length);
+
+/// Forward kinematics matching LegIk: (x ahead, z down) of the foot centre for (thigh, calf).
+std::array<double, 2> LegFk(double thigh, double calf, double thigh_length, double calf_length);
+
+/// A fixed-period trot: diagonal pairs (FR+RL, FL+RR) half a cycle apart. In stance a foot sits
+/// `stance_height` below its thigh joint and moves back at the commanded speed, from v*T_stance/2
+/// ahead of the hip to v*T_stance/2 behind it; in swing it returns forward under a triangular
+/// height profile with apex `swing_height`. Touchdown at v*T_stance/2 ahead of the hip is the
+/// Raibert heuristic. Computed online for any time; no tables.
+class TrotGait {
+ public:
+  explicit TrotGait(const GaitConfig& config);
+
+  /// Phase in [0, 1) of leg `leg` at time t [s] since the gait started; stance is [0, duty).
+  double Phase(int leg, double t) const;
+  bool InStance(int leg, double t) const { return Phase(leg, t) < config_.duty; }
+
+  /// Foot centre (x ahead, z down) relative to the thigh joint at time t for forward speed v [m/s].
+  std::array<double, 2> Foot(int leg, double t, double v) const;
+
+  /// Joint targets at time t for forward speed v [m/s] (hip targets 0).
+  JointTargets Targets(double t, double v) const;
+
+  /// The standing pose (every leg at `home`).
+  JointTargets Stand() const;
+
+  double stance_time() const { return config_.duty * config_.cycle_s; }
+  const GaitConfig& config() const { return config_; }
+
+ private:
+  GaitConfig config_;
+};
+
+}  // namespace wbmppi

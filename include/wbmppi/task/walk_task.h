@@ -1,0 +1,137 @@
+#pragma once
+/// @file
+/// The walk task (paper eq. 3): track a goal pose, a body-velocity reference and a gait's joint
+/// targets.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <vector>
+
+#include "wbmppi/task/cost_term.h"
+#include "wbmppi/task/gait.h"
+#include "wbmppi/task/goal_sequence.h"
+#include "wbmppi/task/task.h"
+
+namespace wbmppi {
+
+/// Residuals of the walk task. Dimensions in brackets.
+enum class WalkResidual {
+  kBasePosition,   ///< [3] trunk position - goal position (world, m)
+  kOrientation,    ///< [1] 1 - |<q, q_ref>|, q_ref = yaw toward the goal, pitch = -elevation to it
+  kJointPosition,  ///< [12] joint angles - gait reference u_ref(t) (rad)
+  kControl,        ///< [12] joint targets - gait reference u_ref(t) (rad)
+  kJointVelocity,  ///< [12] joint velocities (rad/s)
+  kForwardVelocity,  ///< [1] body-frame forward velocity - commanded speed (m/s)
+  kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
+  kEffort,           ///< [12] estimated PD torque kp (u - q) - kd qdot (N m)
+};
+
+inline const EnumNames<WalkResidual>& WalkResidualNames() {
+  static const EnumNames<WalkResidual> names = {
+      {"base_position", WalkResidual::kBasePosition},
+      {"orientation", WalkResidual::kOrientation},
+      {"joint_position", WalkResidual::kJointPosition},
+      {"control", WalkResidual::kControl},
+      {"joint_velocity", WalkResidual::kJointVelocity},
+      {"forward_velocity", WalkResidual::kForwardVelocity},
+      {"body_velocity", WalkResidual::kBodyVelocity},
+      {"effort", WalkResidual::kEffort}};
+  return names;
+}
+
+/// Dimension of a residual.
+int ResidualSize(WalkResidual r);
+
+using WalkCostTerm = CostTermConfig<WalkResidual>;
+
+template <class V>
+void Visit(V& v, WalkCostTerm& c) {
+  v.Enum("residual", c.residual, WalkResidualNames());
+  v.Enum("norm", c.norm, NormNames());
+  v.Double("weight", c.weight, 0.0, 1e12);
+  v.Doubles("scale", c.scale, 0, 12, 0.0, 1e12);
+  v.Double("delta", c.delta, 1e-9, 1e6);
+  const int n = ResidualSize(c.residual);
+  if (!c.scale.empty() && static_cast<int>(c.scale.size()) != n)
+    v.Fail("scale", "has " + std::to_string(c.scale.size()) + " entries; allowed 0 or " +
+                        std::to_string(n) + " for this residual");
+}
+
+struct WalkTaskConfig {
+  GaitConfig gait;
+  std::vector<WalkCostTerm> costs = DefaultCosts();
+  std::vector<GoalPhase> goals = {GoalPhase{}};
+  double face_goal_distance =
+      0.1;                 ///< face the goal while farther than this [m]; else hold the yaw
+  double max_pitch = 0.5;  ///< |pitch reference| limit [rad]
+  /// Commanded speed ramps down linearly inside this distance to the goal [m] (0 = constant speed),
+  /// so the Raibert stride shrinks to trotting in place at the goal.
+  double slowdown_distance = 0.3;
+  std::string trunk_body = "trunk";
+
+  /// The paper code's walk weights (FACTS F4).
+  static std::vector<WalkCostTerm> DefaultCosts();
+};
+
+template <class V>
+void Visit(V& v, WalkTaskConfig& c) {
+  v.Struct("gait", c.gait);
+  v.List("costs", c.costs, 1);
+  v.List("goals", c.goals, 1);
+  v.Double("face_goal_distance", c.face_goal_distance, 0.0, 100.0);
+  v.Double("max_pitch", c.max_pitch, 0.0, 1.5);
+  v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
+  v.String("trunk_body", c.trunk_body);
+}
+
+/// Walk task over a model whose trunk has a free joint and whose actuators are the 12 leg joint
+/// servos.
+class WalkTask : public Task {
+ public:
+  /// @param model the planner model (names and joint addresses are looked up once).
+  /// @param max_horizon the longest horizon BeginIteration will be asked for.
+  /// Throws ConfigError if the model lacks the trunk body, its free joint, or 12 joint actuators.
+  WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon);
+
+  /// Advances the goal phases from the observed trunk position (x, y, z) [m] at time t [s].
+  void Observe(const double* trunk_position, double t) { goals_.Update(trunk_position, t); }
+
+  void BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
+                      double dt) override;
+  double StageCost(const mjModel* model, const mjData* data, int step) const override;
+
+  /// Joint-target reference of the current phase at time t [s] for forward speed v [m/s].
+  JointTargets Reference(double t, double v) const;
+
+  /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
+  /// its goal.
+  double CommandedSpeed(double distance) const;
+
+  const GoalSequence& goals() const { return goals_; }
+  const TrotGait& gait() const { return gait_; }
+  /// Orientation reference (w, x, y, z) used in the last iteration.
+  const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
+
+ private:
+  int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
+
+  WalkTaskConfig config_;
+  TrotGait gait_;
+  GoalSequence goals_;
+  int root_qpos_ = 0;
+  int root_dof_ = 0;
+  std::array<int, kLegJoints> joint_qpos_{};
+  std::array<int, kLegJoints> joint_dof_{};
+  std::array<double, kLegJoints> kp_{};
+  std::array<double, kLegJoints> kd_{};
+  // References prepared by BeginIteration.
+  std::vector<JointTargets> uref_;  // horizon + 1 entries
+  std::array<double, 3> goal_{};
+  std::array<double, 4> quat_ref_{1, 0, 0, 0};
+  double speed_ = 0;
+  double yaw_ref_ = 0;
+  bool have_yaw_ = false;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,39 @@
+#include "wbmppi/sim/mujoco_model.h"
+
+#include <cstring>
+#include <fstream>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+ModelPtr LoadModel(const std::string& path, const std::string& what) {
+  if (!std::ifstream(path).good())
+    throw ConfigError(what + " model '" + path + "': file not found or not readable");
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!m) throw ConfigError(what + " model '" + path + "': " + error);
+  return ModelPtr(m);
+}
+
+int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {
+  const int id = mj_name2id(m, mjOBJ_KEY, name.c_str());
+  if (id < 0) throw ConfigError(what + " model has no keyframe '" + name + "'");
+  return id;
+}
+
+void CheckCompatible(const mjModel* a, const mjModel* b) {
+  if (a->nq != b->nq || a->nv != b->nv || a->nu != b->nu || a->njnt != b->njnt)
+    throw ConfigError("planner and plant models differ in size (nq " + std::to_string(a->nq) + "/" +
+                      std::to_string(b->nq) + ", nv " + std::to_string(a->nv) + "/" +
+                      std::to_string(b->nv) + ", nu " + std::to_string(a->nu) + "/" +
+                      std::to_string(b->nu) + ")");
+  for (int j = 0; j < a->njnt; ++j) {
+    const char* na = mj_id2name(a, mjOBJ_JOINT, j);
+    const char* nb = mj_id2name(b, mjOBJ_JOINT, j);
+    if (a->jnt_type[j] != b->jnt_type[j] || (na && nb && std::strcmp(na, nb) != 0))
+      throw ConfigError("planner and plant models differ at joint " + std::to_string(j));
+  }
+}
+
+}  // namespace wbmppi

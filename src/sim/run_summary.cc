@@ -1,0 +1,42 @@
+#include "wbmppi/sim/run_summary.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace wbmppi {
+
+std::string ToJson(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["success"] = s.success;
+  j["fell"] = s.fell;
+  j["interrupted"] = s.interrupted;
+  j["sim_time_s"] = s.sim_time_s;
+  j["time_to_goal_s"] = s.time_to_goal_s ? nlohmann::ordered_json(*s.time_to_goal_s) : nullptr;
+  j["final_position_error_m"] = s.final_position_error_m;
+  j["min_trunk_height_m"] = s.min_trunk_height_m;
+  j["planning_ms_mean"] = s.planning_ms_mean;
+  j["planning_ms_p99"] = s.planning_ms_p99;
+  j["iterations"] = s.iterations;
+  j["threads"] = s.threads;
+  j["phases_reached"] = s.phases_reached;
+  j["phases_total"] = s.phases_total;
+  j["seed"] = s.seed;
+  return j.dump(2) + "\n";
+}
+
+std::string ToText(const RunSummary& s) {
+  char buf[512];
+  char ttg[32] = "never";
+  if (s.time_to_goal_s) std::snprintf(ttg, sizeof(ttg), "%.2f s", *s.time_to_goal_s);
+  std::snprintf(buf, sizeof(buf),
+                "%s%s%s\n  goal reached (within radius): %s   final error %.3f m   phases %d/%d\n"
+                "  sim time %.2f s, %ld iterations, planning %.2f ms mean / %.2f ms p99 on %d "
+                "thread(s), seed %llu\n",
+                s.success ? "SUCCESS" : "FAILURE", s.fell ? " (fell)" : "",
+                s.interrupted ? " (interrupted)" : "", ttg, s.final_position_error_m,
+                s.phases_reached, s.phases_total, s.sim_time_s, s.iterations, s.planning_ms_mean,
+                s.planning_ms_p99, s.threads, static_cast<unsigned long long>(s.seed));
+  return buf;
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,77 @@
+#include "wbmppi/task/gait.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wbmppi {
+
+namespace {
+// Phase offsets of FR, FL, RR, RL: diagonal pairs FR+RL and FL+RR half a cycle apart.
+constexpr double kTrotOffset[kLegs] = {0.0, 0.5, 0.5, 0.0};
+}  // namespace
+
+std::array<double, 2> LegIk(double x, double z, double l1, double l2) {
+  const double reach_min = std::abs(l1 - l2) + 1e-6;
+  const double reach_max = l1 + l2 - 1e-6;
+  double d = std::hypot(x, z);
+  if (d < 1e-9) {
+    x = 0;
+    z = reach_min;
+    d = reach_min;
+  }
+  const double dc = std::clamp(d, reach_min, reach_max);
+  x *= dc / d;
+  z *= dc / d;
+  // Knee angle from the law of cosines; negative = knee behind the hip-foot line.
+  const double cos_knee = (dc * dc - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  const double calf = -std::acos(std::clamp(cos_knee, -1.0, 1.0));
+  // Foot = (-l1 sin a - l2 sin(a + calf), l1 cos a + l2 cos(a + calf)) with a = thigh.
+  const double alpha = std::atan2(-x, z);  // direction of the foot from the thigh joint
+  const double beta = std::atan2(-l2 * std::sin(calf), l1 + l2 * std::cos(calf));
+  return {alpha + beta, calf};
+}
+
+std::array<double, 2> LegFk(double thigh, double calf, double l1, double l2) {
+  return {-l1 * std::sin(thigh) - l2 * std::sin(thigh + calf),
+          l1 * std::cos(thigh) + l2 * std::cos(thigh + calf)};
+}
+
+TrotGait::TrotGait(const GaitConfig& config) : config_(config) {}
+
+double TrotGait::Phase(int leg, double t) const {
+  const double p = t / config_.cycle_s + kTrotOffset[leg];
+  return p - std::floor(p);
+}
+
+std::array<double, 2> TrotGait::Foot(int leg, double t, double v) const {
+  const double phase = Phase(leg, t);
+  const double half_stride = 0.5 * v * stance_time();  // Raibert touchdown offset
+  if (phase < config_.duty) {
+    const double s = phase / config_.duty;
+    return {half_stride * (1 - 2 * s), config_.stance_height};
+  }
+  const double s = (phase - config_.duty) / (1 - config_.duty);
+  const double lift = config_.swing_height * (1 - std::abs(2 * s - 1));
+  return {half_stride * (2 * s - 1), config_.stance_height - lift};
+}
+
+JointTargets TrotGait::Targets(double t, double v) const {
+  JointTargets q{};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto foot = Foot(leg, t, v);
+    const auto angles = LegIk(foot[0], foot[1], config_.thigh_length, config_.calf_length);
+    q[3 * leg] = 0;
+    q[3 * leg + 1] = angles[0];
+    q[3 * leg + 2] = angles[1];
+  }
+  return q;
+}
+
+JointTargets TrotGait::Stand() const {
+  JointTargets q{};
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < 3; ++j) q[3 * leg + j] = config_.home[j];
+  return q;
+}
+
+}  // namespace wbmppi

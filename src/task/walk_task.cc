@@ -1,0 +1,169 @@
+#include "wbmppi/task/walk_task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+int ResidualSize(WalkResidual r) {
+  switch (r) {
+    case WalkResidual::kBasePosition:
+      return 3;
+    case WalkResidual::kOrientation:
+    case WalkResidual::kForwardVelocity:
+      return 1;
+    case WalkResidual::kBodyVelocity:
+      return 5;
+    case WalkResidual::kJointPosition:
+    case WalkResidual::kControl:
+    case WalkResidual::kJointVelocity:
+    case WalkResidual::kEffort:
+      return kLegJoints;
+  }
+  return 0;
+}
+
+std::vector<WalkCostTerm> WalkTaskConfig::DefaultCosts() {
+  auto term = [](WalkResidual r, Norm n, double w, std::vector<double> s = {}) {
+    WalkCostTerm t;
+    t.residual = r;
+    t.norm = n;
+    t.weight = w;
+    t.scale = std::move(s);
+    return t;
+  };
+  return {term(WalkResidual::kBasePosition, Norm::kL1, 1.0, {300, 300, 500}),
+          term(WalkResidual::kOrientation, Norm::kQuadratic, 2e5),
+          term(WalkResidual::kJointPosition, Norm::kQuadratic, 750),
+          term(WalkResidual::kJointVelocity, Norm::kQuadratic, 0.1),
+          term(WalkResidual::kForwardVelocity, Norm::kQuadratic, 1.0),
+          term(WalkResidual::kBodyVelocity, Norm::kQuadratic, 1e-4),
+          term(WalkResidual::kEffort, Norm::kQuadratic, 1e-3)};
+}
+
+WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon)
+    : config_(config), gait_(config.gait), goals_(config.goals) {
+  const int trunk = mj_name2id(m, mjOBJ_BODY, config.trunk_body.c_str());
+  if (trunk < 0) throw ConfigError("walk task: model has no body '" + config.trunk_body + "'");
+  const int jnt = m->body_jntadr[trunk];
+  if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE)
+    throw ConfigError("walk task: body '" + config.trunk_body + "' has no free joint");
+  root_qpos_ = m->jnt_qposadr[jnt];
+  root_dof_ = m->jnt_dofadr[jnt];
+  if (m->nu != kLegJoints)
+    throw ConfigError(
+        "walk task: model has " + std::to_string(m->nu) +
+        " actuators; 12 joint servos (FR, FL, RR, RL x hip, thigh, calf) are required");
+  for (int i = 0; i < kLegJoints; ++i) {
+    if (m->actuator_trntype[i] != mjTRN_JOINT)
+      throw ConfigError("walk task: actuator " + std::to_string(i) + " does not drive a joint");
+    const int j = m->actuator_trnid[2 * i];
+    joint_qpos_[i] = m->jnt_qposadr[j];
+    joint_dof_[i] = m->jnt_dofadr[j];
+    kp_[i] = m->actuator_gainprm[i * mjNGAIN];
+    kd_[i] = m->dof_damping[joint_dof_[i]];
+  }
+  if (max_horizon < 1) throw ConfigError("walk task: horizon must be positive");
+  uref_.assign(max_horizon + 1, gait_.Stand());
+}
+
+JointTargets WalkTask::Reference(double t, double v) const {
+  return goals_.current().gait == GaitKind::kTrot ? gait_.Targets(t, v) : gait_.Stand();
+}
+
+double WalkTask::CommandedSpeed(double distance) const {
+  const GoalPhase& p = goals_.current();
+  if (p.gait != GaitKind::kTrot) return 0.0;
+  if (config_.slowdown_distance <= 0) return p.speed;
+  return p.speed * std::min(1.0, distance / config_.slowdown_distance);
+}
+
+void WalkTask::BeginIteration(const mjModel*, const mjData* start, double t0, int horizon,
+                              double dt) {
+  const GoalPhase& phase = goals_.current();
+  std::copy(phase.position.begin(), phase.position.end(), goal_.begin());
+  const double* p = start->qpos + root_qpos_;
+  const double dx = goal_[0] - p[0];
+  const double dy = goal_[1] - p[1];
+  const double dxy = std::hypot(dx, dy);
+  speed_ = CommandedSpeed(dxy);
+  const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
+  for (int k = 0; k <= steps; ++k) uref_[k] = Reference(t0 + k * dt, speed_);
+  double pitch = 0;
+  if (!have_yaw_) {
+    const double* q = p + 3;
+    yaw_ref_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+    have_yaw_ = true;
+  }
+  if (dxy > config_.face_goal_distance) {
+    yaw_ref_ = std::atan2(dy, dx);
+    pitch = std::clamp(-std::atan2(goal_[2] - p[2], dxy), -config_.max_pitch, config_.max_pitch);
+  }
+  // q_ref = yaw about z, then pitch about the new y (ZY Euler).
+  const double cy = std::cos(0.5 * yaw_ref_), sy = std::sin(0.5 * yaw_ref_);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  quat_ref_ = {cy * cp, -sy * sp, cy * sp, sy * cp};
+}
+
+int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) const {
+  const double* p = d->qpos + root_qpos_;
+  const double* q = p + 3;
+  const double* v = d->qvel + root_dof_;  // world linear velocity, then body angular velocity
+  const JointTargets& uref = uref_[step];
+  switch (kind) {
+    case WalkResidual::kBasePosition:
+      for (int i = 0; i < 3; ++i) r[i] = p[i] - goal_[i];
+      return 3;
+    case WalkResidual::kOrientation: {
+      const double dot =
+          q[0] * quat_ref_[0] + q[1] * quat_ref_[1] + q[2] * quat_ref_[2] + q[3] * quat_ref_[3];
+      r[0] = 1 - std::abs(dot);
+      return 1;
+    }
+    case WalkResidual::kJointPosition:
+      for (int i = 0; i < kLegJoints; ++i) r[i] = d->qpos[joint_qpos_[i]] - uref[i];
+      return kLegJoints;
+    case WalkResidual::kControl:
+      for (int i = 0; i < kLegJoints; ++i) r[i] = d->ctrl[i] - uref[i];
+      return kLegJoints;
+    case WalkResidual::kJointVelocity:
+      for (int i = 0; i < kLegJoints; ++i) r[i] = d->qvel[joint_dof_[i]];
+      return kLegJoints;
+    case WalkResidual::kForwardVelocity:
+    case WalkResidual::kBodyVelocity: {
+      double quat[4] = {q[0], q[1], q[2], q[3]};
+      double vb[3];
+      mju_negQuat(quat, quat);
+      mju_rotVecQuat(vb, v, quat);  // world -> body
+      if (kind == WalkResidual::kForwardVelocity) {
+        r[0] = vb[0] - speed_;
+        return 1;
+      }
+      r[0] = vb[1];
+      r[1] = vb[2];
+      for (int i = 0; i < 3; ++i) r[2 + i] = v[3 + i];
+      return 5;
+    }
+    case WalkResidual::kEffort:
+      for (int i = 0; i < kLegJoints; ++i)
+        r[i] = kp_[i] * (d->ctrl[i] - d->qpos[joint_qpos_[i]]) - kd_[i] * d->qvel[joint_dof_[i]];
+      return kLegJoints;
+  }
+  return 0;
+}
+
+double WalkTask::StageCost(const mjModel*, const mjData* d, int step) const {
+  double r[kLegJoints];
+  double cost = 0;
+  for (const WalkCostTerm& term : config_.costs) {
+    const int n = Residual(term.residual, d, step, r);
+    cost += term.weight * ApplyNorm(term.norm, r, term.scale.empty() ? nullptr : term.scale.data(),
+                                    n, term.delta);
+  }
+  return cost;
+}
+
+}  // namespace wbmppi
