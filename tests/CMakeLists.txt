@@ -1,1 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(WBMPPI_TEST_DEFS
+  WBMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WBMPPI_CLI="$<TARGET_FILE:wbmppi_cli>")
+
+# wbmppi_add_test(name LABELS... SOURCES...)
+function(wbmppi_add_test name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${WBMPPI_WARNINGS})
+  target_compile_definitions(${name} PRIVATE ${WBMPPI_TEST_DEFS})
+  target_link_libraries(${name} PRIVATE wbmppi GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+wbmppi_add_test(interpolation_test LABELS unit sanitize SOURCES interpolation_test.cc)
+wbmppi_add_test(noise_test LABELS unit sanitize SOURCES noise_test.cc)
+wbmppi_add_test(thread_pool_test LABELS unit sanitize SOURCES thread_pool_test.cc)
+wbmppi_add_test(mppi_planner_test LABELS unit sanitize
+                SOURCES mppi_planner_test.cc alloc_counter.cc test_models.cc)
+wbmppi_add_test(gait_test LABELS unit sanitize SOURCES gait_test.cc)
+wbmppi_add_test(walk_task_test LABELS unit sanitize SOURCES walk_task_test.cc alloc_counter.cc)
+wbmppi_add_test(config_test LABELS unit sanitize SOURCES config_test.cc)
+wbmppi_add_test(cli_test LABELS integration SOURCES cli_test.cc)
+add_dependencies(cli_test wbmppi_cli)
+wbmppi_add_test(walk_closed_loop_test LABELS closed_loop SOURCES walk_closed_loop_test.cc)

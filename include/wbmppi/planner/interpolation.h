@@ -16,7 +16,7 @@ enum class Interpolation {
   kZero,    ///< zero-order hold: the value of the latest knot at or before t
   kLinear,  ///< piecewise linear between knots
   kCubic,   ///< cubic spline through the knots with not-a-knot end conditions; for 4 knots this is
-           ///< the single cubic polynomial through them, for 2 knots a line, for 3 a parabola
+            ///< the single cubic polynomial through them, for 2 knots a line, for 3 a parabola
 };
 
 /// Weights of each knot at a time, for knots at fixed, strictly increasing times.

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian packages wbmppi needs, if any are missing. Idempotent; needs root (or sudo).
+set -euo pipefail
+
+PACKAGES=(
+  g++ cmake make pkg-config
+  libmujoco-dev libqhull-dev     # MuJoCo 2.2.2 (its CMake config names qhull's include folder)
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "setup: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}" ||
+  { $SUDO apt-get update && $SUDO apt-get install -y --no-install-recommends "${missing[@]}"; }

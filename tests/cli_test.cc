@@ -1,0 +1,125 @@
+// Runs the wbmppi executable and checks exit codes, messages and the files a run writes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+struct Result {
+  int code = -1;
+  std::string output;
+};
+
+Result RunCli(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(WBMPPI_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string TempDir(const std::string& name) {
+  return "/tmp/wbmppi_cli_" + std::to_string(getpid()) + "_" + name;
+}
+
+TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
+  struct Case {
+    std::string args, fragment;
+  };
+  const std::string out = " --out " + TempDir("bad");
+  const Case cases[] = {
+      {kWalk + " --set planner.samples=0", "planner.samples"},
+      {kWalk + " --set planner.lambda=-1", "[1e-09,"},
+      {kWalk + " --set planner.knots=1", "[2, horizon]"},
+      {kWalk + " --set planner.bogus=1", "unknown field 'planner.bogus'"},
+      {"/nonexistent.yaml", "/nonexistent.yaml: file not found"},
+      {kWalk + " --set model.planner=/nonexistent.xml", "planner model '/nonexistent.xml'"},
+  };
+  for (const auto& c : cases) {
+    const Result r = RunCli("run " + c.args + out);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find("error: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
+  }
+  EXPECT_NE(RunCli("").code, 0);
+  EXPECT_NE(RunCli("run").code, 0);
+  EXPECT_NE(RunCli("fly " + kWalk).code, 0);
+}
+
+TEST(CliTest, RunWritesConfigLogAndSummary) {
+  const std::string dir = TempDir("run");
+  fs::remove_all(dir);
+  const Result r = RunCli("run " + kWalk + " --duration 0.2 --seed 7 --threads 1 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("planning"), std::string::npos);  // summary printed
+
+  std::ifstream summary(dir + "/summary.json");
+  const auto j = nlohmann::json::parse(summary);
+  for (const char* key :
+       {"success", "fell", "sim_time_s", "time_to_goal_s", "final_position_error_m",
+        "planning_ms_mean", "planning_ms_p99", "iterations", "threads"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["iterations"], 20);
+  EXPECT_EQ(j["threads"], 1);
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_TRUE(j["time_to_goal_s"].is_null());  // 0.2 s is not enough to walk 1 m
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 0.2, 1e-9);
+
+  std::ifstream log(dir + "/log.csv");
+  std::string header, line;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("time,phase,goal_x", 0), 0u);
+  EXPECT_NE(header.find("q_FR_hip_joint"), std::string::npos);
+  EXPECT_NE(header.find("u_RL_calf"), std::string::npos);
+  int rows = 0;
+  while (std::getline(log, line)) ++rows;
+  EXPECT_EQ(rows, 20);
+
+  std::ifstream config(dir + "/config.yaml");
+  std::stringstream text;
+  text << config.rdbuf();
+  EXPECT_NE(text.str().find("seed: 7"), std::string::npos);
+  EXPECT_NE(text.str().find("duration_s: 0.2"), std::string::npos);
+  // The saved config reproduces the run.
+  const Result again = RunCli("run " + dir + "/config.yaml --out " + dir + "/again");
+  EXPECT_EQ(again.code, 0) << again.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, InterruptKeepsTheLogAndWritesASummary) {
+  const std::string dir = TempDir("sigint");
+  fs::remove_all(dir);
+  const std::string cmd = std::string(WBMPPI_CLI) + " run " + kWalk +
+                          " --threads 1 --quiet --out " + dir +
+                          " > /dev/null 2>&1 & pid=$!; sleep 1.5; kill -INT $pid; wait $pid";
+  const int status = std::system(("bash -c '" + cmd + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream summary(dir + "/summary.json");
+  ASSERT_TRUE(summary.good());
+  const auto j = nlohmann::json::parse(summary);
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_FALSE(j["success"].get<bool>());
+  std::ifstream log(dir + "/log.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(log, line)) ++rows;
+  EXPECT_EQ(rows, j["iterations"].get<int>());
+  EXPECT_GT(rows, 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/sim/sync_runner.h"
+
+namespace wbmppi {
+namespace {
+
+const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+// Expects LoadRunConfig to throw a ConfigError whose message contains every fragment.
+void ExpectError(const std::string& path, const std::vector<std::string>& sets,
+                 const std::vector<std::string>& fragments) {
+  try {
+    LoadRunConfig(path, sets);
+    FAIL() << "no error for " << path;
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << msg << "\nlacks: " << f;
+  }
+}
+
+std::string TempFile(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/wbmppi_cfg_" + std::to_string(getpid()) + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ConfigTest, ShippedWalkConfigLoadsWithThePapersValues) {
+  const RunConfig c = LoadRunConfig(kWalk);
+  EXPECT_EQ(c.planner.samples, 30);
+  EXPECT_EQ(c.planner.horizon, 40);
+  EXPECT_EQ(c.planner.knots, 4);
+  EXPECT_EQ(c.planner.interpolation, Interpolation::kCubic);
+  EXPECT_DOUBLE_EQ(c.planner.lambda, 0.1);
+  ASSERT_EQ(c.task.goals.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.task.goals[1].position[0], 1.0);
+  EXPECT_EQ(c.model.planner.front(), '/');  // resolved to an absolute path
+}
+
+TEST(ConfigTest, OverridesSetNestedAndListFields) {
+  const RunConfig c =
+      LoadRunConfig(kWalk, {"planner.samples=12", "task.goals[1].speed=0.25",
+                            "task.goals.2.position=[2, 1, 0.27]", "run.push.enabled=true"});
+  EXPECT_EQ(c.planner.samples, 12);
+  EXPECT_DOUBLE_EQ(c.task.goals[1].speed, 0.25);
+  EXPECT_DOUBLE_EQ(c.task.goals[2].position[1], 1.0);
+  EXPECT_TRUE(c.run.push.enabled);
+}
+
+TEST(ConfigTest, ResolvedConfigRoundTrips) {
+  const RunConfig a = LoadRunConfig(kWalk, {"planner.lambda=0.2", "planner.interpolation=linear"});
+  const std::string path = TempFile("resolved.yaml", ToYaml(a));
+  const RunConfig b = LoadRunConfig(path);
+  EXPECT_EQ(ToYaml(a), ToYaml(b));
+  EXPECT_DOUBLE_EQ(b.planner.lambda, 0.2);
+  std::remove(path.c_str());
+}
+
+TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {
+  ExpectError(kWalk, {"planner.samples=0"}, {"walk.yaml", "planner.samples", "[1, 100000]"});
+  ExpectError(kWalk, {"planner.lambda=-1"}, {"planner.lambda", "-1", "allowed range"});
+  ExpectError(kWalk, {"planner.knots=1"}, {"planner.knots", "[2, horizon]", "cubic"});
+  ExpectError(kWalk, {"planner.knots=50"}, {"planner.knots", "horizon = 40"});
+  ExpectError(kWalk, {"planner.horizon=abc"}, {"planner.horizon", "not an integer"});
+  ExpectError(kWalk, {"planner.dt=nan"}, {"planner.dt", "not a finite number"});
+  ExpectError(kWalk, {"task.gait.duty=1.5"}, {"task.gait.duty", "[0.5, 0.95]"});
+  ExpectError(kWalk, {"task.goals[0].position=[1, 2]"}, {"task.goals[0].position", "allowed 3"});
+}
+
+TEST(ConfigTest, UnknownFieldsAndNamesAreRejected) {
+  ExpectError(kWalk, {"planner.sampels=3"}, {"unknown field 'planner.sampels'", "samples"});
+  ExpectError(kWalk, {"planner.interpolation=quintic"},
+              {"planner.interpolation", "'quintic'", "direct, zero, linear, cubic"});
+  ExpectError(kWalk, {"task.costs[0].residual=height"},
+              {"task.costs[0].residual", "base_position"});
+  ExpectError(kWalk, {"task.goals[0].gait=gallop"}, {"task.goals[0].gait", "stand, trot"});
+  ExpectError(kWalk, {"run.stop_on_fall=maybe"}, {"run.stop_on_fall", "true, false"});
+  ExpectError(kWalk, {"task.goals[7].speed=1"}, {"index 7", "[0, 3)"});
+  ExpectError(kWalk, {"planner.samples"}, {"expected key.path=value"});
+}
+
+TEST(ConfigTest, MissingAndMalformedFiles) {
+  ExpectError("/nonexistent/walk.yaml", {}, {"/nonexistent/walk.yaml", "not found"});
+  const std::string bad = TempFile("bad.yaml", "planner: {samples: 3\nrun: [\n");
+  ExpectError(bad, {}, {bad, "malformed YAML", "line"});
+  const std::string list = TempFile("list.yaml", "- 1\n- 2\n");
+  ExpectError(list, {}, {list, "top level must be a mapping"});
+  const std::string cost =
+      TempFile("cost.yaml", "task:\n  costs:\n    - {residual: effort, scale: [1, 2]}\n");
+  ExpectError(cost, {}, {"task.costs[0].scale", "allowed 0 or 12"});
+  for (const auto& p : {bad, list, cost}) std::remove(p.c_str());
+}
+
+TEST(ConfigTest, MissingOrMalformedModelsAreReported) {
+  RunConfig c = LoadRunConfig(kWalk, {"model.plant=/nonexistent/plant.xml"});
+  try {
+    SyncRunner runner(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant model '/nonexistent/plant.xml'"),
+              std::string::npos);
+  }
+  const std::string xml =
+      TempFile("bad.xml", "<mujoco><worldbody><body><geom type='sphere'/></body>");
+  c = LoadRunConfig(kWalk, {"model.planner=" + xml});
+  try {
+    SyncRunner runner(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner model '" + xml + "'"), std::string::npos)
+        << e.what();
+  }
+  c = LoadRunConfig(kWalk, {"model.keyframe=crouch"});
+  EXPECT_THROW(SyncRunner{c}, ConfigError);
+  std::remove(xml.c_str());
+}
+
+}  // namespace
+}  // namespace wbmppi

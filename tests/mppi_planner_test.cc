@@ -1,0 +1,293 @@
+#include "wbmppi/planner/mppi_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "test_models.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/task/walk_task.h"
+
+namespace wbmppi {
+namespace {
+
+using testing::AllocationCounter;
+using testing::SliderTask;
+
+// ---- eq. 1 weights --------------------------------------------------------------------------
+
+TEST(MppiWeightsTest, ExponentialMatchesHandComputedValues) {
+  const double costs[3] = {1.0, 2.0, 3.0};
+  double w[3];
+  ASSERT_TRUE(MppiPlanner::ComputeWeights(costs, nullptr, 3, 1.0, Weighting::kExponential, w));
+  const double z = 1 + std::exp(-1.0) + std::exp(-2.0);
+  EXPECT_NEAR(w[0], 1 / z, 1e-15);
+  EXPECT_NEAR(w[1], std::exp(-1.0) / z, 1e-15);
+  EXPECT_NEAR(w[2], std::exp(-2.0) / z, 1e-15);
+}
+
+TEST(MppiWeightsTest, NormalizedDividesByTheCostRange) {
+  // Range 200, lambda 0.5 -> effective temperature 100: costs 100, 200, 300 -> exp(0, -1, -2).
+  const double costs[3] = {300.0, 100.0, 200.0};
+  double w[3];
+  ASSERT_TRUE(MppiPlanner::ComputeWeights(costs, nullptr, 3, 0.5, Weighting::kNormalized, w));
+  const double z = 1 + std::exp(-1.0) + std::exp(-2.0);
+  EXPECT_NEAR(w[0], std::exp(-2.0) / z, 1e-15);
+  EXPECT_NEAR(w[1], 1 / z, 1e-15);
+  EXPECT_NEAR(w[2], std::exp(-1.0) / z, 1e-15);
+}
+
+TEST(MppiWeightsTest, SmallLambdaSelectsTheBestSample) {
+  const double costs[4] = {5.0, 4.0, 4.001, 9.0};
+  double w[4];
+  for (auto kind : {Weighting::kExponential, Weighting::kNormalized}) {
+    ASSERT_TRUE(MppiPlanner::ComputeWeights(costs, nullptr, 4, 1e-9, kind, w));
+    EXPECT_DOUBLE_EQ(w[1], 1.0);
+    EXPECT_EQ(w[0] + w[2] + w[3], 0.0);
+  }
+}
+
+TEST(MppiWeightsTest, EqualCostsGiveUniformWeightsAndExclusionsGetZero) {
+  const double costs[3] = {2.0, 2.0, 2.0};
+  const char excluded[3] = {0, 1, 0};
+  double w[3];
+  ASSERT_TRUE(MppiPlanner::ComputeWeights(costs, excluded, 3, 0.1, Weighting::kNormalized, w));
+  EXPECT_DOUBLE_EQ(w[0], 0.5);
+  EXPECT_DOUBLE_EQ(w[1], 0.0);
+  EXPECT_DOUBLE_EQ(w[2], 0.5);
+  const char all[3] = {1, 1, 1};
+  EXPECT_FALSE(MppiPlanner::ComputeWeights(costs, all, 3, 0.1, Weighting::kNormalized, w));
+}
+
+// ---- the planner on a slider ------------------------------------------------------------------
+
+MppiConfig SliderConfig() {
+  MppiConfig c;
+  c.samples = 16;
+  c.horizon = 30;
+  c.knots = 4;
+  c.sigma = {0.3};
+  c.lambda = 0.1;
+  c.threads = 1;
+  return c;
+}
+
+TEST(MppiPlannerTest, UpdateIsTheWeightedAverageOfSampleKnots) {  // eq. 2
+  ModelPtr m = testing::SliderModel();
+  SliderTask task(0.5);
+  MppiPlanner planner(m.get(), SliderConfig(), task);
+  const double q = 0, v = 0;
+  planner.Iterate(&q, &v, 0.0);
+  const auto& w = planner.sample_weights();
+  for (int j = 0; j < planner.plan().knots(); ++j) {
+    double expected = 0;
+    for (int n = 0; n < planner.config().samples; ++n)
+      expected += w[n] * planner.sample_knots(n)[j];
+    expected = std::clamp(expected, -1.0, 1.0);
+    EXPECT_NEAR(planner.plan().knot_values()[j], expected, 1e-12);
+  }
+}
+
+TEST(MppiPlannerTest, SampleZeroIsTheNoiseFreeNominal) {
+  ModelPtr m = testing::SliderModel();
+  SliderTask task(0.5);
+  MppiPlanner planner(m.get(), SliderConfig(), task);
+  const double u0 = 0.2;
+  planner.ResetPlan(&u0, 0.0);
+  const double q = 0, v = 0;
+  planner.Iterate(&q, &v, 0.0);
+  // The warm-start shift of a constant plan is that constant up to rounding of the spline weights.
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(planner.sample_knots(0)[j], 0.2, 1e-12);
+  for (int n = 1; n < planner.config().samples; ++n)
+    EXPECT_GT(std::abs(planner.sample_knots(n)[0] - 0.2), 1e-9);
+}
+
+// Cost of holding the slider's servo target at u for `steps` steps from rest at 0.
+double ConstantControlCost(const mjModel* m, double u, double target, int steps) {
+  DataPtr d(mj_makeData(m));
+  double cost = 0;
+  for (int k = 0; k < steps; ++k) {
+    d->ctrl[0] = u;
+    mj_step(m, d.get());
+    cost += (d->qpos[0] - target) * (d->qpos[0] - target);
+  }
+  return cost;
+}
+
+TEST(MppiPlannerTest, ReducesCostOnTheSliderBelowTheBestConstantPlan) {
+  // Open-loop optimisation from a fixed state. Constant plans are a subset of cubic splines, so
+  // MPPI should at least match the best of them (found by a fine grid search), and it must beat the
+  // initial plan (hold at 0) by far. The target is chosen so that the best constant lies inside the
+  // control range (clamping at a bound biases the MPPI mean away from it).
+  ModelPtr m = testing::SliderModel();
+  const double target = 0.2;
+  SliderTask task(target);
+  MppiConfig c = SliderConfig();
+  MppiPlanner planner(m.get(), c, task);
+  const double q = 0, v = 0;
+  planner.Iterate(&q, &v, 0.0);
+  const double initial = planner.nominal_cost();
+  EXPECT_NEAR(initial, 30 * target * target, 1e-9);  // stays at 0 for all 30 steps
+  for (int i = 0; i < 60; ++i) planner.Iterate(&q, &v, 0.0);
+  double best_constant = 1e300, best_u = 0;
+  for (double u = -1; u <= 1; u += 0.005) {
+    const double cost = ConstantControlCost(m.get(), u, target, c.horizon);
+    if (cost < best_constant) best_constant = cost, best_u = u;
+  }
+  ASSERT_LT(best_u, 0.95);
+  EXPECT_LT(best_constant, 0.7 * initial);
+  EXPECT_LE(planner.nominal_cost(), best_constant * 1.001);
+}
+
+TEST(MppiPlannerTest, WarmStartShiftsThePlanInTime) {
+  // With zero noise every sample equals the nominal, so one iteration only shifts: knot j at time
+  // t + tau_j takes the old plan's value there, and past the horizon the last value is held.
+  for (auto interp : {Interpolation::kLinear, Interpolation::kCubic}) {
+    ModelPtr m = testing::SliderModel();
+    SliderTask task(0.0);
+    MppiConfig c = SliderConfig();
+    c.sigma = {0.0};
+    c.interpolation = interp;
+    MppiPlanner planner(m.get(), c, task);
+    const double u0 = -0.5;
+    planner.ResetPlan(&u0, 0.0);
+    const auto& tau = planner.plan().basis().times();
+    auto line = [](double t) { return -0.5 + 2.0 * t; };  // within [-1, 1] over the horizon
+    double* k = const_cast<double*>(planner.plan().knot_values());
+    for (int j = 0; j < 4; ++j) k[j] = line(tau[j]);
+    const double q = 0, v = 0;
+    planner.Iterate(&q, &v, 0.01);
+    EXPECT_DOUBLE_EQ(planner.plan().start_time(), 0.01);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(planner.plan().knot_values()[j], line(tau[j] + 0.01), 1e-12);
+    EXPECT_NEAR(planner.plan().knot_values()[3], line(tau[3]), 1e-12);
+  }
+}
+
+TEST(MppiPlannerTest, DivergingRolloutsNeverPoisonThePlan) {
+  ModelPtr m = testing::ExplodingModel();
+  SliderTask task(0.0);
+  MppiConfig c = SliderConfig();
+  c.sigma = {0.5};
+  MppiPlanner planner(m.get(), c, task);
+  const double u0 = 0.0;
+  planner.ResetPlan(&u0, 0.0);
+  const double q = 0, v = 0;
+  planner.Iterate(&q, &v, 0.0);
+  int diverged = 0;
+  for (int n = 0; n < c.samples; ++n) {
+    diverged += planner.sample_diverged()[n];
+    EXPECT_TRUE(std::isfinite(planner.sample_costs()[n]));
+    if (planner.sample_diverged()[n]) {
+      EXPECT_EQ(planner.sample_weights()[n], 0.0);
+    }
+  }
+  EXPECT_GT(diverged, c.samples / 2);  // |u| > 1e-2 gives qacc > 1e10: almost every noisy sample
+  EXPECT_FALSE(planner.sample_diverged()[0]);  // the nominal u = 0 stays finite
+  for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isfinite(planner.plan().knot_values()[j]));
+}
+
+class NanTask : public Task {
+ public:
+  void BeginIteration(const mjModel*, const mjData*, double, int, double) override {}
+  double StageCost(const mjModel*, const mjData*, int) const override {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+TEST(MppiPlannerTest, NonFiniteCostsKeepThePreviousPlan) {
+  ModelPtr m = testing::SliderModel();
+  NanTask task;
+  MppiPlanner planner(m.get(), SliderConfig(), task);
+  const double u0 = 0.3;
+  planner.ResetPlan(&u0, 0.0);
+  const double q = 0, v = 0;
+  planner.Iterate(&q, &v, 0.0);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(planner.plan().knot_values()[j], 0.3, 1e-12);
+}
+
+TEST(MppiPlannerTest, SigmaMustMatchTheActuators) {
+  ModelPtr m = testing::SliderModel();
+  SliderTask task(0.0);
+  MppiConfig c = SliderConfig();
+  c.sigma = {0.1, 0.2};
+  EXPECT_THROW(MppiPlanner(m.get(), c, task), ConfigError);
+}
+
+// ---- the planner on the Go1 --------------------------------------------------------------------
+
+struct Go1Fixture {
+  ModelPtr model = testing::Go1PlannerModel();
+  WalkTaskConfig task_config;
+  std::vector<double> qpos, qvel;
+  Go1Fixture() {
+    GoalPhase walk;
+    walk.position = {1.0, 0.0, 0.27};
+    walk.gait = GaitKind::kTrot;
+    walk.speed = 0.4;
+    task_config.goals = {walk};
+    DataPtr d(mj_makeData(model.get()));
+    mj_resetDataKeyframe(model.get(), d.get(), 0);
+    qpos.assign(d->qpos, d->qpos + model->nq);
+    qvel.assign(model->nv, 0.0);
+    qvel[0] = 0.1;  // a little motion so contacts and velocities matter
+  }
+};
+
+std::vector<double> PlanAfter(int threads, int iterations) {
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  MppiConfig c;
+  c.threads = threads;
+  MppiPlanner planner(f.model.get(), c, task);
+  const double* home = f.model->key_ctrl;
+  planner.ResetPlan(home, 0.0);
+  for (int i = 0; i < iterations; ++i) planner.Iterate(f.qpos.data(), f.qvel.data(), 0.01 * i);
+  const Plan& p = planner.plan();
+  return std::vector<double>(p.knot_values(), p.knot_values() + p.knots() * p.nu());
+}
+
+TEST(MppiPlannerTest, IdenticalPlansForOneAndTwoThreads) {
+  const auto one = PlanAfter(1, 5);
+  const auto two = PlanAfter(2, 5);
+  const auto three = PlanAfter(3, 5);
+  ASSERT_EQ(one.size(), 48u);
+  EXPECT_EQ(one, two);  // bitwise
+  EXPECT_EQ(one, three);
+}
+
+TEST(MppiPlannerTest, NoHeapAllocationInAPlanningIteration) {
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  for (auto interp : {Interpolation::kCubic, Interpolation::kDirect}) {
+    MppiConfig c;
+    c.threads = 2;
+    c.interpolation = interp;
+    MppiPlanner planner(f.model.get(), c, task);
+    planner.ResetPlan(f.model->key_ctrl, 0.0);
+    planner.Iterate(f.qpos.data(), f.qvel.data(), 0.0);  // warm-up
+    long allocations = 0;
+    {
+      AllocationCounter counter;
+      for (int i = 1; i <= 5; ++i) planner.Iterate(f.qpos.data(), f.qvel.data(), 0.01 * i);
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0);
+  }
+}
+
+TEST(MppiPlannerTest, DirectInterpolationHasOneKnotPerStep) {
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  MppiConfig c;
+  c.interpolation = Interpolation::kDirect;
+  c.threads = 1;
+  MppiPlanner planner(f.model.get(), c, task);
+  EXPECT_EQ(planner.plan().knots(), 40);
+}
+
+}  // namespace
+}  // namespace wbmppi

@@ -1,0 +1,56 @@
+#include "test_models.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace wbmppi::testing {
+
+namespace {
+
+ModelPtr FromString(const std::string& xml, const std::string& name) {
+  const std::string path = "/tmp/wbmppi_test_" + name + "_" + std::to_string(getpid()) + ".xml";
+  std::ofstream(path) << xml;
+  ModelPtr m = LoadModel(path, name);
+  std::remove(path.c_str());
+  return m;
+}
+
+}  // namespace
+
+ModelPtr SliderModel() {
+  return FromString(R"(
+<mujoco>
+  <option timestep="0.01"/>
+  <worldbody>
+    <body name="cart">
+      <joint name="x" type="slide" axis="1 0 0" damping="2"/>
+      <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <actuator><position joint="x" kp="20" ctrlrange="-1 1" ctrllimited="true"/></actuator>
+</mujoco>)",
+                    "slider");
+}
+
+ModelPtr ExplodingModel() {
+  return FromString(R"(
+<mujoco>
+  <option timestep="0.01"/>
+  <worldbody>
+    <body name="cart">
+      <joint name="x" type="slide" axis="1 0 0"/>
+      <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <actuator><motor joint="x" gear="1e12" ctrlrange="-1 1" ctrllimited="true"/></actuator>
+</mujoco>)",
+                    "exploding");
+}
+
+ModelPtr Go1PlannerModel() {
+  return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml", "planner");
+}
+
+}  // namespace wbmppi::testing

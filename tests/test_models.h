@@ -1,0 +1,34 @@
+#pragma once
+// Small models and tasks with known answers for planner tests.
+
+#include <string>
+
+#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/task/task.h"
+
+namespace wbmppi::testing {
+
+/// A 1-DoF slider (mass 1 kg) driven by a position servo (kp 20, ctrl in [-1, 1]).
+ModelPtr SliderModel();
+
+/// A slider whose motor has a gear of 1e12: any control far from 0 makes qacc blow up.
+ModelPtr ExplodingModel();
+
+/// The Go1 flat planner model from models/go1.
+ModelPtr Go1PlannerModel();
+
+/// Cost (x - target)^2 per step for the slider's position.
+class SliderTask : public Task {
+ public:
+  explicit SliderTask(double target) : target_(target) {}
+  void BeginIteration(const mjModel*, const mjData*, double, int, double) override {}
+  double StageCost(const mjModel*, const mjData* d, int) const override {
+    const double e = d->qpos[0] - target_;
+    return e * e;
+  }
+
+ private:
+  double target_;
+};
+
+}  // namespace wbmppi::testing

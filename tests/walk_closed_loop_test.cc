@@ -1,0 +1,27 @@
+// The straight walk in closed loop (synchronous mode): the foundation's acceptance test.
+#include <gtest/gtest.h>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/sim/sync_runner.h"
+
+namespace wbmppi {
+namespace {
+
+// SPEC S12: goal (1, 0) within 0.1 m in <= 4 s of simulated time, never falling (trunk above 0.15 m
+// and upright). 4.5 s of simulated time also checks that the robot is still at the goal afterwards.
+TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
+  RunConfig config = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                                   {"run.duration_s=4.5", "planner.threads=2"});
+  SyncRunner runner(config);
+  const RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.time_to_goal_s.has_value());
+  EXPECT_LE(*s.time_to_goal_s, 4.0);
+  EXPECT_LE(s.final_position_error_m, 0.1);
+  EXPECT_GT(s.min_trunk_height_m, 0.15);
+  EXPECT_TRUE(s.success);
+  EXPECT_EQ(s.phases_reached, 3);  // standing phase at the goal
+}
+
+}  // namespace
+}  // namespace wbmppi

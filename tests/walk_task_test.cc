@@ -1,0 +1,167 @@
+#include "wbmppi/task/walk_task.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "alloc_counter.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/task/goal_sequence.h"
+
+namespace wbmppi {
+namespace {
+
+ModelPtr Go1() {
+  return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml", "planner");
+}
+
+WalkCostTerm Term(WalkResidual r, Norm n, double w, std::vector<double> s = {}) {
+  WalkCostTerm t;
+  t.residual = r;
+  t.norm = n;
+  t.weight = w;
+  t.scale = std::move(s);
+  return t;
+}
+
+TEST(NormTest, HandValues) {
+  const double r[2] = {3.0, -4.0};
+  const double s[2] = {2.0, 0.5};
+  EXPECT_DOUBLE_EQ(ApplyNorm(Norm::kQuadratic, r, s, 2, 0), 2 * 9 + 0.5 * 16);
+  EXPECT_DOUBLE_EQ(ApplyNorm(Norm::kL1, r, s, 2, 0), 2 * 3 + 0.5 * 4);
+  EXPECT_NEAR(ApplyNorm(Norm::kSmoothL1, r, nullptr, 2, 1.0),
+              (std::sqrt(10.) - 1) + (std::sqrt(17.) - 1), 1e-12);
+}
+
+TEST(GoalSequenceTest, AdvancesAfterReachAndDwell) {
+  GoalPhase a, b, c;
+  a.position = {0, 0, 0.27};
+  a.dwell_s = 0.5;
+  b.position = {1, 0, 0.27};
+  b.threshold = 0.1;
+  c.position = {1, 0, 0.27};
+  GoalSequence s({a, b, c});
+  const double p0[3] = {0.05, 0, 0.27};
+  s.Update(p0, 0.0);
+  EXPECT_EQ(s.index(), 0);  // reached at t = 0, dwelling
+  s.Update(p0, 0.49);
+  EXPECT_EQ(s.index(), 0);
+  s.Update(p0, 0.5);
+  EXPECT_EQ(s.index(), 1);
+  const double p1[3] = {0.85, 0, 0.27};
+  s.Update(p1, 1.0);
+  EXPECT_EQ(s.index(), 1);  // 0.15 m away, threshold 0.1
+  const double p2[3] = {0.95, 0.0, 0.27};
+  s.Update(p2, 1.1);
+  EXPECT_EQ(s.index(), 2);  // no dwell
+  s.Update(p2, 100.0);
+  EXPECT_EQ(s.index(), 2);  // the last phase never ends
+}
+
+struct Fixture {
+  ModelPtr m = Go1();
+  DataPtr d{mj_makeData(m.get())};
+  Fixture() {
+    mj_resetDataKeyframe(m.get(), d.get(), 0);
+    mj_forward(m.get(), d.get());
+  }
+};
+
+WalkTaskConfig OneTerm(WalkTaskConfig c, WalkCostTerm t) {
+  c.costs = {t};
+  return c;
+}
+
+TEST(WalkTaskTest, BasePositionL1WithScales) {
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.position = {1.0, -0.5, 0.3};
+  c.goals = {g};
+  WalkTask task(f.m.get(),
+                OneTerm(c, Term(WalkResidual::kBasePosition, Norm::kL1, 2.0, {300, 300, 500})), 40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  const double expected = 2.0 * (300 * 1.0 + 300 * 0.5 + 500 * std::abs(0.27 - 0.3));
+  EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), expected, 1e-9);
+}
+
+TEST(WalkTaskTest, OrientationFacesTheGoal) {
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.position = {0.0, 2.0, 0.27};  // straight left: yaw reference +90 degrees
+  c.goals = {g};
+  WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kOrientation, Norm::kQuadratic, 1.0)), 40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  const auto q = task.attitude_reference();
+  EXPECT_NEAR(2 * std::atan2(q[3], q[0]), M_PI / 2, 1e-9);
+  // The robot faces +x: 1 - |<q, q_ref>| = 1 - cos(45 deg).
+  const double r = 1 - std::cos(M_PI / 4);
+  EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), r * r, 1e-9);
+}
+
+TEST(WalkTaskTest, JointReferenceFollowsTheGaitAndEffortIsThePdTorque) {
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.4;
+  g.position = {5.0, 0.0, 0.27};
+  c.goals = {g};
+  WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kJointPosition, Norm::kQuadratic, 1.0)),
+                40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
+  const auto ref = task.gait().Targets(0.2 + 0.05, 0.4);
+  double expected = 0;
+  for (int i = 0; i < 12; ++i) expected += std::pow(f.d->qpos[7 + i] - ref[i], 2);
+  EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 5), expected, 1e-12);
+
+  WalkTask effort(f.m.get(), OneTerm(c, Term(WalkResidual::kEffort, Norm::kQuadratic, 1.0)), 40);
+  effort.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  f.d->qvel[6] = 1.0;  // FR hip
+  f.d->ctrl[0] = 0.1;
+  double e = 0;
+  for (int i = 0; i < 12; ++i) {
+    const double tau = 55 * (f.d->ctrl[i] - f.d->qpos[7 + i]) - 3 * f.d->qvel[6 + i];
+    e += tau * tau;
+  }
+  EXPECT_NEAR(effort.StageCost(f.m.get(), f.d.get(), 1), e, 1e-9);
+}
+
+TEST(WalkTaskTest, SpeedRampsDownNearTheGoal) {
+  Fixture f;
+  WalkTaskConfig c;
+  c.slowdown_distance = 0.4;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.4;
+  c.goals = {g};
+  WalkTask task(f.m.get(), c, 40);
+  EXPECT_DOUBLE_EQ(task.CommandedSpeed(1.0), 0.4);
+  EXPECT_DOUBLE_EQ(task.CommandedSpeed(0.2), 0.2);
+  EXPECT_DOUBLE_EQ(task.CommandedSpeed(0.0), 0.0);
+}
+
+TEST(WalkTaskTest, NoAllocationInBeginIterationOrStageCost) {
+  Fixture f;
+  const WalkTaskConfig config;
+  WalkTask task(f.m.get(), config, 40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  testing::AllocationCounter counter;
+  double sum = 0;
+  task.BeginIteration(f.m.get(), f.d.get(), 0.01, 40, 0.01);
+  for (int k = 1; k <= 40; ++k) sum += task.StageCost(f.m.get(), f.d.get(), k);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+TEST(WalkTaskTest, RejectsModelsWithoutTheTrunkOrTwelveServos) {
+  Fixture f;
+  WalkTaskConfig c;
+  c.trunk_body = "no_such_body";
+  EXPECT_THROW(WalkTask(f.m.get(), c, 40), ConfigError);
+}
+
+}  // namespace
+}  // namespace wbmppi
