@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
@@ -65,12 +66,11 @@ int Run(const RunOptions& o) {
   std::signal(SIGTERM, OnSignal);
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
   double last = -1;
-  auto progress = [&](double t, const wbmppi::RunSummary& s, int phase, double dist) {
-    if (!tty || t - last < 0.1) return;
-    last = t;
-    std::fprintf(stderr, "\r  t %5.2f / %.2f s   phase %d/%d   to goal %.2f m   plan %.1f ms   ", t,
-                 config.run.duration_s, phase + 1, s.phases_total, dist,
-                 runner.planner().iteration() ? 0.0 : 0.0);
+  auto progress = [&](const wbmppi::Progress& p) {
+    if (!tty || p.time - last < 0.1) return;
+    last = p.time;
+    std::fprintf(stderr, "\r  t %5.2f / %.2f s   phase %d/%d   to goal %.2f m   plan %.1f ms   ",
+                 p.time, config.run.duration_s, p.phase + 1, p.phases, p.distance, p.planning_ms);
   };
   std::fprintf(stderr, "wbmppi run %s -> %s (%d thread(s), seed %llu)\n", o.config.c_str(),
                out.c_str(), runner.planner().threads(),

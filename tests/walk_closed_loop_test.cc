@@ -25,3 +25,38 @@ TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
 
 }  // namespace
 }  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+// Synchronous mode must not depend on the thread count: the plant trajectory is bitwise identical.
+TEST(WalkClosedLoopTest, ClosedLoopIsIdenticalForOneAndTwoThreads) {
+  std::vector<double> final_state[2];
+  for (int threads : {1, 2}) {
+    RunConfig config =
+        LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                      {"run.duration_s=0.6", "planner.threads=" + std::to_string(threads)});
+    SyncRunner runner(config);
+    runner.Run();
+    const mjData* d = runner.plant_data();
+    auto& s = final_state[threads - 1];
+    s.assign(d->qpos, d->qpos + runner.plant_model()->nq);
+    s.insert(s.end(), d->qvel, d->qvel + runner.plant_model()->nv);
+  }
+  EXPECT_EQ(final_state[0], final_state[1]);
+}
+
+// A 30 N lateral shove for 0.1 s mid-walk (run.push) must not stop the robot from reaching the
+// goal.
+TEST(WalkClosedLoopTest, RecoversFromALateralPush) {
+  RunConfig config =
+      LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                    {"run.duration_s=4.5", "run.push.enabled=true", "run.push.start_s=1.5"});
+  SyncRunner runner(config);
+  const RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell);
+  EXPECT_TRUE(s.success);
+}
+
+}  // namespace
+}  // namespace wbmppi

@@ -114,7 +114,8 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       s.fell = true;
       if (rs.stop_on_fall) break;
     }
-    if (progress) progress(d->time, s, task_->goals().index(), s.final_position_error_m);
+    if (progress)
+      progress(Progress{d->time, task_->goals().index(), s.phases_total, s.final_position_error_m, ms});
   }
   double sum = 0;
   for (double v : planning_ms) sum += v;

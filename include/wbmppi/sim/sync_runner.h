@@ -16,8 +16,15 @@
 
 namespace wbmppi {
 
-/// Progress callback: plant time [s], summary so far.
-using ProgressFn = std::function<void(double, const RunSummary&, int phase, double distance)>;
+/// What a progress callback sees after each control step.
+struct Progress {
+  double time = 0;         ///< plant time [s]
+  int phase = 0;           ///< active goal phase index
+  int phases = 0;          ///< number of phases
+  double distance = 0;     ///< horizontal distance to the final goal [m]
+  double planning_ms = 0;  ///< duration of the last planning iteration [ms]
+};
+using ProgressFn = std::function<void(const Progress&)>;
 
 /// Builds plant, planner and task from a RunConfig and runs them in lock step: every iteration
 /// plans from the plant's true state at time t, then advances the plant by exactly 1/rate_hz,
