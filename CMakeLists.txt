@@ -40,8 +40,12 @@ add_library(wbmppi
   src/task/goal_sequence.cc
   src/task/walk_task.cc
   src/sim/mujoco_model.cc
+  src/sim/mujoco_plant.cc
+  src/sim/run_monitor.cc
+  src/sim/planner_benchmark.cc
   src/sim/run_log.cc
   src/sim/run_summary.cc
+  src/sim/realtime_runner.cc
   src/sim/sync_runner.cc
 )
 target_include_directories(wbmppi PUBLIC include)
@@ -49,7 +53,7 @@ target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads
                       PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-add_executable(wbmppi_cli apps/wbmppi_main.cc)
+add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi CLI11::CLI11)

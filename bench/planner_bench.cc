@@ -1,5 +1,6 @@
-// One planning iteration at the paper's configuration (N 30, T 40, cubic K 4, Go1 flat walk), and the
-// raw mj_step throughput of the same planner model over the same N x T steps, for the efficiency ratio.
+// One planning iteration at the paper's configuration (N 30, T 40, cubic K 4, Go1 flat walk), and
+// the raw mj_step throughput of the same planner model over the same N x T steps, for the
+// efficiency ratio.
 //   ./build/bench/planner_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
@@ -45,9 +46,15 @@ void BM_PlanningIteration(benchmark::State& state) {
   state.counters["steps_per_s"] =
       benchmark::Counter(state.iterations() * c.samples * c.horizon, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PlanningIteration)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanningIteration)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
-// The same 30 x 40 steps from the same start state with constant controls and no planner around them.
+// The same 30 x 40 steps from the same start state with constant controls and no planner around
+// them.
 void BM_RawRollouts(benchmark::State& state) {
   ModelPtr m = Model();
   ThreadPool pool(static_cast<int>(state.range(0)));
@@ -64,7 +71,12 @@ void BM_RawRollouts(benchmark::State& state) {
   state.counters["steps_per_s"] =
       benchmark::Counter(state.iterations() * 30 * 40, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RawRollouts)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawRollouts)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wbmppi

@@ -9,4 +9,4 @@ cmake -S . -B "build-$kind" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBMPPI_SANITIZE=
 cmake --build "build-$kind" -j"$(nproc)"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
 export ASAN_OPTIONS="detect_leaks=1"
-ctest --test-dir "build-$kind" --output-on-failure -L "${WBMPPI_SANITIZE_LABEL:-sanitize}" "$@"
+ctest --test-dir "build-$kind" --output-on-failure --no-tests=error -L "${WBMPPI_SANITIZE_LABEL:-unit}" "$@"

@@ -114,6 +114,10 @@ const double* MppiPlanner::sample_knots(int n) const {
   return &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
 }
 
+const double* MppiPlanner::sample_controls(int n) const {
+  return &sample_ctrl_[static_cast<std::size_t>(n) * config_.horizon * nu_];
+}
+
 double MppiPlanner::best_cost() const { return *std::min_element(costs_.begin(), costs_.end()); }
 
 void MppiPlanner::ClampKnots(double* knots) const {

@@ -21,6 +21,14 @@ std::string ToJson(const RunSummary& s) {
   j["phases_reached"] = s.phases_reached;
   j["phases_total"] = s.phases_total;
   j["seed"] = s.seed;
+  j["mode"] = s.realtime ? "realtime" : "synchronous";
+  if (s.realtime) {
+    j["achieved_rate_hz"] = s.realtime->achieved_rate_hz;
+    j["latency_ms_p50"] = s.realtime->latency_ms_p50;
+    j["latency_ms_p99"] = s.realtime->latency_ms_p99;
+    j["overruns"] = s.realtime->overruns;
+    j["realtime_factor"] = s.realtime->realtime_factor;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -36,7 +44,16 @@ std::string ToText(const RunSummary& s) {
                 s.interrupted ? " (interrupted)" : "", ttg, s.final_position_error_m,
                 s.phases_reached, s.phases_total, s.sim_time_s, s.iterations, s.planning_ms_mean,
                 s.planning_ms_p99, s.threads, static_cast<unsigned long long>(s.seed));
-  return buf;
+  std::string text = buf;
+  if (s.realtime) {
+    std::snprintf(buf, sizeof(buf),
+                  "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "
+                  "realtime factor %.3f\n",
+                  s.realtime->achieved_rate_hz, s.realtime->latency_ms_p50,
+                  s.realtime->latency_ms_p99, s.realtime->overruns, s.realtime->realtime_factor);
+    text += buf;
+  }
+  return text;
 }
 
 }  // namespace wbmppi

@@ -45,6 +45,8 @@ void Visit(V& v, PushConfig& c) {
 
 /// Closed-loop settings and success/failure checks.
 struct RunSettings {
+  bool realtime =
+      false;  ///< real-time mode (planner thread + wall-clock plant) instead of synchronous
   double duration_s = 6.0;  ///< simulated time [s]
   double success_radius =
       0.1;                    ///< final goal counts as reached within this horizontal distance [m]
@@ -56,6 +58,7 @@ struct RunSettings {
 
 template <class V>
 void Visit(V& v, RunSettings& c) {
+  v.Bool("realtime", c.realtime);
   v.Double("duration_s", c.duration_s, 0.0, 1e6);
   v.Double("success_radius", c.success_radius, 1e-4, 100.0);
   v.Double("fall_height", c.fall_height, -1e3, 10.0);

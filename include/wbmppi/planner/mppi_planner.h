@@ -54,6 +54,10 @@ class MppiPlanner {
   const std::vector<char>& sample_diverged() const { return diverged_; }
   /// Knots of sample n of the last iteration, knot-major (K x nu).
   const double* sample_knots(int n) const;
+  /// Interpolated, clamped controls of sample n of the last iteration, step-major (T x nu).
+  const double* sample_controls(int n) const;
+  /// The start state of the last iteration (after mj_forward).
+  const mjData* start_state() const { return start_; }
   /// Cost of sample 0 (the nominal before the update) and of the best sample in the last iteration.
   double nominal_cost() const { return costs_[0]; }
   double best_cost() const;

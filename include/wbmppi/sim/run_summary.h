@@ -8,6 +8,15 @@
 
 namespace wbmppi {
 
+/// Real-time mode only: how the planner kept up with the wall clock.
+struct RealtimeStats {
+  double achieved_rate_hz = 0;  ///< planning iterations per wall-clock second
+  double latency_ms_p50 = 0;    ///< state time -> plan available, median [ms]
+  double latency_ms_p99 = 0;
+  long overruns = 0;           ///< iterations longer than 1/rate_hz
+  double realtime_factor = 0;  ///< plant time / wall time (1 = kept up)
+};
+
 /// What a run achieved; written as summary.json.
 struct RunSummary {
   bool success = false;  ///< final goal within success_radius at the end, reached, and no fall
@@ -24,6 +33,7 @@ struct RunSummary {
   int phases_reached = 0;  ///< index of the last active phase + 1
   int phases_total = 0;
   std::uint64_t seed = 0;
+  std::optional<RealtimeStats> realtime;  ///< present for real-time runs
 };
 
 /// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.

@@ -5,11 +5,11 @@
 #include <atomic>
 #include <functional>
 #include <memory>
-#include <string>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/mujoco_plant.h"
 #include "wbmppi/sim/run_log.h"
 #include "wbmppi/sim/run_summary.h"
 #include "wbmppi/task/walk_task.h"
@@ -27,8 +27,9 @@ struct Progress {
 using ProgressFn = std::function<void(const Progress&)>;
 
 /// Builds plant, planner and task from a RunConfig and runs them in lock step: every iteration
-/// plans from the plant's true state at time t, then advances the plant by exactly 1/rate_hz,
-/// applying the time-indexed plan at each plant step. Deterministic for a given config and seed.
+/// plans from the plant's true state at time t, then advances the plant to t + 1/rate_hz, applying
+/// the time-indexed plan at each plant step. Deterministic for a given config and seed, whatever
+/// the thread count or machine speed.
 class SyncRunner {
  public:
   /// Loads both models and builds everything; throws ConfigError on any inconsistency.
@@ -39,24 +40,17 @@ class SyncRunner {
   RunSummary Run(RunLog* log = nullptr, const ProgressFn& progress = nullptr,
                  const std::atomic<bool>* stop = nullptr);
 
-  const mjModel* plant_model() const { return plant_model_.get(); }
-  const mjData* plant_data() const { return plant_data_.get(); }
+  const mjModel* plant_model() const { return plant_.model(); }
+  const mjData* plant_data() const { return plant_.data(); }
   const MppiPlanner& planner() const { return *planner_; }
   const WalkTask& task() const { return *task_; }
 
  private:
-  bool Fallen() const;
-
   RunConfig config_;
+  MujocoPlant plant_;
   ModelPtr planner_model_;
-  ModelPtr plant_model_;
-  DataPtr plant_data_;
   std::unique_ptr<WalkTask> task_;
   std::unique_ptr<MppiPlanner> planner_;
-  int trunk_body_ = 0;
-  int trunk_qpos_ = 0;
-  int push_body_ = -1;
-  int substeps_ = 1;
 };
 
 }  // namespace wbmppi

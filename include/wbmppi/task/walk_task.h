@@ -94,8 +94,9 @@ class WalkTask : public Task {
   /// Throws ConfigError if the model lacks the trunk body, its free joint, or 12 joint actuators.
   WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon);
 
-  /// Advances the goal phases from the observed trunk position (x, y, z) [m] at time t [s].
-  void Observe(const double* trunk_position, double t) { goals_.Update(trunk_position, t); }
+  /// Advances the goal phases from an observed state (qpos of the planner model's layout) at time t
+  /// [s].
+  void Observe(const double* qpos, double t) { goals_.Update(qpos + root_qpos_, t); }
 
   void BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                       double dt) override;

@@ -1,0 +1,70 @@
+// `wbmppi bench`: planner iteration rate and efficiency against raw mj_step throughput.
+#include <cstdio>
+#include <vector>
+
+#include "commands.h"
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/planner_benchmark.h"
+#include "wbmppi/task/walk_task.h"
+
+namespace wbmppi::app {
+
+namespace {
+
+// The task of the config, reduced to its first trot phase (the flat-walk workload), if it has one.
+WalkTaskConfig TrotTask(WalkTaskConfig task) {
+  for (const GoalPhase& p : task.goals)
+    if (p.gait == GaitKind::kTrot) {
+      task.goals = {p};
+      break;
+    }
+  return task;
+}
+
+void PrintRow(const BenchmarkResult& r) {
+  std::printf("%7d %7d %5d %-7s %7d %9.1f %9.2f %9.2f %12.0f %12.0f %6.3f\n", r.samples, r.horizon,
+              r.knots, r.interpolation.c_str(), r.threads, r.rate_hz, r.iteration_ms_p50,
+              r.iteration_ms_p99, r.raw_steps_per_s, r.planner_steps_per_s, r.efficiency);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int BenchCommand(const BenchOptions& o) {
+  RunConfig config = LoadRunConfig(o.config, o.sets);
+  ModelPtr model = LoadModel(config.model.planner, "planner");
+  const WalkTaskConfig task_config = TrotTask(config.task);
+
+  std::vector<MppiConfig> grid;
+  if (o.table) {
+    for (int n : {10, 30, 100})
+      for (int t : {20, 40, 80})
+        for (int threads : {1, 2}) {
+          MppiConfig c = config.planner;
+          c.samples = n;
+          c.horizon = t;
+          c.threads = threads;
+          grid.push_back(c);
+        }
+  } else {
+    grid.push_back(config.planner);
+  }
+  if (!o.json)
+    std::printf("%7s %7s %5s %-7s %7s %9s %9s %9s %12s %12s %6s\n", "samples", "horizon", "knots",
+                "interp", "threads", "rate_hz", "p50_ms", "p99_ms", "raw_steps/s", "plan_steps/s",
+                "effic");
+  for (const MppiConfig& c : grid) {
+    WalkTask task(model.get(), task_config, c.horizon);
+    const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations);
+    if (o.json) {
+      std::printf("%s\n", ToJson(r).c_str());
+      std::fflush(stdout);
+    } else {
+      PrintRow(r);
+    }
+  }
+  return 0;
+}
+
+}  // namespace wbmppi::app

@@ -1,0 +1,32 @@
+#pragma once
+// The subcommands of `wbmppi`. Each parses nothing itself: main() fills the options.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbmppi::app {
+
+struct RunOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  std::optional<int> threads;
+  std::string out;
+  bool quiet = false;
+  bool realtime = false;
+};
+int RunCommand(const RunOptions& options);
+
+struct BenchOptions {
+  std::string config = "configs/walk.yaml";
+  std::vector<std::string> sets;  ///< planner.* overrides from --samples, --horizon, ... and --set
+  int iterations = 200;
+  bool table = false;
+  bool json = false;
+};
+int BenchCommand(const BenchOptions& options);
+
+}  // namespace wbmppi::app

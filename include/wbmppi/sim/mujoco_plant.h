@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The simulated robot: the plant model stepped with a plan's joint targets, plus perturbations.
+
+#include <string>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/planner/plan.h"
+#include "wbmppi/sim/mujoco_model.h"
+
+namespace wbmppi {
+
+/// Owns the plant model and data (MuJoCo, plant variant: dt 0.002 s, elliptic cone). Each Step()
+/// applies the plan evaluated at the plant's time as joint targets, the configured push when
+/// active, and advances one plant timestep.
+class MujocoPlant {
+ public:
+  /// Loads config.model.plant, resets to config.model.keyframe. Throws ConfigError.
+  explicit MujocoPlant(const RunConfig& config);
+
+  void Step(const Plan& plan);
+
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+  /// Trunk position (x, y, z) [m] in the world.
+  const double* trunk_position() const { return data_->qpos + trunk_qpos_; }
+  double trunk_height() const { return data_->xpos[3 * trunk_body_ + 2]; }
+  /// World z component of the trunk's z axis (1 = upright).
+  double trunk_upright() const { return data_->xmat[9 * trunk_body_ + 8]; }
+
+ private:
+  ModelPtr model_;
+  DataPtr data_;
+  PushConfig push_;
+  int trunk_body_ = 0;
+  int trunk_qpos_ = 0;
+  int push_body_ = -1;
+};
+
+}  // namespace wbmppi

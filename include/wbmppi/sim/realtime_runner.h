@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// The real-time closed loop: the planner plans continuously while the plant runs on the wall
+/// clock.
+
+#include <atomic>
+#include <memory>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/run_log.h"
+#include "wbmppi/sim/run_summary.h"
+#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/task/walk_task.h"
+
+namespace wbmppi {
+
+/// Two threads, as on hardware:
+/// - the plant thread (the caller) steps the plant every plant timestep (0.002 s) of wall-clock
+/// time,
+///   applying the newest plan evaluated at the current plant time, and publishes the state each
+///   step;
+/// - the planner thread takes the newest state, advances the goal phases, runs one iteration,
+/// publishes
+///   the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once if it
+///   overran).
+/// Plans and states cross between the threads through TripleBuffers: lock-free, never blocking the
+/// plant. Results depend on the machine's speed; use SyncRunner for reproducible runs.
+class RealtimeRunner {
+ public:
+  explicit RealtimeRunner(const RunConfig& config);
+  ~RealtimeRunner();
+
+  /// Runs duration_s of wall-clock time (or until a fall or *stop). Logs one row per 1/rate_hz.
+  RunSummary Run(RunLog* log = nullptr, const ProgressFn& progress = nullptr,
+                 const std::atomic<bool>* stop = nullptr);
+
+  const mjModel* plant_model() const { return plant_.model(); }
+  int threads() const { return planner_->threads(); }
+
+ private:
+  RunConfig config_;
+  MujocoPlant plant_;
+  ModelPtr planner_model_;
+  std::unique_ptr<WalkTask> task_;
+  std::unique_ptr<MppiPlanner> planner_;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Success and failure checks of a run, updated once per control step.
+
+#include <vector>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/run_summary.h"
+
+namespace wbmppi {
+
+/// Scores a run against RunSettings: time to the final goal, final error, falls, planning times.
+class RunMonitor {
+ public:
+  /// @param final_goal the last goal phase's position (x, y, z) [m].
+  RunMonitor(const RunSettings& settings, const std::vector<double>& final_goal, int phases,
+             const MujocoPlant& plant);
+
+  /// Records the plant's state after a control step; returns true if the robot has fallen.
+  bool Update(const MujocoPlant& plant, int phase_index);
+  void AddPlanningTime(double ms) { planning_ms_.push_back(ms); }
+
+  const RunSummary& summary() const { return summary_; }
+  RunSummary& summary() { return summary_; }
+  /// Completes the planning statistics and the success flag.
+  RunSummary Finish();
+
+ private:
+  RunSettings settings_;
+  std::vector<double> goal_;
+  double start_time_ = 0;
+  std::vector<double> planning_ms_;
+  RunSummary summary_;
+};
+
+/// The p-quantile (0..1, nearest rank) of v; 0 for an empty vector.
+double Percentile(std::vector<double> v, double p);
+
+}  // namespace wbmppi

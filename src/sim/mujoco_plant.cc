@@ -1,0 +1,36 @@
+#include "wbmppi/sim/mujoco_plant.h"
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
+  model_ = LoadModel(config.model.plant, "plant");
+  const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
+  data_ = DataPtr(mj_makeData(model_.get()));
+  mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  mj_forward(model_.get(), data_.get());
+  trunk_body_ = mj_name2id(model_.get(), mjOBJ_BODY, config.task.trunk_body.c_str());
+  if (trunk_body_ < 0 || model_->body_jntadr[trunk_body_] < 0)
+    throw ConfigError("field 'task.trunk_body': plant model has no free body '" +
+                      config.task.trunk_body + "'");
+  trunk_qpos_ = model_->jnt_qposadr[model_->body_jntadr[trunk_body_]];
+  if (push_.enabled) {
+    push_body_ = mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
+    if (push_body_ < 0)
+      throw ConfigError("field 'run.push.body': plant model has no body '" + push_.body + "'");
+  }
+}
+
+void MujocoPlant::Step(const Plan& plan) {
+  mjData* d = data_.get();
+  plan.Evaluate(d->time, d->ctrl);
+  if (push_body_ >= 0) {
+    const bool on = d->time >= push_.start_s && d->time < push_.start_s + push_.duration_s;
+    double* f = d->xfrc_applied + 6 * push_body_;
+    for (int i = 0; i < 3; ++i) f[i] = on ? push_.force[i] : 0.0;
+  }
+  mj_step(model_.get(), d);
+}
+
+}  // namespace wbmppi
