@@ -45,6 +45,7 @@ add_library(wbmppi
   src/sim/planner_benchmark.cc
   src/sim/run_log.cc
   src/sim/run_summary.cc
+  src/sim/scene.cc
   src/sim/realtime_runner.cc
   src/sim/sync_runner.cc
 )

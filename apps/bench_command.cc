@@ -6,6 +6,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/planner_benchmark.h"
+#include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi::app {
@@ -33,7 +34,7 @@ void PrintRow(const BenchmarkResult& r) {
 
 int BenchCommand(const BenchOptions& o) {
   RunConfig config = LoadRunConfig(o.config, o.sets);
-  ModelPtr model = LoadModel(config.model.planner, "planner");
+  ModelPtr model = LoadScene(config.model.planner, "planner", config.scene);
   const WalkTaskConfig task_config = TrotTask(config.task);
 
   std::vector<MppiConfig> grid;

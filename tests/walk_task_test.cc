@@ -43,19 +43,19 @@ TEST(GoalSequenceTest, AdvancesAfterReachAndDwell) {
   c.position = {1, 0, 0.27};
   GoalSequence s({a, b, c});
   const double p0[3] = {0.05, 0, 0.27};
-  s.Update(p0, 0.0);
+  s.Update(p0, nullptr, 0.0);
   EXPECT_EQ(s.index(), 0);  // reached at t = 0, dwelling
-  s.Update(p0, 0.49);
+  s.Update(p0, nullptr, 0.49);
   EXPECT_EQ(s.index(), 0);
-  s.Update(p0, 0.5);
+  s.Update(p0, nullptr, 0.5);
   EXPECT_EQ(s.index(), 1);
   const double p1[3] = {0.85, 0, 0.27};
-  s.Update(p1, 1.0);
+  s.Update(p1, nullptr, 1.0);
   EXPECT_EQ(s.index(), 1);  // 0.15 m away, threshold 0.1
   const double p2[3] = {0.95, 0.0, 0.27};
-  s.Update(p2, 1.1);
+  s.Update(p2, nullptr, 1.1);
   EXPECT_EQ(s.index(), 2);  // no dwell
-  s.Update(p2, 100.0);
+  s.Update(p2, nullptr, 100.0);
   EXPECT_EQ(s.index(), 2);  // the last phase never ends
 }
 

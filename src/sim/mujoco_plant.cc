@@ -5,7 +5,7 @@
 namespace wbmppi {
 
 MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
-  model_ = LoadModel(config.model.plant, "plant");
+  model_ = LoadScene(config.model.plant, "plant", config.scene);
   const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
   data_ = DataPtr(mj_makeData(model_.get()));
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
@@ -15,6 +15,10 @@ MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
     throw ConfigError("field 'task.trunk_body': plant model has no free body '" +
                       config.task.trunk_body + "'");
   trunk_qpos_ = model_->jnt_qposadr[model_->body_jntadr[trunk_body_]];
+  const int box = mj_name2id(model_.get(), mjOBJ_BODY, config.task.box_body.c_str());
+  if (box >= 0 && model_->body_jntadr[box] >= 0 &&
+      model_->jnt_type[model_->body_jntadr[box]] == mjJNT_FREE)
+    box_qpos_ = model_->jnt_qposadr[model_->body_jntadr[box]];
   if (push_.enabled) {
     push_body_ = mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
     if (push_body_ < 0)

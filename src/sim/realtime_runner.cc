@@ -1,5 +1,6 @@
 #include "wbmppi/sim/realtime_runner.h"
 
+#include <array>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -26,6 +27,8 @@ struct StateSample {
 struct PlanSample {
   Plan plan;
   int phase = 0;
+  int completed = 0;
+  std::array<double, 3> goal{};
   double cost_nominal = 0, cost_best = 0, planning_ms = 0;
   long iteration = -1;
 };
@@ -33,7 +36,7 @@ struct PlanSample {
 }  // namespace
 
 RealtimeRunner::RealtimeRunner(const RunConfig& config) : config_(config), plant_(config) {
-  planner_model_ = LoadModel(config.model.planner, "planner");
+  planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
   CheckCompatible(planner_model_.get(), plant_.model());
   task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
   planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);
@@ -48,10 +51,9 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   const mjModel* m = plant_.model();
   const mjData* d = plant_.data();
   const double period = 1.0 / config_.planner.rate_hz;
-  RunMonitor monitor(rs, task_->goals().final_phase().position, task_->goals().size(), plant_);
+  RunMonitor monitor(config_, plant_);
   RunSummary& s = monitor.summary();
   s.threads = planner_->threads();
-  s.seed = config_.planner.seed;
 
   StateSample initial_state{d->time, std::vector<double>(d->qpos, d->qpos + m->nq),
                             std::vector<double>(d->qvel, d->qvel + m->nv), 0};
@@ -78,6 +80,8 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       PlanSample& out = plans.back();
       out.plan.CopyFrom(plan);
       out.phase = task_->goals().index();
+      out.completed = task_->goals().completed();
+      out.goal = task_->Goal(x.qpos.data());
       out.cost_nominal = planner_->nominal_cost();
       out.cost_best = planner_->best_cost();
       out.planning_ms = Seconds(b - a) * 1e3;
@@ -121,7 +125,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
         LogRow row;
         row.time = d->time;
         row.phase = p.phase;
-        row.goal = config_.task.goals[p.phase].position.data();
+        row.goal = p.goal.data();
         row.qpos = d->qpos;
         row.qvel = d->qvel;
         row.ctrl = u.data();
@@ -130,7 +134,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
         row.planning_ms = p.planning_ms;
         log->Write(row);
       }
-      const bool fell = monitor.Update(plant_, p.phase);
+      const bool fell = monitor.Update(plant_, p.phase, p.completed);
       last_planning_ms = p.planning_ms;
       if (progress)
         progress(Progress{d->time, p.phase, task_->goals().size(), s.final_position_error_m,

@@ -13,24 +13,38 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-RunMonitor::RunMonitor(const RunSettings& settings, const std::vector<double>& final_goal,
-                       int phases, const MujocoPlant& plant)
-    : settings_(settings), goal_(final_goal), start_time_(plant.time()) {
-  summary_.phases_total = phases;
+RunMonitor::RunMonitor(const RunConfig& config, const MujocoPlant& plant)
+    : settings_(config.run),
+      goal_(config.task.goals.back().position),
+      box_target_{config.task.box_target[0], config.task.box_target[1]},
+      start_time_(plant.time()) {
+  summary_.phases_total = static_cast<int>(config.task.goals.size());
+  summary_.waypoints_total = summary_.phases_total;
   summary_.min_trunk_height_m = plant.trunk_height();
+  summary_.max_height_m = plant.trunk_height();
+  summary_.seed = config.planner.seed;
+  if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
 }
 
-bool RunMonitor::Update(const MujocoPlant& plant, int phase_index) {
+bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_completed) {
   RunSummary& s = summary_;
   ++s.iterations;
   s.sim_time_s = plant.time() - start_time_;
   const double* p = plant.trunk_position();
   s.final_position_error_m = std::hypot(p[0] - goal_[0], p[1] - goal_[1]);
   s.min_trunk_height_m = std::min(s.min_trunk_height_m, plant.trunk_height());
+  s.max_height_m = std::max(s.max_height_m, plant.trunk_height());
+  if (s.reached_top && plant.trunk_height() >= settings_.require_height) s.reached_top = true;
   if (!s.time_to_goal_s && s.final_position_error_m <= settings_.success_radius)
     s.time_to_goal_s = s.sim_time_s;
   s.phases_reached = phase_index + 1;
+  s.waypoints_reached = std::max(s.waypoints_reached, phases_completed);
+  if (const double* b = plant.box_position()) {
+    const double e = std::hypot(b[0] - box_target_[0], b[1] - box_target_[1]);
+    s.box_final_error_m = e;
+    s.box_min_error_m = std::min(s.box_min_error_m.value_or(e), e);
+  }
   if (plant.trunk_height() < settings_.fall_height || plant.trunk_upright() < settings_.min_upright)
     s.fell = true;
   return s.fell;
@@ -42,8 +56,19 @@ RunSummary RunMonitor::Finish() {
   for (double v : planning_ms_) sum += v;
   s.planning_ms_mean = planning_ms_.empty() ? 0 : sum / planning_ms_.size();
   s.planning_ms_p99 = Percentile(planning_ms_, 0.99);
-  s.success = !s.fell && !s.interrupted && s.time_to_goal_s.has_value() &&
-              s.final_position_error_m <= settings_.success_radius;
+  bool goal = false;
+  switch (settings_.success) {
+    case SuccessMode::kFinalGoal:
+      goal = s.time_to_goal_s.has_value() && s.final_position_error_m <= settings_.success_radius;
+      break;
+    case SuccessMode::kAllPhases:
+      goal = s.waypoints_reached == s.waypoints_total;
+      break;
+    case SuccessMode::kBox:
+      goal = s.box_min_error_m && *s.box_min_error_m <= settings_.box_radius;
+      break;
+  }
+  s.success = goal && !s.fell && !s.interrupted && s.reached_top.value_or(true);
   return s;
 }
 

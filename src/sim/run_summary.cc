@@ -22,6 +22,12 @@ std::string ToJson(const RunSummary& s) {
   j["phases_total"] = s.phases_total;
   j["seed"] = s.seed;
   j["mode"] = s.realtime ? "realtime" : "synchronous";
+  j["waypoints_reached"] = s.waypoints_reached;
+  j["waypoints_total"] = s.waypoints_total;
+  j["max_height_m"] = s.max_height_m;
+  if (s.reached_top) j["reached_top"] = *s.reached_top;
+  if (s.box_min_error_m) j["box_min_error_m"] = *s.box_min_error_m;
+  if (s.box_final_error_m) j["box_final_error_m"] = *s.box_final_error_m;
   if (s.realtime) {
     j["achieved_rate_hz"] = s.realtime->achieved_rate_hz;
     j["latency_ms_p50"] = s.realtime->latency_ms_p50;
@@ -45,6 +51,16 @@ std::string ToText(const RunSummary& s) {
                 s.phases_reached, s.phases_total, s.sim_time_s, s.iterations, s.planning_ms_mean,
                 s.planning_ms_p99, s.threads, static_cast<unsigned long long>(s.seed));
   std::string text = buf;
+  std::snprintf(buf, sizeof(buf), "  waypoints %d/%d   max trunk height %.3f m",
+                s.waypoints_reached, s.waypoints_total, s.max_height_m);
+  text += buf;
+  if (s.reached_top) text += *s.reached_top ? "   top reached" : "   top NOT reached";
+  if (s.box_min_error_m) {
+    std::snprintf(buf, sizeof(buf), "   box error %.3f m min / %.3f m final", *s.box_min_error_m,
+                  *s.box_final_error_m);
+    text += buf;
+  }
+  text += "\n";
   if (s.realtime) {
     std::snprintf(buf, sizeof(buf),
                   "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "

@@ -8,7 +8,7 @@
 namespace wbmppi {
 
 SyncRunner::SyncRunner(const RunConfig& config) : config_(config), plant_(config) {
-  planner_model_ = LoadModel(config.model.planner, "planner");
+  planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
   CheckCompatible(planner_model_.get(), plant_.model());
   task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
   planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);
@@ -18,9 +18,8 @@ SyncRunner::SyncRunner(const RunConfig& config) : config_(config), plant_(config
 RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop) {
   const RunSettings& rs = config_.run;
   const double period = 1.0 / config_.planner.rate_hz;
-  RunMonitor monitor(rs, task_->goals().final_phase().position, task_->goals().size(), plant_);
+  RunMonitor monitor(config_, plant_);
   monitor.summary().threads = planner_->threads();
-  monitor.summary().seed = config_.planner.seed;
   const mjData* d = plant_.data();
   const double t_start = d->time;
   std::vector<double> u(plant_.model()->nu);
@@ -42,7 +41,8 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       LogRow row;
       row.time = d->time;
       row.phase = task_->goals().index();
-      row.goal = task_->goals().current().position.data();
+      const auto goal = task_->Goal(d->qpos);
+      row.goal = goal.data();
       row.qpos = d->qpos;
       row.qvel = d->qvel;
       row.ctrl = u.data();
@@ -53,7 +53,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     }
     const double t_next = t_start + (it + 1) * period;
     while (d->time < t_next - 1e-9) plant_.Step(plan);
-    const bool fell = monitor.Update(plant_, task_->goals().index());
+    const bool fell = monitor.Update(plant_, task_->goals().index(), task_->goals().completed());
     if (fell && rs.stop_on_fall) break;
     if (progress)
       progress(Progress{d->time, task_->goals().index(), task_->goals().size(),

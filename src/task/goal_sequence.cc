@@ -1,28 +1,58 @@
 #include "wbmppi/task/goal_sequence.h"
 
 #include <cmath>
+#include <limits>
 
 #include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
 
-GoalSequence::GoalSequence(std::vector<GoalPhase> phases) : phases_(std::move(phases)) {
+GoalSequence::GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target)
+    : phases_(std::move(phases)), box_target_(box_target) {
   if (phases_.empty()) throw ConfigError("goal sequence: at least one phase is required");
 }
 
-double GoalSequence::Distance(int i, const double* p) const {
-  const auto& g = phases_[i].position;
-  return std::hypot(p[0] - g[0], p[1] - g[1]);
+bool GoalSequence::uses_box() const {
+  for (const auto& p : phases_)
+    if (p.target == GoalTarget::kBox || p.done_when == DoneWhen::kBox) return true;
+  return false;
 }
 
-void GoalSequence::Update(const double* trunk_position, double t) {
+std::array<double, 3> GoalSequence::Goal(const double* box) const {
+  const GoalPhase& p = current();
+  switch (p.target) {
+    case GoalTarget::kBox:
+      if (box) return {box[0], box[1], p.position[2]};
+      break;
+    case GoalTarget::kHold:
+      return {hold_[0], hold_[1], p.position[2]};
+    case GoalTarget::kFixed:
+      break;
+  }
+  return {p.position[0], p.position[1], p.position[2]};
+}
+
+double GoalSequence::DoneDistance(const double* trunk, const double* box) const {
+  if (current().done_when == DoneWhen::kBox) {
+    if (!box) return std::numeric_limits<double>::infinity();
+    return std::hypot(box[0] - box_target_[0], box[1] - box_target_[1]);
+  }
+  const auto g = Goal(box);
+  return std::hypot(trunk[0] - g[0], trunk[1] - g[1]);
+}
+
+void GoalSequence::Update(const double* trunk, const double* box, double t) {
+  if (!started_) {
+    hold_ = {trunk[0], trunk[1]};
+    started_ = true;
+  }
   for (;;) {
+    if (reached_time_ < 0 && DoneDistance(trunk, box) < current().threshold) reached_time_ = t;
     if (index_ + 1 >= size()) return;
-    if (reached_time_ < 0 && Distance(index_, trunk_position) < current().threshold)
-      reached_time_ = t;
     if (reached_time_ < 0 || t - reached_time_ < current().dwell_s) return;
     ++index_;
     reached_time_ = -1;
+    hold_ = {trunk[0], trunk[1]};
   }
 }
 

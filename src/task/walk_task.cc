@@ -15,6 +15,8 @@ int ResidualSize(WalkResidual r) {
     case WalkResidual::kOrientation:
     case WalkResidual::kForwardVelocity:
       return 1;
+    case WalkResidual::kBoxPosition:
+      return 2;
     case WalkResidual::kBodyVelocity:
       return 5;
     case WalkResidual::kJointPosition:
@@ -44,8 +46,20 @@ std::vector<WalkCostTerm> WalkTaskConfig::DefaultCosts() {
           term(WalkResidual::kEffort, Norm::kQuadratic, 1e-3)};
 }
 
+namespace {
+
+bool UsesResidual(const WalkTaskConfig& c, WalkResidual r) {
+  for (const auto& t : c.costs)
+    if (t.residual == r) return true;
+  return false;
+}
+
+}  // namespace
+
 WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon)
-    : config_(config), gait_(config.gait), goals_(config.goals) {
+    : config_(config),
+      gait_(config.gait),
+      goals_(config.goals, {config.box_target[0], config.box_target[1]}) {
   const int trunk = mj_name2id(m, mjOBJ_BODY, config.trunk_body.c_str());
   if (trunk < 0) throw ConfigError("walk task: model has no body '" + config.trunk_body + "'");
   const int jnt = m->body_jntadr[trunk];
@@ -66,6 +80,14 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
     kp_[i] = m->actuator_gainprm[i * mjNGAIN];
     kd_[i] = m->dof_damping[joint_dof_[i]];
   }
+  if (UsesResidual(config, WalkResidual::kBoxPosition) || goals_.uses_box()) {
+    const int box = mj_name2id(m, mjOBJ_BODY, config.box_body.c_str());
+    const int bj = box >= 0 ? m->body_jntadr[box] : -1;
+    if (bj < 0 || m->jnt_type[bj] != mjJNT_FREE)
+      throw ConfigError("walk task: the box cost or a box phase needs a free body '" +
+                        config.box_body + "' in the planner model (field 'task.box_body')");
+    box_qpos_ = m->jnt_qposadr[bj];
+  }
   if (max_horizon < 1) throw ConfigError("walk task: horizon must be positive");
   uref_.assign(max_horizon + 1, gait_.Stand());
 }
@@ -83,8 +105,8 @@ double WalkTask::CommandedSpeed(double distance) const {
 
 void WalkTask::BeginIteration(const mjModel*, const mjData* start, double t0, int horizon,
                               double dt) {
-  const GoalPhase& phase = goals_.current();
-  std::copy(phase.position.begin(), phase.position.end(), goal_.begin());
+  goal_ = Goal(start->qpos);
+  box_weight_ = goals_.current().box_weight;
   const double* p = start->qpos + root_qpos_;
   const double dx = goal_[0] - p[0];
   const double dy = goal_[1] - p[1];
@@ -151,6 +173,12 @@ int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) 
       for (int i = 0; i < kLegJoints; ++i)
         r[i] = kp_[i] * (d->ctrl[i] - d->qpos[joint_qpos_[i]]) - kd_[i] * d->qvel[joint_dof_[i]];
       return kLegJoints;
+    case WalkResidual::kBoxPosition: {
+      const double* b = d->qpos + box_qpos_;
+      r[0] = box_weight_ * (b[0] - config_.box_target[0]);
+      r[1] = box_weight_ * (b[1] - config_.box_target[1]);
+      return 2;
+    }
   }
   return 0;
 }

@@ -7,6 +7,7 @@
 
 #include "wbmppi/config/fields.h"
 #include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {
@@ -43,6 +44,21 @@ void Visit(V& v, PushConfig& c) {
   v.String("body", c.body);
 }
 
+/// What counts as success (besides never falling).
+enum class SuccessMode {
+  kFinalGoal,  ///< the last phase's position reached within success_radius and still there at the
+               ///< end
+  kAllPhases,  ///< every phase's completion condition met, in order (waypoint loops)
+  kBox,        ///< the box within box_radius of task.box_target at any time
+};
+
+inline const EnumNames<SuccessMode>& SuccessModeNames() {
+  static const EnumNames<SuccessMode> names = {{"final_goal", SuccessMode::kFinalGoal},
+                                               {"all_phases", SuccessMode::kAllPhases},
+                                               {"box", SuccessMode::kBox}};
+  return names;
+}
+
 /// Closed-loop settings and success/failure checks.
 struct RunSettings {
   bool realtime =
@@ -52,7 +68,11 @@ struct RunSettings {
       0.1;                    ///< final goal counts as reached within this horizontal distance [m]
   double fall_height = 0.15;  ///< fallen if the trunk is lower [m]
   double min_upright = 0.5;   ///< fallen if the trunk z axis' world z component is lower (cos 60°)
-  bool stop_on_fall = true;   ///< end the run at a fall
+  bool stop_on_fall = true;
+  SuccessMode success = SuccessMode::kFinalGoal;
+  double box_radius = 0.3;    ///< box success radius [m] (paper: 0.3)
+  double require_height = 0;  ///< if > 0, success also needs the trunk to have reached this height
+                              ///< [m]   ///< end the run at a fall
   PushConfig push;
 };
 
@@ -64,11 +84,15 @@ void Visit(V& v, RunSettings& c) {
   v.Double("fall_height", c.fall_height, -1e3, 10.0);
   v.Double("min_upright", c.min_upright, -1.0, 1.0);
   v.Bool("stop_on_fall", c.stop_on_fall);
+  v.Enum("success", c.success, SuccessModeNames());
+  v.Double("box_radius", c.box_radius, 1e-3, 100.0);
+  v.Double("require_height", c.require_height, 0.0, 100.0);
   v.Struct("push", c.push);
 }
 
 struct RunConfig {
   ModelConfig model;
+  SceneConfig scene;
   MppiConfig planner;
   WalkTaskConfig task;
   RunSettings run;
@@ -77,6 +101,7 @@ struct RunConfig {
 template <class V>
 void Visit(V& v, RunConfig& c) {
   v.Struct("model", c.model);
+  v.Struct("scene", c.scene);
   v.Struct("planner", c.planner);
   v.Struct("task", c.task);
   v.Struct("run", c.run);

@@ -27,6 +27,8 @@ class MujocoPlant {
   /// Trunk position (x, y, z) [m] in the world.
   const double* trunk_position() const { return data_->qpos + trunk_qpos_; }
   double trunk_height() const { return data_->xpos[3 * trunk_body_ + 2]; }
+  /// Box position (x, y, z) [m], or nullptr if the plant has no free body named task.box_body.
+  const double* box_position() const { return box_qpos_ >= 0 ? data_->qpos + box_qpos_ : nullptr; }
   /// World z component of the trunk's z axis (1 = upright).
   double trunk_upright() const { return data_->xmat[9 * trunk_body_ + 8]; }
 
@@ -37,6 +39,7 @@ class MujocoPlant {
   int trunk_body_ = 0;
   int trunk_qpos_ = 0;
   int push_body_ = -1;
+  int box_qpos_ = -1;
 };
 
 }  // namespace wbmppi

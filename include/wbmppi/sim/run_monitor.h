@@ -2,6 +2,7 @@
 /// @file
 /// Success and failure checks of a run, updated once per control step.
 
+#include <array>
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
@@ -10,15 +11,16 @@
 
 namespace wbmppi {
 
-/// Scores a run against RunSettings: time to the final goal, final error, falls, planning times.
+/// Scores a run against RunSettings: time to the final goal, final error, waypoints, box error,
+/// height, falls, planning times.
 class RunMonitor {
  public:
-  /// @param final_goal the last goal phase's position (x, y, z) [m].
-  RunMonitor(const RunSettings& settings, const std::vector<double>& final_goal, int phases,
-             const MujocoPlant& plant);
+  /// @param config the run's config (run settings, final goal, box target, phase count).
+  RunMonitor(const RunConfig& config, const MujocoPlant& plant);
 
   /// Records the plant's state after a control step; returns true if the robot has fallen.
-  bool Update(const MujocoPlant& plant, int phase_index);
+  /// @param phases_completed phases whose completion condition has been met so far.
+  bool Update(const MujocoPlant& plant, int phase_index, int phases_completed);
   void AddPlanningTime(double ms) { planning_ms_.push_back(ms); }
 
   const RunSummary& summary() const { return summary_; }
@@ -29,6 +31,7 @@ class RunMonitor {
  private:
   RunSettings settings_;
   std::vector<double> goal_;
+  std::array<double, 2> box_target_{};
   double start_time_ = 0;
   std::vector<double> planning_ms_;
   RunSummary summary_;

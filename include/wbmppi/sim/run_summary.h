@@ -33,6 +33,12 @@ struct RunSummary {
   int phases_reached = 0;  ///< index of the last active phase + 1
   int phases_total = 0;
   std::uint64_t seed = 0;
+  int waypoints_reached = 0;  ///< phases whose completion condition was met
+  int waypoints_total = 0;
+  double max_height_m = 0;                ///< highest trunk position [m]
+  std::optional<bool> reached_top;        ///< trunk reached run.require_height (climbs)
+  std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
+  std::optional<double> box_final_error_m;
   std::optional<RealtimeStats> realtime;  ///< present for real-time runs
 };
 

@@ -2,6 +2,7 @@
 /// @file
 /// A sequence of goal phases: where to go, how fast, with which gait, and when a phase is done.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -19,48 +20,89 @@ inline const EnumNames<GaitKind>& GaitKindNames() {
   return names;
 }
 
-/// One phase. It is reached when the trunk's horizontal distance to `position` falls below
-/// `threshold`; `dwell_s` after that the next phase starts. The last phase never ends.
+/// Where a phase's goal position comes from.
+enum class GoalTarget {
+  kFixed,  ///< `position`
+  kBox,    ///< the box centre (x, y) as observed, at `position` z (box pushing: walk into the box)
+  kHold,   ///< the trunk position (x, y) when the phase began, at `position` z (stay where you are)
+};
+
+inline const EnumNames<GoalTarget>& GoalTargetNames() {
+  static const EnumNames<GoalTarget> names = {
+      {"fixed", GoalTarget::kFixed}, {"box", GoalTarget::kBox}, {"hold", GoalTarget::kHold}};
+  return names;
+}
+
+/// Which distance ends a phase.
+enum class DoneWhen {
+  kRobot,  ///< the trunk within `threshold` of the phase goal (horizontal)
+  kBox,    ///< the box within `threshold` of the box target (horizontal)
+};
+
+inline const EnumNames<DoneWhen>& DoneWhenNames() {
+  static const EnumNames<DoneWhen> names = {{"robot", DoneWhen::kRobot}, {"box", DoneWhen::kBox}};
+  return names;
+}
+
+/// One phase. It is reached when its `done_when` distance falls below `threshold`; `dwell_s` after
+/// that the next phase starts. The last phase never ends.
 struct GoalPhase {
   std::vector<double> position = {0.0, 0.0, 0.27};  ///< trunk goal in the world [m]
-  double speed = 0.0;                               ///< commanded forward speed [m/s]
+  GoalTarget target = GoalTarget::kFixed;
+  double speed = 0.0;  ///< commanded forward speed [m/s]
   GaitKind gait = GaitKind::kStand;
   double threshold = 0.2;  ///< reach radius [m]
   double dwell_s = 0.0;    ///< time to stay after reaching [s]
+  DoneWhen done_when = DoneWhen::kRobot;
+  double box_weight = 1.0;  ///< scale on box cost terms in this phase (0 drops them)
 };
 
 template <class V>
 void Visit(V& v, GoalPhase& p) {
   v.Doubles("position", p.position, 3, 3, -1e4, 1e4);
+  v.Enum("target", p.target, GoalTargetNames());
   v.Double("speed", p.speed, 0.0, 3.0);
   v.Enum("gait", p.gait, GaitKindNames());
   v.Double("threshold", p.threshold, 1e-3, 100.0);
   v.Double("dwell_s", p.dwell_s, 0.0, 1e6);
+  v.Enum("done_when", p.done_when, DoneWhenNames());
+  v.Double("box_weight", p.box_weight, 0.0, 1e6);
 }
 
 /// Tracks which phase is active. Single-threaded; called once per control step with the observed
 /// state.
 class GoalSequence {
  public:
-  /// @param phases at least one phase (validated by the config reader).
-  explicit GoalSequence(std::vector<GoalPhase> phases);
+  /// @param phases at least one phase. @param box_target where the box should go (x, y) [m].
+  GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target = {0, 0});
 
-  /// Advances phases given the observed trunk position (x, y, z) at time t [s].
-  void Update(const double* trunk_position, double t);
+  /// Advances phases given the observed trunk position (x, y, z) and box position (x, y, z; nullptr
+  /// if the scene has no box) at time t [s].
+  void Update(const double* trunk, const double* box, double t);
+
+  /// The current phase's goal position for the given observation.
+  std::array<double, 3> Goal(const double* box) const;
 
   const GoalPhase& current() const { return phases_[index_]; }
   int index() const { return index_; }
+  /// Phases whose completion condition has been met (the current one included once reached).
+  int completed() const { return index_ + (reached_time_ >= 0 ? 1 : 0); }
+  /// The last phase's `position` (the final goal of fixed-target sequences).
+  const std::vector<double>& final_position() const { return phases_.back().position; }
   int size() const { return static_cast<int>(phases_.size()); }
-  const GoalPhase& final_phase() const { return phases_.back(); }
   const std::vector<GoalPhase>& phases() const { return phases_; }
-
-  /// Horizontal distance [m] from p to phase i's goal.
-  double Distance(int i, const double* p) const;
+  /// True if any phase needs the box (box target or box completion).
+  bool uses_box() const;
 
  private:
+  double DoneDistance(const double* trunk, const double* box) const;
+
   std::vector<GoalPhase> phases_;
+  std::array<double, 2> box_target_;
   int index_ = 0;
-  double reached_time_ = -1;  // time the current phase was first reached, -1 if not yet
+  double reached_time_ = -1;          // time the current phase was first reached, -1 if not yet
+  std::array<double, 2> hold_{0, 0};  // trunk xy when the current phase began
+  bool started_ = false;
 };
 
 }  // namespace wbmppi

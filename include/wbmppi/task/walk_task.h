@@ -25,6 +25,7 @@ enum class WalkResidual {
   kForwardVelocity,  ///< [1] body-frame forward velocity - commanded speed (m/s)
   kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
   kEffort,           ///< [12] estimated PD torque kp (u - q) - kd qdot (N m)
+  kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -36,7 +37,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"joint_velocity", WalkResidual::kJointVelocity},
       {"forward_velocity", WalkResidual::kForwardVelocity},
       {"body_velocity", WalkResidual::kBodyVelocity},
-      {"effort", WalkResidual::kEffort}};
+      {"effort", WalkResidual::kEffort},
+      {"box_position", WalkResidual::kBoxPosition}};
   return names;
 }
 
@@ -69,6 +71,8 @@ struct WalkTaskConfig {
   /// so the Raibert stride shrinks to trotting in place at the goal.
   double slowdown_distance = 0.3;
   std::string trunk_body = "trunk";
+  std::string box_body = "box";                 ///< free body the box terms and phases refer to
+  std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
   /// The paper code's walk weights (FACTS F4).
   static std::vector<WalkCostTerm> DefaultCosts();
@@ -83,6 +87,8 @@ void Visit(V& v, WalkTaskConfig& c) {
   v.Double("max_pitch", c.max_pitch, 0.0, 1.5);
   v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
   v.String("trunk_body", c.trunk_body);
+  v.String("box_body", c.box_body);
+  v.Doubles("box_target", c.box_target, 2, 2, -1e4, 1e4);
 }
 
 /// Walk task over a model whose trunk has a free joint and whose actuators are the 12 leg joint
@@ -96,7 +102,16 @@ class WalkTask : public Task {
 
   /// Advances the goal phases from an observed state (qpos of the planner model's layout) at time t
   /// [s].
-  void Observe(const double* qpos, double t) { goals_.Update(qpos + root_qpos_, t); }
+  void Observe(const double* qpos, double t) {
+    goals_.Update(qpos + root_qpos_, box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr, t);
+  }
+  /// The current goal position for a state (qpos of the planner model's layout).
+  std::array<double, 3> Goal(const double* qpos) const {
+    return goals_.Goal(box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr);
+  }
+  bool has_box() const { return box_qpos_ >= 0; }
+  /// qpos address of the box's free joint, -1 if the task uses no box.
+  int box_qpos() const { return box_qpos_; }
 
   void BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                       double dt) override;
@@ -122,6 +137,8 @@ class WalkTask : public Task {
   GoalSequence goals_;
   int root_qpos_ = 0;
   int root_dof_ = 0;
+  int box_qpos_ = -1;  // qpos address of the box's free joint, -1 if the task does not use a box
+  double box_weight_ = 1;
   std::array<int, kLegJoints> joint_qpos_{};
   std::array<int, kLegJoints> joint_dof_{};
   std::array<double, kLegJoints> kp_{};

@@ -1,0 +1,106 @@
+#pragma once
+/// @file
+/// Scene parameters applied to compiled models: box size, mass and pose, terrain roughness, stairs.
+///
+/// Scenes are MJCF files with named placeholders (a body "box" with geom "box", an hfield
+/// "terrain", geoms "step0".."stepN"). The same SceneConfig is applied to the planner and the plant
+/// model, so both see the same world; only what a scene contains is changed.
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "wbmppi/config/fields.h"
+#include "wbmppi/sim/mujoco_model.h"
+
+namespace wbmppi {
+
+/// A box: static (climb) or free (push), named "box" in the MJCF.
+struct BoxConfig {
+  std::vector<double> size = {0.36, 0.36, 0.36};  ///< full extents x, y, z [m]
+  std::vector<double> position = {1.0, 0.0};      ///< centre x, y [m]; it rests on the floor
+  double yaw = 0.0;                               ///< [rad]
+  double mass = 3.5;                              ///< free boxes only [kg]
+  double friction = 0.1;                          ///< sliding friction coefficient of the box geom
+};
+
+template <class V>
+void Visit(V& v, BoxConfig& c) {
+  v.Doubles("size", c.size, 3, 3, 0.02, 5.0);
+  v.Doubles("position", c.position, 2, 2, -1e3, 1e3);
+  v.Double("yaw", c.yaw, -10.0, 10.0);
+  v.Double("mass", c.mass, 0.01, 1000.0);
+  v.Double("friction", c.friction, 0.0, 5.0);
+}
+
+/// Random smooth bumps on the hfield named "terrain".
+struct TerrainConfig {
+  double roughness = 0.05;    ///< peak-to-peak height of the bumps [m]
+  double bump_size = 0.25;    ///< typical bump width [m]
+  double flat_radius = 0.45;  ///< level ground around the start position (x = y = 0) [m]
+  std::uint64_t seed = 1;     ///< terrain generator seed (independent of the planner seed)
+};
+
+template <class V>
+void Visit(V& v, TerrainConfig& c) {
+  v.Double("roughness", c.roughness, 0.0, 0.3);
+  v.Double("bump_size", c.bump_size, 0.02, 5.0);
+  v.Double("flat_radius", c.flat_radius, 0.0, 100.0);
+  v.UInt64("seed", c.seed);
+}
+
+/// A straight staircase along +x made of the geoms "step0".."stepN-1", ending in a landing.
+struct StairsConfig {
+  double rise = 0.15;    ///< step height [m]
+  double run = 0.20;     ///< step depth [m]
+  double start_x = 0.8;  ///< front edge of the first step [m]
+  double width = 1.2;    ///< [m]
+  double landing = 1.0;  ///< depth of the top landing [m]
+};
+
+template <class V>
+void Visit(V& v, StairsConfig& c) {
+  v.Double("rise", c.rise, 0.0, 0.4);
+  v.Double("run", c.run, 0.05, 2.0);
+  v.Double("start_x", c.start_x, 0.3, 100.0);
+  v.Double("width", c.width, 0.3, 20.0);
+  v.Double("landing", c.landing, 0.3, 100.0);
+}
+
+struct SceneConfig {
+  BoxConfig box;
+  TerrainConfig terrain;
+  StairsConfig stairs;
+};
+
+template <class V>
+void Visit(V& v, SceneConfig& c) {
+  v.Struct("box", c.box);
+  v.Struct("terrain", c.terrain);
+  v.Struct("stairs", c.stairs);
+}
+
+/// What a model contains of the scene placeholders.
+struct SceneContents {
+  int box_body = -1;  ///< body "box", or -1
+  bool box_free = false;
+  int terrain = -1;  ///< hfield "terrain", or -1
+  int steps = 0;     ///< number of "stepI" geoms
+};
+
+SceneContents FindSceneContents(const mjModel* m);
+
+/// Applies the scene to a compiled model (geometry, masses, inertias, keyframes) and recomputes its
+/// derived constants. Throws ConfigError naming the field if the scene is inconsistent, e.g. a box
+/// that overlaps the robot's start pose.
+void ApplyScene(mjModel* m, const SceneConfig& scene);
+
+/// Loads an MJCF file and applies the scene to it (LoadModel + ApplyScene).
+ModelPtr LoadScene(const std::string& path, const std::string& what, const SceneConfig& scene);
+
+/// Height of the top of step i (0-based) [m].
+inline double StepTop(const StairsConfig& s, int i) { return (i + 1) * s.rise; }
+
+}  // namespace wbmppi

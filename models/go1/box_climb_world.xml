@@ -1,0 +1,15 @@
+<!-- A static box to climb. Its size and position come from the config (scene.box); the values here are
+     placeholders that the loader overwrites. -->
+<mujoco>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0 0 0.05" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
+    <body name="box" pos="1 0 0.12">
+      <geom name="box" type="box" size="0.3 0.5 0.12" mass="1" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.55 0.45 0.35 1"/>
+    </body>
+  </worldbody>
+  <keyframe>
+    <key name="home" qpos="0 0 0.27 1 0 0 0  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"
+         ctrl="0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"/>
+  </keyframe>
+</mujoco>

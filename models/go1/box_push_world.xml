@@ -1,0 +1,16 @@
+<!-- A free box to push. Size, mass, friction and start pose come from the config (scene.box). The box
+     collides with the floor and the robot; its low friction lets it slide. -->
+<mujoco>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0 0 0.05" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
+    <body name="box" pos="1 0 0.18">
+      <freejoint name="box"/>
+      <geom name="box" type="box" size="0.18 0.18 0.18" mass="3.5" contype="1" conaffinity="1" condim="3" friction="0.1 0.005 0.0001" rgba="0.55 0.45 0.35 1"/>
+    </body>
+  </worldbody>
+  <keyframe>
+    <key name="home" qpos="0 0 0.27 1 0 0 0  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  1 0 0.18 1 0 0 0"
+         ctrl="0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,16 @@
+<!-- Uneven ground: a height field whose bumps the loader generates from scene.terrain (roughness, bump
+     size, seed), level around the start. 8 m x 4 m at 2.5 cm resolution. -->
+<mujoco>
+  <asset>
+    <hfield name="terrain" nrow="161" ncol="321" size="4 2 0.05 0.1"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 -0.001" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
+    <geom name="terrain" type="hfield" hfield="terrain" pos="2.5 0 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.4 0.5 0.4 1"/>
+  </worldbody>
+  <keyframe>
+    <key name="home" qpos="0 0 0.27 1 0 0 0  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"
+         ctrl="0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"/>
+  </keyframe>
+</mujoco>

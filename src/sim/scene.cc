@@ -1,0 +1,138 @@
+#include "wbmppi/sim/scene.h"
+
+#include <cmath>
+#include <string>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/planner/noise.h"
+#include "wbmppi/sim/mujoco_model.h"
+
+namespace wbmppi {
+
+namespace {
+
+constexpr double kRobotHalfLength = 0.33;  // trunk + feet footprint from the trunk centre [m]
+
+void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
+  const int geom = mj_name2id(m, mjOBJ_GEOM, "box");
+  if (geom < 0 || m->geom_type[geom] != mjGEOM_BOX)
+    throw ConfigError("scene: body 'box' needs a box geom named 'box'");
+  const double half[3] = {c.size[0] / 2, c.size[1] / 2, c.size[2] / 2};
+  // The box must leave room for the robot, which starts at the origin.
+  const double reach = std::hypot(half[0], half[1]) + kRobotHalfLength;
+  if (std::hypot(c.position[0], c.position[1]) < reach)
+    throw ConfigError("field 'scene.box.position' = [" + std::to_string(c.position[0]) + ", " +
+                      std::to_string(c.position[1]) +
+                      "]: the box overlaps the robot's start pose; " +
+                      "its centre must be at least " + std::to_string(reach) +
+                      " m from the origin for this size");
+  for (int i = 0; i < 3; ++i) m->geom_size[3 * geom + i] = half[i];
+  m->geom_rbound[geom] = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+  m->geom_friction[3 * geom] = c.friction;
+  const double pos[3] = {c.position[0], c.position[1], half[2]};
+  const double quat[4] = {std::cos(c.yaw / 2), 0, 0, std::sin(c.yaw / 2)};
+  if (!free_body) {
+    mju_copy3(m->body_pos + 3 * body, pos);
+    mju_copy4(m->body_quat + 4 * body, quat);
+    return;
+  }
+  const double a = c.size[0], b = c.size[1], h = c.size[2];
+  m->body_mass[body] = c.mass;
+  m->body_inertia[3 * body + 0] = c.mass / 12 * (b * b + h * h);
+  m->body_inertia[3 * body + 1] = c.mass / 12 * (a * a + h * h);
+  m->body_inertia[3 * body + 2] = c.mass / 12 * (a * a + b * b);
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  for (double* q : {m->qpos0 + adr}) {
+    mju_copy3(q, pos);
+    mju_copy4(q + 3, quat);
+  }
+  for (int k = 0; k < m->nkey; ++k) {
+    mju_copy3(m->key_qpos + k * m->nq + adr, pos);
+    mju_copy4(m->key_qpos + k * m->nq + adr + 3, quat);
+  }
+}
+
+// Smooth value noise: bilinear interpolation of a seeded lattice with spacing `cell`,
+// smoothstepped.
+double Lattice(std::uint64_t seed, long i, long j) {
+  NoiseStream s(seed, static_cast<std::uint64_t>(i) * 2654435761u, static_cast<std::uint64_t>(j));
+  return s.Uniform();
+}
+
+double ValueNoise(std::uint64_t seed, double x, double y, double cell) {
+  const double gx = x / cell, gy = y / cell;
+  const long i = static_cast<long>(std::floor(gx)), j = static_cast<long>(std::floor(gy));
+  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+  const double fx = smooth(gx - i), fy = smooth(gy - j);
+  const double a = Lattice(seed, i, j), b = Lattice(seed, i + 1, j);
+  const double c = Lattice(seed, i, j + 1), d = Lattice(seed, i + 1, j + 1);
+  return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
+}
+
+void ApplyTerrain(mjModel* m, int hf, const TerrainConfig& c) {
+  const int nrow = m->hfield_nrow[hf], ncol = m->hfield_ncol[hf];
+  float* data = m->hfield_data + m->hfield_adr[hf];
+  double* size = m->hfield_size + 4 * hf;
+  // The hfield geom's centre in the world gives the grid's world coordinates.
+  int geom = -1;
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_type[g] == mjGEOM_HFIELD && m->geom_dataid[g] == hf) geom = g;
+  if (geom < 0) throw ConfigError("scene: hfield 'terrain' has no geom");
+  const double cx = m->geom_pos[3 * geom], cy = m->geom_pos[3 * geom + 1];
+  size[2] = std::max(c.roughness, 1e-4);
+  for (int r = 0; r < nrow; ++r)
+    for (int col = 0; col < ncol; ++col) {
+      const double x = cx - size[0] + 2 * size[0] * col / (ncol - 1);
+      const double y = cy - size[1] + 2 * size[1] * r / (nrow - 1);
+      double h = ValueNoise(c.seed, x, y, c.bump_size);
+      // Fade the bumps in from the level start pad over one bump size.
+      const double fade = std::clamp((std::hypot(x, y) - c.flat_radius) / c.bump_size, 0.0, 1.0);
+      data[r * ncol + col] = static_cast<float>(c.roughness > 0 ? h * fade : 0.0);
+    }
+}
+
+void ApplyStairs(mjModel* m, int steps, const StairsConfig& c) {
+  const double end = c.start_x + steps * c.run + c.landing;
+  for (int i = 0; i < steps; ++i) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, ("step" + std::to_string(i)).c_str());
+    const double x0 = c.start_x + i * c.run;
+    const double top = std::max(StepTop(c, i), 1e-3);
+    const double half[3] = {(end - x0) / 2, c.width / 2, top / 2};
+    for (int k = 0; k < 3; ++k) m->geom_size[3 * g + k] = half[k];
+    m->geom_rbound[g] = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+    m->geom_pos[3 * g] = (x0 + end) / 2;
+    m->geom_pos[3 * g + 1] = 0;
+    m->geom_pos[3 * g + 2] = top / 2;
+  }
+}
+
+}  // namespace
+
+SceneContents FindSceneContents(const mjModel* m) {
+  SceneContents s;
+  s.box_body = mj_name2id(m, mjOBJ_BODY, "box");
+  if (s.box_body >= 0) {
+    const int j = m->body_jntadr[s.box_body];
+    s.box_free = j >= 0 && m->jnt_type[j] == mjJNT_FREE;
+  }
+  s.terrain = mj_name2id(m, mjOBJ_HFIELD, "terrain");
+  while (mj_name2id(m, mjOBJ_GEOM, ("step" + std::to_string(s.steps)).c_str()) >= 0) ++s.steps;
+  return s;
+}
+
+ModelPtr LoadScene(const std::string& path, const std::string& what, const SceneConfig& scene) {
+  ModelPtr m = LoadModel(path, what);
+  ApplyScene(m.get(), scene);
+  return m;
+}
+
+void ApplyScene(mjModel* m, const SceneConfig& scene) {
+  const SceneContents s = FindSceneContents(m);
+  if (s.box_body >= 0) ApplyBox(m, s.box_body, s.box_free, scene.box);
+  if (s.terrain >= 0) ApplyTerrain(m, s.terrain, scene.terrain);
+  if (s.steps > 0) ApplyStairs(m, s.steps, scene.stairs);
+  DataPtr d(mj_makeData(m));
+  mj_setConst(m, d.get());
+}
+
+}  // namespace wbmppi
