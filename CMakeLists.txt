@@ -54,7 +54,7 @@ target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads
                       PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc)
+add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc apps/eval_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi CLI11::CLI11)

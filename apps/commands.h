@@ -29,4 +29,14 @@ struct BenchOptions {
 };
 int BenchCommand(const BenchOptions& options);
 
+struct EvalOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  int trials = 10;
+  std::uint64_t seed0 = 1;
+  int jobs = 0;  ///< parallel trial processes; 0 = one per core
+  std::string out;
+};
+int EvalCommand(const EvalOptions& options);
+
 }  // namespace wbmppi::app

@@ -38,9 +38,20 @@ int main(int argc, char** argv) {
                       "N in {10, 30, 100} x T in {20, 40, 80} x threads {1, 2}");
   bench_cmd->add_flag("--json", bench.json, "one JSON object per configuration");
 
+  EvalOptions eval;
+  CLI::App* eval_cmd = app.add_subcommand("eval", "K seeded trials in parallel processes");
+  eval_cmd->add_option("config", eval.config, "task config (YAML)")->required();
+  eval_cmd->add_option("--trials", eval.trials, "number of trials K")->check(CLI::Range(1, 100000));
+  eval_cmd->add_option("--seed0", eval.seed0, "first seed (trials use seed0 .. seed0+K-1)");
+  eval_cmd->add_option("--jobs", eval.jobs, "parallel processes (0 = one per core)")
+      ->check(CLI::Range(0, 1024));
+  eval_cmd->add_option("--set", eval.sets, "override a field in every trial: key.path=value");
+  eval_cmd->add_option("--out", eval.out, "output folder (default runs/<config>-eval)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (run_cmd->parsed()) return RunCommand(run);
+    if (eval_cmd->parsed()) return EvalCommand(eval);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));
       if (horizon) bench.sets.push_back("planner.horizon=" + std::to_string(*horizon));

@@ -139,7 +139,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       if (progress)
         progress(Progress{d->time, p.phase, task_->goals().size(), s.final_position_error_m,
                           last_planning_ms});
-      if (fell && rs.stop_on_fall) break;
+      if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     }
     plant_.Step(p.plan);
     StateSample& x = states.back();

@@ -36,8 +36,16 @@ bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_co
   s.min_trunk_height_m = std::min(s.min_trunk_height_m, plant.trunk_height());
   s.max_height_m = std::max(s.max_height_m, plant.trunk_height());
   if (s.reached_top && plant.trunk_height() >= settings_.require_height) s.reached_top = true;
-  if (!s.time_to_goal_s && s.final_position_error_m <= settings_.success_radius)
+  if (settings_.success == SuccessMode::kBox) {
+    // Box tasks: the goal is the box's target; time and error refer to the box.
+    if (const double* b = plant.box_position()) {
+      s.final_position_error_m = std::hypot(b[0] - box_target_[0], b[1] - box_target_[1]);
+      if (!s.time_to_goal_s && s.final_position_error_m <= settings_.box_radius)
+        s.time_to_goal_s = s.sim_time_s;
+    }
+  } else if (!s.time_to_goal_s && s.final_position_error_m <= settings_.success_radius) {
     s.time_to_goal_s = s.sim_time_s;
+  }
   s.phases_reached = phase_index + 1;
   s.waypoints_reached = std::max(s.waypoints_reached, phases_completed);
   if (const double* b = plant.box_position()) {
@@ -50,25 +58,31 @@ bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_co
   return s.fell;
 }
 
+bool RunMonitor::GoalMet() const {
+  const RunSummary& s = summary_;
+  switch (settings_.success) {
+    case SuccessMode::kFinalGoal:
+      return s.time_to_goal_s.has_value() && s.final_position_error_m <= settings_.success_radius;
+    case SuccessMode::kAllPhases:
+      return s.waypoints_reached == s.waypoints_total;
+    case SuccessMode::kBox:
+      return s.box_min_error_m && *s.box_min_error_m <= settings_.box_radius;
+  }
+  return false;
+}
+
+bool RunMonitor::Done() const {
+  return settings_.stop_on_success && settings_.success != SuccessMode::kFinalGoal && GoalMet() &&
+         summary_.reached_top.value_or(true);
+}
+
 RunSummary RunMonitor::Finish() {
   RunSummary& s = summary_;
   double sum = 0;
   for (double v : planning_ms_) sum += v;
   s.planning_ms_mean = planning_ms_.empty() ? 0 : sum / planning_ms_.size();
   s.planning_ms_p99 = Percentile(planning_ms_, 0.99);
-  bool goal = false;
-  switch (settings_.success) {
-    case SuccessMode::kFinalGoal:
-      goal = s.time_to_goal_s.has_value() && s.final_position_error_m <= settings_.success_radius;
-      break;
-    case SuccessMode::kAllPhases:
-      goal = s.waypoints_reached == s.waypoints_total;
-      break;
-    case SuccessMode::kBox:
-      goal = s.box_min_error_m && *s.box_min_error_m <= settings_.box_radius;
-      break;
-  }
-  s.success = goal && !s.fell && !s.interrupted && s.reached_top.value_or(true);
+  s.success = GoalMet() && !s.fell && !s.interrupted && s.reached_top.value_or(true);
   return s;
 }
 

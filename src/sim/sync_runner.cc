@@ -54,7 +54,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     const double t_next = t_start + (it + 1) * period;
     while (d->time < t_next - 1e-9) plant_.Step(plan);
     const bool fell = monitor.Update(plant_, task_->goals().index(), task_->goals().completed());
-    if (fell && rs.stop_on_fall) break;
+    if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     if (progress)
       progress(Progress{d->time, task_->goals().index(), task_->goals().size(),
                         monitor.summary().final_position_error_m, ms});

@@ -14,7 +14,8 @@ GoalSequence::GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> 
 
 bool GoalSequence::uses_box() const {
   for (const auto& p : phases_)
-    if (p.target == GoalTarget::kBox || p.done_when == DoneWhen::kBox) return true;
+    if (p.target == GoalTarget::kBox || p.done_when == DoneWhen::kBox || p.face == Facing::kPush)
+      return true;
   return false;
 }
 
@@ -22,7 +23,12 @@ std::array<double, 3> GoalSequence::Goal(const double* box) const {
   const GoalPhase& p = current();
   switch (p.target) {
     case GoalTarget::kBox:
-      if (box) return {box[0], box[1], p.position[2]};
+      if (box) {
+        const double dx = box_target_[0] - box[0], dy = box_target_[1] - box[1];
+        const double n = std::hypot(dx, dy);
+        const double ux = n > 1e-9 ? dx / n : 0.0, uy = n > 1e-9 ? dy / n : 0.0;
+        return {box[0] - p.box_offset * ux, box[1] - p.box_offset * uy, p.position[2]};
+      }
       break;
     case GoalTarget::kHold:
       return {hold_[0], hold_[1], p.position[2]};

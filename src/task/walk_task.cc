@@ -17,6 +17,8 @@ int ResidualSize(WalkResidual r) {
       return 1;
     case WalkResidual::kBoxPosition:
       return 2;
+    case WalkResidual::kPushAlignment:
+      return 1;
     case WalkResidual::kBodyVelocity:
       return 5;
     case WalkResidual::kJointPosition:
@@ -80,7 +82,8 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
     kp_[i] = m->actuator_gainprm[i * mjNGAIN];
     kd_[i] = m->dof_damping[joint_dof_[i]];
   }
-  if (UsesResidual(config, WalkResidual::kBoxPosition) || goals_.uses_box()) {
+  if (UsesResidual(config, WalkResidual::kBoxPosition) ||
+      UsesResidual(config, WalkResidual::kPushAlignment) || goals_.uses_box()) {
     const int box = mj_name2id(m, mjOBJ_BODY, config.box_body.c_str());
     const int bj = box >= 0 ? m->body_jntadr[box] : -1;
     if (bj < 0 || m->jnt_type[bj] != mjJNT_FREE)
@@ -120,7 +123,10 @@ void WalkTask::BeginIteration(const mjModel*, const mjData* start, double t0, in
     yaw_ref_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
     have_yaw_ = true;
   }
-  if (dxy > config_.face_goal_distance) {
+  const double* box = box_qpos_ >= 0 ? start->qpos + box_qpos_ : nullptr;
+  if (goals_.current().face == Facing::kPush && box) {
+    yaw_ref_ = std::atan2(config_.box_target[1] - box[1], config_.box_target[0] - box[0]);
+  } else if (dxy > config_.face_goal_distance) {
     yaw_ref_ = std::atan2(dy, dx);
     pitch = std::clamp(-std::atan2(goal_[2] - p[2], dxy), -config_.max_pitch, config_.max_pitch);
   }
@@ -178,6 +184,13 @@ int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) 
       r[0] = box_weight_ * (b[0] - config_.box_target[0]);
       r[1] = box_weight_ * (b[1] - config_.box_target[1]);
       return 2;
+    }
+    case WalkResidual::kPushAlignment: {
+      const double* b = d->qpos + box_qpos_;
+      const double ux = config_.box_target[0] - b[0], uy = config_.box_target[1] - b[1];
+      const double n = std::hypot(ux, uy);
+      r[0] = n > 1e-9 ? box_weight_ * (ux * (p[1] - b[1]) - uy * (p[0] - b[0])) / n : 0.0;
+      return 1;
     }
   }
   return 0;

@@ -70,7 +70,8 @@ struct RunSettings {
   double min_upright = 0.5;   ///< fallen if the trunk z axis' world z component is lower (cos 60°)
   bool stop_on_fall = true;
   SuccessMode success = SuccessMode::kFinalGoal;
-  double box_radius = 0.3;    ///< box success radius [m] (paper: 0.3)
+  bool stop_on_success = false;  ///< end the run once a box or all-phases success is achieved
+  double box_radius = 0.3;       ///< box success radius [m] (paper: 0.3)
   double require_height = 0;  ///< if > 0, success also needs the trunk to have reached this height
                               ///< [m]   ///< end the run at a fall
   PushConfig push;
@@ -85,6 +86,7 @@ void Visit(V& v, RunSettings& c) {
   v.Double("min_upright", c.min_upright, -1.0, 1.0);
   v.Bool("stop_on_fall", c.stop_on_fall);
   v.Enum("success", c.success, SuccessModeNames());
+  v.Bool("stop_on_success", c.stop_on_success);
   v.Double("box_radius", c.box_radius, 1e-3, 100.0);
   v.Double("require_height", c.require_height, 0.0, 100.0);
   v.Struct("push", c.push);

@@ -25,6 +25,8 @@ class RunMonitor {
 
   const RunSummary& summary() const { return summary_; }
   RunSummary& summary() { return summary_; }
+  /// True once the success condition is met, for box and all-phases modes with stop_on_success.
+  bool Done() const;
   /// Completes the planning statistics and the success flag.
   RunSummary Finish();
 
@@ -34,6 +36,7 @@ class RunMonitor {
   std::array<double, 2> box_target_{};
   double start_time_ = 0;
   std::vector<double> planning_ms_;
+  bool GoalMet() const;
   RunSummary summary_;
 };
 

@@ -23,13 +23,26 @@ inline const EnumNames<GaitKind>& GaitKindNames() {
 /// Where a phase's goal position comes from.
 enum class GoalTarget {
   kFixed,  ///< `position`
-  kBox,    ///< the box centre (x, y) as observed, at `position` z (box pushing: walk into the box)
-  kHold,   ///< the trunk position (x, y) when the phase began, at `position` z (stay where you are)
+  kBox,  ///< the box centre (x, y) as observed, moved back by `box_offset` along the push direction
+         ///< (box -> box target), at `position` z. Offset 0: walk into the box (paper); > 0: an
+         ///< approach point behind the box
+  kHold,  ///< the trunk position (x, y) when the phase began, at `position` z (stay where you are)
 };
 
 inline const EnumNames<GoalTarget>& GoalTargetNames() {
   static const EnumNames<GoalTarget> names = {
       {"fixed", GoalTarget::kFixed}, {"box", GoalTarget::kBox}, {"hold", GoalTarget::kHold}};
+  return names;
+}
+
+/// What the trunk's yaw reference faces.
+enum class Facing {
+  kGoal,  ///< the phase goal (while farther than task.face_goal_distance)
+  kPush,  ///< along the line from the box to the box target: the direction to push in
+};
+
+inline const EnumNames<Facing>& FacingNames() {
+  static const EnumNames<Facing> names = {{"goal", Facing::kGoal}, {"push", Facing::kPush}};
   return names;
 }
 
@@ -49,24 +62,28 @@ inline const EnumNames<DoneWhen>& DoneWhenNames() {
 struct GoalPhase {
   std::vector<double> position = {0.0, 0.0, 0.27};  ///< trunk goal in the world [m]
   GoalTarget target = GoalTarget::kFixed;
+  Facing face = Facing::kGoal;
   double speed = 0.0;  ///< commanded forward speed [m/s]
   GaitKind gait = GaitKind::kStand;
   double threshold = 0.2;  ///< reach radius [m]
   double dwell_s = 0.0;    ///< time to stay after reaching [s]
   DoneWhen done_when = DoneWhen::kRobot;
   double box_weight = 1.0;  ///< scale on box cost terms in this phase (0 drops them)
+  double box_offset = 0.0;  ///< see GoalTarget::kBox [m]
 };
 
 template <class V>
 void Visit(V& v, GoalPhase& p) {
   v.Doubles("position", p.position, 3, 3, -1e4, 1e4);
   v.Enum("target", p.target, GoalTargetNames());
+  v.Enum("face", p.face, FacingNames());
   v.Double("speed", p.speed, 0.0, 3.0);
   v.Enum("gait", p.gait, GaitKindNames());
   v.Double("threshold", p.threshold, 1e-3, 100.0);
   v.Double("dwell_s", p.dwell_s, 0.0, 1e6);
   v.Enum("done_when", p.done_when, DoneWhenNames());
   v.Double("box_weight", p.box_weight, 0.0, 1e6);
+  v.Double("box_offset", p.box_offset, -100.0, 100.0);
 }
 
 /// Tracks which phase is active. Single-threaded; called once per control step with the observed

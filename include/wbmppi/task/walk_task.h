@@ -26,6 +26,8 @@ enum class WalkResidual {
   kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
   kEffort,           ///< [12] estimated PD torque kp (u - q) - kd qdot (N m)
   kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
+  kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
+                   ///< direction (box -> target) (m); scaled by the phase's box_weight
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -38,7 +40,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"forward_velocity", WalkResidual::kForwardVelocity},
       {"body_velocity", WalkResidual::kBodyVelocity},
       {"effort", WalkResidual::kEffort},
-      {"box_position", WalkResidual::kBoxPosition}};
+      {"box_position", WalkResidual::kBoxPosition},
+      {"push_alignment", WalkResidual::kPushAlignment}};
   return names;
 }
 
