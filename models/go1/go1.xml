@@ -9,7 +9,7 @@
   <default>
     <default class="go1">
       <joint damping="3" armature="0.01" frictionloss="0.2"/>
-      <geom contype="1" conaffinity="0" condim="1" friction="0.6 0.005 0.0001" rgba="0.25 0.25 0.28 1"/>
+      <geom group="1" contype="1" conaffinity="0" condim="1" friction="0.6 0.005 0.0001" rgba="0.25 0.25 0.28 1"/>
       <position kp="55"/>
       <default class="hip">
         <joint axis="1 0 0" range="-0.863 0.863"/>

@@ -43,22 +43,23 @@ double TrotGait::Phase(int leg, double t) const {
   return p - std::floor(p);
 }
 
-std::array<double, 2> TrotGait::Foot(int leg, double t, double v) const {
+std::array<double, 2> TrotGait::Foot(int leg, double t, double v, double depth_offset) const {
+  const double depth = config_.stance_height + depth_offset;
   const double phase = Phase(leg, t);
   const double half_stride = 0.5 * v * stance_time();  // Raibert touchdown offset
   if (phase < config_.duty) {
     const double s = phase / config_.duty;
-    return {half_stride * (1 - 2 * s), config_.stance_height};
+    return {half_stride * (1 - 2 * s), depth};
   }
   const double s = (phase - config_.duty) / (1 - config_.duty);
   const double lift = config_.swing_height * (1 - std::abs(2 * s - 1));
-  return {half_stride * (2 * s - 1), config_.stance_height - lift};
+  return {half_stride * (2 * s - 1), depth - lift};
 }
 
-JointTargets TrotGait::Targets(double t, double v) const {
+JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets) const {
   JointTargets q{};
   for (int leg = 0; leg < kLegs; ++leg) {
-    const auto foot = Foot(leg, t, v);
+    const auto foot = Foot(leg, t, v, depth_offsets ? depth_offsets[leg] : 0.0);
     const auto angles = LegIk(foot[0], foot[1], config_.thigh_length, config_.calf_length);
     q[3 * leg] = 0;
     q[3 * leg + 1] = angles[0];

@@ -91,12 +91,44 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
                         config.box_body + "' in the planner model (field 'task.box_body')");
     box_qpos_ = m->jnt_qposadr[bj];
   }
+  static const char* kThighs[kLegs] = {"FR_thigh", "FL_thigh", "RR_thigh", "RL_thigh"};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    thigh_body_[leg] = mj_name2id(m, mjOBJ_BODY, kThighs[leg]);
+    if (config.gait.terrain_aware && thigh_body_[leg] < 0)
+      throw ConfigError(std::string("walk task: terrain-aware gait needs a body '") + kThighs[leg] +
+                        "'");
+  }
   if (max_horizon < 1) throw ConfigError("walk task: horizon must be positive");
   uref_.assign(max_horizon + 1, gait_.Stand());
 }
 
 JointTargets WalkTask::Reference(double t, double v) const {
-  return goals_.current().gait == GaitKind::kTrot ? gait_.Targets(t, v) : gait_.Stand();
+  return goals_.current().gait == GaitKind::kTrot ? gait_.Targets(t, v, depth_offsets_.data())
+                                                  : gait_.Stand();
+}
+
+void WalkTask::UpdateDepthOffsets(const mjModel* m, const mjData* d) {
+  if (!config_.gait.terrain_aware) return;
+  static const mjtByte kWorldGroup[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const double* xmat = d->xmat + 9 * m->body_rootid[thigh_body_[0]];
+  const double heading[2] = {xmat[0], xmat[3]};  // trunk x axis, horizontal part
+  const double hn = std::max(std::hypot(heading[0], heading[1]), 1e-9);
+  double ground[kLegs];
+  double mean = 0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double* hip = d->xpos + 3 * thigh_body_[leg];
+    ground[leg] = -1e9;
+    for (double ahead : {0.0, config_.gait.terrain_lookahead}) {
+      const double from[3] = {hip[0] + ahead * heading[0] / hn, hip[1] + ahead * heading[1] / hn,
+                              hip[2] + 0.5};
+      const double down[3] = {0, 0, -1};
+      int geom = -1;
+      const double dist = mj_ray(m, d, from, down, kWorldGroup, 1, -1, &geom);
+      ground[leg] = std::max(ground[leg], dist >= 0 ? from[2] - dist : 0.0);
+    }
+    mean += ground[leg] / kLegs;
+  }
+  for (int leg = 0; leg < kLegs; ++leg) depth_offsets_[leg] = mean - ground[leg];
 }
 
 double WalkTask::CommandedSpeed(double distance) const {
@@ -106,7 +138,7 @@ double WalkTask::CommandedSpeed(double distance) const {
   return p.speed * std::min(1.0, distance / config_.slowdown_distance);
 }
 
-void WalkTask::BeginIteration(const mjModel*, const mjData* start, double t0, int horizon,
+void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                               double dt) {
   goal_ = Goal(start->qpos);
   box_weight_ = goals_.current().box_weight;
@@ -115,6 +147,7 @@ void WalkTask::BeginIteration(const mjModel*, const mjData* start, double t0, in
   const double dy = goal_[1] - p[1];
   const double dxy = std::hypot(dx, dy);
   speed_ = CommandedSpeed(dxy);
+  UpdateDepthOffsets(model, start);
   const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
   for (int k = 0; k <= steps; ++k) uref_[k] = Reference(t0 + k * dt, speed_);
   double pitch = 0;

@@ -23,6 +23,12 @@ struct GaitConfig {
   double thigh_length = 0.213;                  ///< [m]
   double calf_length = 0.213;                   ///< [m]
   std::vector<double> home = {0.0, 0.9, -1.8};  ///< standing (hip, thigh, calf) [rad], every leg
+  /// Adapt each leg's stance depth to the ground under it (rays onto geom group 0 of the planner
+  /// model): a leg over higher ground gets a shorter reference, one over lower ground a longer one,
+  /// so the trunk keeps `stance_height` above the mean ground under its feet. For steps, boxes and
+  /// rough ground.
+  bool terrain_aware = false;
+  double terrain_lookahead = 0.15;  ///< ground is also probed this far ahead of each thigh [m]
 };
 
 template <class V>
@@ -34,6 +40,8 @@ void Visit(V& v, GaitConfig& c) {
   v.Double("thigh_length", c.thigh_length, 0.05, 1.0);
   v.Double("calf_length", c.calf_length, 0.05, 1.0);
   v.Doubles("home", c.home, 3, 3, -5.0, 5.0);
+  v.Bool("terrain_aware", c.terrain_aware);
+  v.Double("terrain_lookahead", c.terrain_lookahead, 0.0, 1.0);
 }
 
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
@@ -58,11 +66,13 @@ class TrotGait {
   double Phase(int leg, double t) const;
   bool InStance(int leg, double t) const { return Phase(leg, t) < config_.duty; }
 
-  /// Foot centre (x ahead, z down) relative to the thigh joint at time t for forward speed v [m/s].
-  std::array<double, 2> Foot(int leg, double t, double v) const;
+  /// Foot centre (x ahead, z down) relative to the thigh joint at time t for forward speed v [m/s];
+  /// `depth_offset` [m] is added to the stance depth (terrain-aware references).
+  std::array<double, 2> Foot(int leg, double t, double v, double depth_offset = 0) const;
 
-  /// Joint targets at time t for forward speed v [m/s] (hip targets 0).
-  JointTargets Targets(double t, double v) const;
+  /// Joint targets at time t for forward speed v [m/s] (hip targets 0), with optional per-leg
+  /// stance depth offsets [m] (4 values, or nullptr).
+  JointTargets Targets(double t, double v, const double* depth_offsets = nullptr) const;
 
   /// The standing pose (every leg at `home`).
   JointTargets Stand() const;

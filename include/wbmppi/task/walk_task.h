@@ -123,6 +123,9 @@ class WalkTask : public Task {
   /// Joint-target reference of the current phase at time t [s] for forward speed v [m/s].
   JointTargets Reference(double t, double v) const;
 
+  /// Per-leg stance depth offsets [m] of the last iteration (0 unless gait.terrain_aware).
+  const std::array<double, kLegs>& depth_offsets() const { return depth_offsets_; }
+
   /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
   /// its goal.
   double CommandedSpeed(double distance) const;
@@ -140,6 +143,10 @@ class WalkTask : public Task {
   GoalSequence goals_;
   int root_qpos_ = 0;
   int root_dof_ = 0;
+  void UpdateDepthOffsets(const mjModel* m, const mjData* start);
+
+  std::array<int, kLegs> thigh_body_{};
+  std::array<double, kLegs> depth_offsets_{};
   int box_qpos_ = -1;  // qpos address of the box's free joint, -1 if the task does not use a box
   double box_weight_ = 1;
   std::array<int, kLegJoints> joint_qpos_{};

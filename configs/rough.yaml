@@ -1,0 +1,39 @@
+# Walk 3 m over uneven ground: a height field of smooth random bumps (scene.terrain).
+# Every field not given here keeps its default; the resolved config is saved with each run.
+model:
+  planner: ../models/go1/rough_planner.xml
+  plant: ../models/go1/rough_plant.xml
+  keyframe: home
+scene:
+  terrain: {roughness: 0.05, bump_size: 0.25, flat_radius: 0.45, seed: 1}
+planner:
+  samples: 30
+  horizon: 40
+  dt: 0.01
+  knots: 4
+  interpolation: cubic
+  sigma: [0.06, 0.2, 0.2]   # hip, thigh, calf [rad]
+  lambda: 0.1
+  weighting: normalized     # the paper code's min-max normalised eq. 1
+  rate_hz: 100
+  seed: 42
+task:
+  gait:
+    cycle_s: 0.5
+    duty: 0.7
+    swing_height: 0.10
+  costs:
+    - {residual: base_position, norm: l1, weight: 1, scale: [300, 300, 500]}
+    - {residual: orientation, norm: quadratic, weight: 2.0e+5}
+    - {residual: joint_position, norm: quadratic, weight: 750}
+    - {residual: joint_velocity, norm: quadratic, weight: 0.1}
+    - {residual: forward_velocity, norm: quadratic, weight: 1}
+    - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}
+    - {residual: effort, norm: quadratic, weight: 1.0e-3}
+  goals:
+    - {position: [0, 0, 0.27], gait: stand, threshold: 0.2, dwell_s: 0.3}
+    - {position: [3.0, 0, 0.30], gait: trot, speed: 0.4, threshold: 0.05}
+    - {position: [3.0, 0, 0.30], gait: stand, threshold: 0.2}
+run:
+  duration_s: 12.0
+  success: final_goal

@@ -1,0 +1,40 @@
+# Climb a staircase of 4 steps (0.15 m rise, 0.20 m run) to its landing and stand there.
+# Every field not given here keeps its default; the resolved config is saved with each run.
+model:
+  planner: ../models/go1/stairs_planner.xml
+  plant: ../models/go1/stairs_plant.xml
+  keyframe: home
+scene:
+  stairs: {rise: 0.15, run: 0.20, start_x: 0.8, width: 1.2, landing: 1.0}
+planner:
+  samples: 30
+  horizon: 40
+  dt: 0.01
+  knots: 4
+  interpolation: cubic
+  sigma: [0.06, 0.2, 0.2]   # hip, thigh, calf [rad]
+  lambda: 0.1
+  weighting: normalized     # the paper code's min-max normalised eq. 1
+  rate_hz: 100
+  seed: 42
+task:
+  gait:
+    cycle_s: 0.5
+    duty: 0.7
+    swing_height: 0.10
+  costs:
+    - {residual: base_position, norm: l1, weight: 1, scale: [300, 300, 500]}
+    - {residual: orientation, norm: quadratic, weight: 2.0e+5}
+    - {residual: joint_position, norm: quadratic, weight: 750}
+    - {residual: joint_velocity, norm: quadratic, weight: 0.1}
+    - {residual: forward_velocity, norm: quadratic, weight: 1}
+    - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}
+    - {residual: effort, norm: quadratic, weight: 1.0e-3}
+  goals:
+    - {position: [0, 0, 0.27], gait: stand, threshold: 0.2, dwell_s: 0.3}
+    - {position: [2.1, 0, 0.87], gait: trot, speed: 0.3, threshold: 0.05}
+    - {position: [2.1, 0, 0.87], gait: stand, threshold: 0.2}
+run:
+  duration_s: 14.0
+  success: final_goal
+  require_height: 0.8    # trunk near the landing's standing height (0.6 m landing + 0.27 m)
