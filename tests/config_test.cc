@@ -124,3 +124,36 @@ TEST(ConfigTest, MissingOrMalformedModelsAreReported) {
 
 }  // namespace
 }  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+const std::string kPush = std::string(WBMPPI_SOURCE_DIR) + "/configs/box_push_forward.yaml";
+
+TEST(ConfigTest, BadSceneAndGoalValuesAreRejected) {
+  ExpectError(kPush, {"scene.box.size=[0.36, -0.1, 0.36]"}, {"scene.box.size[1]", "[0.02, 5]"});
+  ExpectError(kPush, {"scene.box.mass=0"}, {"scene.box.mass", "[0.01, 1000]"});
+  ExpectError(kPush, {"scene.box.position=[1]"}, {"scene.box.position", "allowed 2"});
+  ExpectError(kPush, {"scene.terrain.roughness=1.0"}, {"scene.terrain.roughness", "[0, 0.3]"});
+  ExpectError(kPush, {"scene.stairs.rise=0.5"}, {"scene.stairs.rise", "[0, 0.4]"});
+  ExpectError(kPush, {"task.box_target=[1, 2, 3]"}, {"task.box_target", "allowed 2"});
+  ExpectError(kPush, {"task.goals[1].target=table"}, {"task.goals[1].target", "fixed, box, hold"});
+  ExpectError(kPush, {"task.goals[1].done_when=never"}, {"task.goals[1].done_when", "robot, box"});
+  ExpectError(kPush, {"run.success=maybe"}, {"run.success", "final_goal, all_phases, box"});
+  // A box on top of the robot's start pose is caught when the scene is built.
+  const RunConfig c = LoadRunConfig(kPush, {"scene.box.position=[0.2, 0.1]"});
+  try {
+    SyncRunner runner(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.box.position"), std::string::npos) << e.what();
+  }
+  // A box task on a scene without a box.
+  const RunConfig flat = LoadRunConfig(
+      kPush, {"model.planner=" + std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml",
+              "model.plant=" + std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_plant.xml"});
+  EXPECT_THROW(SyncRunner{flat}, ConfigError);
+}
+
+}  // namespace
+}  // namespace wbmppi

@@ -165,3 +165,60 @@ TEST(WalkTaskTest, RejectsModelsWithoutTheTrunkOrTwelveServos) {
 
 }  // namespace
 }  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(GoalSequenceTest, BoxTargetsOffsetsAndHold) {
+  GoalPhase approach, push, hold;
+  approach.target = GoalTarget::kBox;
+  approach.box_offset = 0.5;
+  approach.threshold = 0.1;
+  push.target = GoalTarget::kBox;
+  push.done_when = DoneWhen::kBox;
+  push.threshold = 0.3;
+  hold.target = GoalTarget::kHold;
+  GoalSequence s({approach, push, hold}, {1.0, 1.0});
+  const double box[3] = {1.0, 0.0, 0.18};
+  // Approach point: 0.5 m behind the box on the line box -> target (+y), i.e. (1, -0.5).
+  auto g = s.Goal(box);
+  EXPECT_NEAR(g[0], 1.0, 1e-12);
+  EXPECT_NEAR(g[1], -0.5, 1e-12);
+  const double trunk[3] = {1.0, -0.45, 0.27};
+  s.Update(trunk, box, 1.0);
+  EXPECT_EQ(s.index(), 1);
+  g = s.Goal(box);
+  EXPECT_NEAR(g[1], 0.0, 1e-12);  // into the box
+  const double box_near[3] = {1.0, 0.75, 0.18};
+  s.Update(trunk, box_near, 2.0);  // box within 0.3 m of (1, 1)
+  EXPECT_EQ(s.index(), 2);
+  g = s.Goal(box_near);
+  EXPECT_NEAR(g[0], trunk[0], 1e-12);  // hold where the phase began
+  EXPECT_NEAR(g[1], trunk[1], 1e-12);
+  EXPECT_EQ(s.completed(), 3);  // the hold phase is reached at once
+}
+
+TEST(WalkTaskTest, BoxTermsNeedABoxAndMeasureItsPosition) {
+  const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
+  ModelPtr flat = LoadModel(dir + "flat_planner.xml", "planner");
+  WalkTaskConfig c;
+  c.costs = {Term(WalkResidual::kBoxPosition, Norm::kL1, 1.0)};
+  EXPECT_THROW(WalkTask(flat.get(), c, 40), ConfigError);
+
+  ModelPtr m = LoadModel(dir + "box_push_planner.xml", "planner");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);  // box at (1, 0), robot at the origin
+  mj_forward(m.get(), d.get());
+  c.box_target = {2.0, 1.0};
+  WalkTask box(m.get(), c, 40);
+  box.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+  EXPECT_NEAR(box.StageCost(m.get(), d.get(), 1), 1.0 + 1.0, 1e-9);
+  // Push line from (1, 0) toward (2, 1): the robot at the origin is 1/sqrt(2) m off it.
+  c.costs = {Term(WalkResidual::kPushAlignment, Norm::kL1, 1.0)};
+  WalkTask align(m.get(), c, 40);
+  align.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+  EXPECT_NEAR(align.StageCost(m.get(), d.get(), 1), std::sqrt(0.5), 1e-9);
+}
+
+}  // namespace
+}  // namespace wbmppi

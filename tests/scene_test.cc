@@ -1,0 +1,126 @@
+#include "wbmppi/sim/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+namespace {
+
+ModelPtr Load(const std::string& scene) {
+  return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/" + scene + "_planner.xml", scene);
+}
+
+TEST(SceneTest, FreeBoxTakesSizeMassInertiaAndPose) {
+  ModelPtr m = Load("box_push");
+  SceneConfig s;
+  s.box.size = {0.4, 0.3, 0.2};
+  s.box.mass = 2.0;
+  s.box.position = {1.2, -0.5};
+  s.box.yaw = 0.3;
+  s.box.friction = 0.05;
+  ApplyScene(m.get(), s);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  const int geom = mj_name2id(m.get(), mjOBJ_GEOM, "box");
+  EXPECT_DOUBLE_EQ(m->geom_size[3 * geom + 0], 0.2);
+  EXPECT_DOUBLE_EQ(m->geom_size[3 * geom + 2], 0.1);
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * geom], 0.05);
+  EXPECT_DOUBLE_EQ(m->body_mass[body], 2.0);
+  EXPECT_NEAR(m->body_inertia[3 * body + 2], 2.0 / 12 * (0.16 + 0.09),
+              1e-12);  // m (a^2 + b^2) / 12
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  const double* key = m->key_qpos + adr;  // keyframe 0 = home
+  EXPECT_DOUBLE_EQ(key[0], 1.2);
+  EXPECT_DOUBLE_EQ(key[1], -0.5);
+  EXPECT_DOUBLE_EQ(key[2], 0.1);  // resting on the floor
+  EXPECT_NEAR(2 * std::atan2(key[6], key[3]), 0.3, 1e-12);
+  // The box settles on the floor without moving: it is where the config says.
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  for (int i = 0; i < 50; ++i) mj_step(m.get(), d.get());
+  EXPECT_NEAR(d->qpos[adr + 2], 0.1, 0.005);
+  EXPECT_NEAR(d->qpos[adr + 0], 1.2, 0.005);
+}
+
+TEST(SceneTest, StaticBoxRestsOnTheFloor) {
+  ModelPtr m = Load("box_climb");
+  SceneConfig s;
+  s.box.size = {1.0, 0.8, 0.20};
+  s.box.position = {1.3, 0.2};
+  ApplyScene(m.get(), s);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  EXPECT_DOUBLE_EQ(m->body_pos[3 * body + 2], 0.10);
+  EXPECT_DOUBLE_EQ(m->body_pos[3 * body + 0], 1.3);
+}
+
+TEST(SceneTest, BoxOverlappingTheRobotIsRejected) {
+  ModelPtr m = Load("box_push");
+  SceneConfig s;
+  s.box.position = {0.3, 0.0};
+  try {
+    ApplyScene(m.get(), s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.box.position"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("overlaps"), std::string::npos);
+  }
+}
+
+TEST(SceneTest, TerrainIsSeededBoundedAndLevelAtTheStart) {
+  ModelPtr a = Load("rough"), b = Load("rough"), c = Load("rough");
+  SceneConfig s;
+  s.terrain.roughness = 0.08;
+  ApplyScene(a.get(), s);
+  ApplyScene(b.get(), s);
+  s.terrain.seed = 2;
+  ApplyScene(c.get(), s);
+  const int n = a->nhfielddata;
+  int differ = 0;
+  float hi = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(a->hfield_data[i], b->hfield_data[i]);
+    differ += a->hfield_data[i] != c->hfield_data[i];
+    hi = std::max(hi, a->hfield_data[i]);
+  }
+  EXPECT_GT(differ, n / 2);
+  EXPECT_LE(hi, 1.0f);
+  EXPECT_DOUBLE_EQ(a->hfield_size[2], 0.08);  // elevation scale = roughness
+  // A ray straight down at the start pad hits height 0; somewhere ahead it hits a bump.
+  DataPtr d(mj_makeData(a.get()));
+  mj_forward(a.get(), d.get());
+  const mjtByte world[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const double down[3] = {0, 0, -1};
+  int geom = -1;
+  const double start[3] = {0.1, 0.1, 1.0};
+  EXPECT_NEAR(1.0 - mj_ray(a.get(), d.get(), start, down, world, 1, -1, &geom), 0.0, 1e-3);
+  double max_height = 0;
+  for (double x = 1.0; x < 3.0; x += 0.05) {
+    const double p[3] = {x, 0.0, 1.0};
+    max_height = std::max(max_height, 1.0 - mj_ray(a.get(), d.get(), p, down, world, 1, -1, &geom));
+  }
+  EXPECT_GT(max_height, 0.02);
+  EXPECT_LE(max_height, 0.08 + 1e-6);
+}
+
+TEST(SceneTest, StairsHaveTheConfiguredRiseAndRun) {
+  ModelPtr m = Load("stairs");
+  SceneConfig s;
+  s.stairs.rise = 0.12;
+  s.stairs.run = 0.25;
+  s.stairs.start_x = 1.0;
+  ApplyScene(m.get(), s);
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const mjtByte world[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const double down[3] = {0, 0, -1};
+  int geom = -1;
+  for (int i = 0; i < FindSceneContents(m.get()).steps; ++i) {
+    const double p[3] = {1.0 + (i + 0.5) * 0.25, 0.0, 2.0};
+    EXPECT_NEAR(2.0 - mj_ray(m.get(), d.get(), p, down, world, 1, -1, &geom), 0.12 * (i + 1), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace wbmppi

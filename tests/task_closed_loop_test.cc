@@ -1,0 +1,61 @@
+// Short closed-loop milestones for the paper's tasks (synchronous mode, default seed). Each
+// threshold is a physical milestone well short of the full task, so that the test is quick and
+// robust.
+#include <gtest/gtest.h>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/sim/sync_runner.h"
+
+namespace wbmppi {
+namespace {
+
+RunSummary RunFor(const std::string& config, std::vector<std::string> sets) {
+  sets.push_back("planner.threads=2");
+  SyncRunner runner(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/" + config, sets));
+  return runner.Run();
+}
+
+TEST(TaskClosedLoopTest, BoxPushMovesTheBoxTowardItsTarget) {
+  // The box starts 1.0 m from its target; within 4.5 s the robot must have pushed it >= 0.3 m
+  // closer.
+  const RunSummary s = RunFor("box_push_forward.yaml", {"run.duration_s=4.5"});
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.box_min_error_m.has_value());
+  EXPECT_LE(*s.box_min_error_m, 1.0 - 0.3);
+}
+
+TEST(TaskClosedLoopTest, BoxPushToTheSideDiffersFromTheDefault) {
+  // A target on the left (not a shipped layout) and a box 1.2 m ahead: the box must get >= 0.3 m
+  // closer.
+  const RunSummary s =
+      RunFor("box_push_right.yaml",
+             {"run.duration_s=5", "task.box_target=[2.2, 0.75]", "scene.box.position=[1.2, 0]"});
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.box_min_error_m.has_value());
+  EXPECT_LE(*s.box_min_error_m, 1.25 - 0.3);
+}
+
+TEST(TaskClosedLoopTest, BoxClimbGetsTheFrontLegsOntoTheBox) {
+  // Standing trunk height is 0.27 m; with the front feet on the 0.24 m box the trunk rises above
+  // 0.40 m.
+  const RunSummary s = RunFor("box_climb.yaml", {"run.duration_s=5"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.max_height_m, 0.40);
+}
+
+TEST(TaskClosedLoopTest, RoughTerrainWalkMakesProgress) {
+  // 5 s at 0.4 m/s over 5 cm bumps: at least 1.2 m of the 3 m covered, no fall.
+  const RunSummary s = RunFor("rough.yaml", {"run.duration_s=5"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_LT(s.final_position_error_m, 3.0 - 1.2);
+}
+
+TEST(TaskClosedLoopTest, OctagonReachesItsFirstWaypoints) {
+  // Stand, then (1, 0) and (2, 1) at 0.2 m/s: three phases complete within 10 s.
+  const RunSummary s = RunFor("walk_octagon.yaml", {"run.duration_s=10"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GE(s.waypoints_reached, 3);
+}
+
+}  // namespace
+}  // namespace wbmppi
