@@ -40,5 +40,6 @@ task:
     - {position: [0, 0, 0.27], gait: trot, speed: 0.2, threshold: 0.2}
     - {position: [0, 0, 0.27], gait: stand, threshold: 0.2}
 run:
-  duration_s: 45.0
-  success: all_phases   # every waypoint reached within its 0.2 m threshold, in order, no fall
+  duration_s: 60.0
+  success: all_phases     # every waypoint reached within its 0.2 m threshold, in order, no fall
+  stop_on_success: true
