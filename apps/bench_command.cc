@@ -35,6 +35,7 @@ void PrintRow(const BenchmarkResult& r) {
 int BenchCommand(const BenchOptions& o) {
   RunConfig config = LoadRunConfig(o.config, o.sets);
   ModelPtr model = LoadScene(config.model.planner, "planner", config.scene);
+  ApplySolver(model.get(), config.model.planner_solver);
   const WalkTaskConfig task_config = TrotTask(config.task);
 
   std::vector<MppiConfig> grid;

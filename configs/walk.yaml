@@ -4,6 +4,9 @@ model:
   planner: ../models/go1/flat_planner.xml
   plant: ../models/go1/flat_plant.xml
   keyframe: home
+  planner_solver:         # planner fidelity trade, measured in docs/PERFORMANCE.md (-22 % instructions)
+    iterations: 3         # Newton iterations (model file: 4)
+    frictionloss: false   # no joint dry friction in the planner model (the plant keeps its 0.2 N m)
 planner:
   samples: 30
   horizon: 40

@@ -16,6 +16,12 @@ ModelPtr LoadModel(const std::string& path, const std::string& what) {
   return ModelPtr(m);
 }
 
+void ApplySolver(mjModel* m, const SolverConfig& s) {
+  if (s.iterations > 0) m->opt.iterations = s.iterations;
+  if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
+  if (!s.frictionloss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;
+}
+
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {
   const int id = mj_name2id(m, mjOBJ_KEY, name.c_str());
   if (id < 0) throw ConfigError(what + " model has no keyframe '" + name + "'");

@@ -9,6 +9,7 @@ namespace wbmppi {
 
 SyncRunner::SyncRunner(const RunConfig& config) : config_(config), plant_(config) {
   planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
+  ApplySolver(planner_model_.get(), config.model.planner_solver);
   CheckCompatible(planner_model_.get(), plant_.model());
   task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
   planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);

@@ -17,6 +17,7 @@ struct ModelConfig {
   std::string planner = "../models/go1/flat_planner.xml";
   std::string plant = "../models/go1/flat_plant.xml";
   std::string keyframe = "home";  ///< initial state of the plant and initial plan controls
+  SolverConfig planner_solver;    ///< overrides for the planner model only
 };
 
 template <class V>
@@ -24,6 +25,7 @@ void Visit(V& v, ModelConfig& c) {
   v.String("planner", c.planner);
   v.String("plant", c.plant);
   v.String("keyframe", c.keyframe);
+  v.Struct("planner_solver", c.planner_solver);
 }
 
 /// A horizontal push on a body of the plant: force [N] applied from start_s for duration_s.

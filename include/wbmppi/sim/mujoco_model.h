@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "wbmppi/config/fields.h"
+
 namespace wbmppi {
 
 struct ModelDeleter {
@@ -17,6 +19,24 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+/// Solver settings that override a model's own (planner fidelity trades, measured in
+/// docs/PERFORMANCE.md).
+struct SolverConfig {
+  int iterations = 0;        ///< constraint solver iterations; 0 keeps the model's
+  double tolerance = 0;      ///< solver tolerance; 0 keeps the model's
+  bool frictionloss = true;  ///< false disables joint dry friction (mjDSBL_FRICTIONLOSS)
+};
+
+template <class V>
+void Visit(V& v, SolverConfig& c) {
+  v.Int("iterations", c.iterations, 0, 1000);
+  v.Double("tolerance", c.tolerance, 0.0, 1.0);
+  v.Bool("frictionloss", c.frictionloss);
+}
+
+/// Applies the overrides to a compiled model.
+void ApplySolver(mjModel* m, const SolverConfig& solver);
 
 /// Loads an MJCF file. Throws ConfigError "<what> model '<path>': <MuJoCo's message>" on failure.
 ModelPtr LoadModel(const std::string& path, const std::string& what);
