@@ -43,6 +43,9 @@ bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_co
       if (!s.time_to_goal_s && s.final_position_error_m <= settings_.box_radius)
         s.time_to_goal_s = s.sim_time_s;
     }
+  } else if (settings_.success == SuccessMode::kAllPhases) {
+    // Waypoint loops end where they start: the time counts to the last waypoint being reached.
+    if (!s.time_to_goal_s && phases_completed >= s.waypoints_total) s.time_to_goal_s = s.sim_time_s;
   } else if (!s.time_to_goal_s && s.final_position_error_m <= settings_.success_radius) {
     s.time_to_goal_s = s.sim_time_s;
   }
