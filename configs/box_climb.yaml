@@ -23,6 +23,8 @@ task:
     cycle_s: 0.74         # the paper code's slower trot, with a high swing for the 0.24 m step
     duty: 0.7
     swing_height: 0.20
+    terrain_aware: true     # stance depth follows the ground under each leg (box top vs floor)
+    terrain_lookahead: 0.3  # probe 0.3 m ahead so a leg approaching the box already reaches up
   costs:
     - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
     - {residual: orientation, norm: quadratic, weight: 2.0e+5}
