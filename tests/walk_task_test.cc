@@ -7,6 +7,7 @@
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/scene.h"
 #include "wbmppi/task/goal_sequence.h"
 
 namespace wbmppi {
@@ -218,6 +219,51 @@ TEST(WalkTaskTest, BoxTermsNeedABoxAndMeasureItsPosition) {
   WalkTask align(m.get(), c, 40);
   align.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
   EXPECT_NEAR(align.StageCost(m.get(), d.get(), 1), std::sqrt(0.5), 1e-9);
+}
+
+}  // namespace
+}  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
+  // Robot at x = 0.35 before the default climb box (front face at x = 0.6, top at 0.24 m): the
+  // front thighs (x = 0.54) see the box 0.3 m ahead, the rear thighs (x = 0.16) see the floor.
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/box_climb_planner.xml", "planner");
+  SceneConfig scene;
+  scene.box.size = {1.0, 0.8, 0.24};
+  scene.box.position = {1.1, 0.0};
+  ApplyScene(m.get(), scene);
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  d->qpos[0] = 0.35;
+  mj_forward(m.get(), d.get());
+  WalkTaskConfig c;
+  c.gait.terrain_aware = true;
+  c.gait.terrain_lookahead = 0.3;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.3;
+  g.position = {1.1, 0.0, 0.51};
+  c.goals = {g};
+  WalkTask task(m.get(), c, 40);
+  task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);  // warm-up
+  {
+    testing::AllocationCounter counter;
+    task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+    EXPECT_EQ(counter.count(), 0);
+  }
+  const auto& off = task.depth_offsets();
+  EXPECT_NEAR(off[0], -0.12, 1e-6);  // FR: over the box, mean ground 0.12 m
+  EXPECT_NEAR(off[1], -0.12, 1e-6);  // FL
+  EXPECT_NEAR(off[2], 0.12, 1e-6);   // RR: on the floor
+  EXPECT_NEAR(off[3], 0.12, 1e-6);   // RL
+  // And the reference follows: front feet 0.12 m higher relative to their hips than rear feet.
+  const auto front = task.gait().Foot(0, 0.0, 0.3, off[0]);
+  const auto rear = task.gait().Foot(3, 0.0, 0.3, off[3]);
+  EXPECT_NEAR(rear[1] - front[1], 0.24, 1e-9);
 }
 
 }  // namespace
