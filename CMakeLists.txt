@@ -39,6 +39,8 @@ add_library(wbmppi
   src/task/gait.cc
   src/task/goal_sequence.cc
   src/task/walk_task.cc
+  src/estimation/sensors.cc
+  src/estimation/state_estimator.cc
   src/sim/mujoco_model.cc
   src/sim/mujoco_plant.cc
   src/sim/run_monitor.cc
@@ -51,8 +53,8 @@ add_library(wbmppi
 )
 target_include_directories(wbmppi PUBLIC include)
 target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads
-                      PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc apps/eval_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)

@@ -28,6 +28,16 @@ std::string ToJson(const RunSummary& s) {
   if (s.reached_top) j["reached_top"] = *s.reached_top;
   if (s.box_min_error_m) j["box_min_error_m"] = *s.box_min_error_m;
   if (s.box_final_error_m) j["box_final_error_m"] = *s.box_final_error_m;
+  if (s.estimation) {
+    const EstimationStats& e = *s.estimation;
+    j["estimation"] = {{"position_rms_m", e.position_rms_m},
+                       {"attitude_rms_deg", e.attitude_rms_deg},
+                       {"linear_velocity_rms_mps", e.linear_velocity_rms_mps},
+                       {"angular_velocity_rms_radps", e.angular_velocity_rms_radps},
+                       {"joint_velocity_rms_radps", e.joint_velocity_rms_radps},
+                       {"position_max_m", e.position_max_m},
+                       {"rejected_measurements", e.rejected_measurements}};
+  }
   if (s.realtime) {
     j["achieved_rate_hz"] = s.realtime->achieved_rate_hz;
     j["latency_ms_p50"] = s.realtime->latency_ms_p50;
@@ -61,6 +71,15 @@ std::string ToText(const RunSummary& s) {
     text += buf;
   }
   text += "\n";
+  if (s.estimation) {
+    std::snprintf(buf, sizeof(buf),
+                  "  estimation RMS: position %.4f m, attitude %.3f deg, velocity %.3f m/s, angular "
+                  "%.3f rad/s, joints %.3f rad/s; %ld rejected\n",
+                  s.estimation->position_rms_m, s.estimation->attitude_rms_deg,
+                  s.estimation->linear_velocity_rms_mps, s.estimation->angular_velocity_rms_radps,
+                  s.estimation->joint_velocity_rms_radps, s.estimation->rejected_measurements);
+    text += buf;
+  }
   if (s.realtime) {
     std::snprintf(buf, sizeof(buf),
                   "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "

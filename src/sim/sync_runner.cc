@@ -1,6 +1,8 @@
 #include "wbmppi/sim/sync_runner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "wbmppi/sim/run_monitor.h"
@@ -14,7 +16,57 @@ SyncRunner::SyncRunner(const RunConfig& config) : config_(config), plant_(config
   task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
   planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);
   planner_->ResetPlan(plant_.data()->ctrl, plant_.time());
+  if (config.estimator.enabled) {
+    sensors_ = std::make_unique<SimulatedSensors>(plant_.model(), config.estimator.sensors);
+    estimator_ = std::make_unique<StateEstimator>(planner_model_.get(), config.estimator);
+    estimator_->Reset(plant_.data()->qpos);
+  }
 }
+
+namespace {
+
+// Accumulates squared estimation errors against the plant's truth.
+class EstimationErrors {
+ public:
+  void Add(const mjModel* m, const double* est_qpos, const double* est_qvel, const mjData* truth) {
+    double dp = 0, dv = 0, dw = 0, dq = 0;
+    for (int i = 0; i < 3; ++i) {
+      dp += std::pow(est_qpos[i] - truth->qpos[i], 2);
+      dv += std::pow(est_qvel[i] - truth->qvel[i], 2);
+      dw += std::pow(est_qvel[3 + i] - truth->qvel[3 + i], 2);
+    }
+    double qe[4], qt[4] = {truth->qpos[3], -truth->qpos[4], -truth->qpos[5], -truth->qpos[6]};
+    mju_mulQuat(qe, qt, est_qpos + 3);
+    const double angle = 2 * std::atan2(std::sqrt(qe[1] * qe[1] + qe[2] * qe[2] + qe[3] * qe[3]),
+                                        std::abs(qe[0]));
+    for (int i = 6; i < m->nv && i < 18; ++i) dq += std::pow(est_qvel[i] - truth->qvel[i], 2) / 12;
+    sum_p_ += dp;
+    sum_v_ += dv;
+    sum_w_ += dw;
+    sum_a_ += angle * angle;
+    sum_q_ += dq;
+    max_p_ = std::max(max_p_, std::sqrt(dp));
+    ++n_;
+  }
+  EstimationStats Stats(long rejected) const {
+    EstimationStats s;
+    const double n = std::max(1L, n_);
+    s.position_rms_m = std::sqrt(sum_p_ / n);
+    s.attitude_rms_deg = std::sqrt(sum_a_ / n) * 180 / M_PI;
+    s.linear_velocity_rms_mps = std::sqrt(sum_v_ / n);
+    s.angular_velocity_rms_radps = std::sqrt(sum_w_ / n);
+    s.joint_velocity_rms_radps = std::sqrt(sum_q_ / n);
+    s.position_max_m = max_p_;
+    s.rejected_measurements = rejected;
+    return s;
+  }
+
+ private:
+  double sum_p_ = 0, sum_v_ = 0, sum_w_ = 0, sum_a_ = 0, sum_q_ = 0, max_p_ = 0;
+  long n_ = 0;
+};
+
+}  // namespace
 
 RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop) {
   const RunSettings& rs = config_.run;
@@ -24,6 +76,10 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   const mjData* d = plant_.data();
   const double t_start = d->time;
   std::vector<double> u(plant_.model()->nu);
+  const mjModel* pm = plant_.model();
+  std::vector<double> est_qpos(d->qpos, d->qpos + pm->nq), est_qvel(d->qvel, d->qvel + pm->nv);
+  SensorSample sample;
+  EstimationErrors errors;
 
   for (long it = 0;; ++it) {
     if (t_start + it * period >= t_start + rs.duration_s - 1e-9) break;
@@ -31,9 +87,16 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       monitor.summary().interrupted = true;
       break;
     }
-    task_->Observe(d->qpos, d->time);
+    const double* qpos = d->qpos;
+    const double* qvel = d->qvel;
+    if (estimator_) {
+      estimator_->State(est_qpos.data(), est_qvel.data());
+      qpos = est_qpos.data();
+      qvel = est_qvel.data();
+    }
+    task_->Observe(qpos, d->time);
     const auto t0 = std::chrono::steady_clock::now();
-    const Plan& plan = planner_->Iterate(d->qpos, d->qvel, d->time);
+    const Plan& plan = planner_->Iterate(qpos, qvel, d->time);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     monitor.AddPlanningTime(ms);
@@ -53,14 +116,23 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       log->Write(row);
     }
     const double t_next = t_start + (it + 1) * period;
-    while (d->time < t_next - 1e-9) plant_.Step(plan);
+    while (d->time < t_next - 1e-9) {
+      plant_.Step(plan);
+      if (!estimator_) continue;
+      sensors_->Sample(pm, d, &sample);
+      estimator_->Update(sample, pm->opt.timestep);
+      estimator_->State(est_qpos.data(), est_qvel.data());
+      errors.Add(pm, est_qpos.data(), est_qvel.data(), d);
+    }
     const bool fell = monitor.Update(plant_, task_->goals().index(), task_->goals().completed());
     if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     if (progress)
       progress(Progress{d->time, task_->goals().index(), task_->goals().size(),
                         monitor.summary().final_position_error_m, ms});
   }
-  return monitor.Finish();
+  RunSummary summary = monitor.Finish();
+  if (estimator_) summary.estimation = errors.Stats(estimator_->rejected());
+  return summary;
 }
 
 }  // namespace wbmppi

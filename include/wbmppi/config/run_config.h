@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
@@ -99,6 +100,7 @@ struct RunConfig {
   SceneConfig scene;
   MppiConfig planner;
   WalkTaskConfig task;
+  EstimatorConfig estimator;
   RunSettings run;
 };
 
@@ -108,6 +110,7 @@ void Visit(V& v, RunConfig& c) {
   v.Struct("scene", c.scene);
   v.Struct("planner", c.planner);
   v.Struct("task", c.task);
+  v.Struct("estimator", c.estimator);
   v.Struct("run", c.run);
 }
 

@@ -17,6 +17,17 @@ struct RealtimeStats {
   double realtime_factor = 0;  ///< plant time / wall time (1 = kept up)
 };
 
+/// Estimation error against the plant's truth, sampled at every plant step (runs with an estimator).
+struct EstimationStats {
+  double position_rms_m = 0;
+  double attitude_rms_deg = 0;
+  double linear_velocity_rms_mps = 0;
+  double angular_velocity_rms_radps = 0;
+  double joint_velocity_rms_radps = 0;  ///< per joint
+  double position_max_m = 0;
+  long rejected_measurements = 0;
+};
+
 /// What a run achieved; written as summary.json.
 struct RunSummary {
   bool success = false;  ///< final goal within success_radius at the end, reached, and no fall
@@ -40,6 +51,7 @@ struct RunSummary {
   std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
   std::optional<double> box_final_error_m;
   std::optional<RealtimeStats> realtime;  ///< present for real-time runs
+  std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
 };
 
 /// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.

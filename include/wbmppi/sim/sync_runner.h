@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/estimation/sensors.h"
+#include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/mujoco_plant.h"
@@ -26,6 +28,8 @@ struct Progress {
 };
 using ProgressFn = std::function<void(const Progress&)>;
 
+/// With `estimator.enabled`, the planner and the goal logic see the StateEstimator's estimate built from
+/// SimulatedSensors at every plant step; the plant's truth is used only for scoring.
 /// Builds plant, planner and task from a RunConfig and runs them in lock step: every iteration
 /// plans from the plant's true state at time t, then advances the plant to t + 1/rate_hz, applying
 /// the time-indexed plan at each plant step. Deterministic for a given config and seed, whatever
@@ -51,6 +55,8 @@ class SyncRunner {
   ModelPtr planner_model_;
   std::unique_ptr<WalkTask> task_;
   std::unique_ptr<MppiPlanner> planner_;
+  std::unique_ptr<SimulatedSensors> sensors_;
+  std::unique_ptr<StateEstimator> estimator_;
 };
 
 }  // namespace wbmppi

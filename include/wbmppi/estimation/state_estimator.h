@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// Full-state estimator: an error-state EKF on trunk position, velocity, attitude and gyro bias, fusing
+/// IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper SS III-C, S7).
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+#include "wbmppi/config/fields.h"
+#include "wbmppi/estimation/sensors.h"
+#include "wbmppi/sim/mujoco_model.h"
+
+namespace wbmppi {
+
+struct EstimatorConfig {
+  bool enabled = false;              ///< plan from the estimate instead of the true state
+  double accel_noise = 0.5;          ///< process noise on velocity [m/s^2 / sqrt(Hz)]
+  double gyro_noise = 0.02;          ///< process noise on attitude [rad/s / sqrt(Hz)]
+  double bias_walk = 1e-3;           ///< gyro bias random walk [rad/s^2 / sqrt(Hz)]
+  double mocap_position_noise = 0.002;  ///< measurement std [m]
+  double mocap_attitude_noise = 0.005;  ///< measurement std [rad]
+  double leg_velocity_noise = 0.1;   ///< std of the leg-kinematics body velocity [m/s]
+  double gate_chi2 = 40.0;           ///< innovations with a larger Mahalanobis^2 are rejected
+  SensorConfig sensors;
+};
+
+template <class V>
+void Visit(V& v, EstimatorConfig& c) {
+  v.Bool("enabled", c.enabled);
+  v.Double("accel_noise", c.accel_noise, 1e-6, 100.0);
+  v.Double("gyro_noise", c.gyro_noise, 1e-6, 10.0);
+  v.Double("bias_walk", c.bias_walk, 1e-9, 1.0);
+  v.Double("mocap_position_noise", c.mocap_position_noise, 1e-6, 1.0);
+  v.Double("mocap_attitude_noise", c.mocap_attitude_noise, 1e-6, 1.0);
+  v.Double("leg_velocity_noise", c.leg_velocity_noise, 1e-4, 10.0);
+  v.Double("gate_chi2", c.gate_chi2, 1.0, 1e9);
+  v.Struct("sensors", c.sensors);
+}
+
+/// Runs at the sensor rate (Update once per plant step). Joint angles and velocities come straight from
+/// the encoders, angular velocity from the bias-corrected gyro, the box pose from its mocap (velocity by
+/// differencing). Allocation-free after construction (fixed-size Eigen).
+class StateEstimator {
+ public:
+  using Vec3 = Eigen::Vector3d;
+  using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+  /// @param model a model with the robot's layout (the planner model): used for leg kinematics.
+  StateEstimator(const mjModel* model, const EstimatorConfig& config);
+
+  /// Initialises the nominal state from a pose (qpos layout of `model`), zero velocity.
+  void Reset(const double* qpos);
+
+  /// One estimator step: IMU propagation over dt [s], then leg-velocity and (if present) mocap updates.
+  void Update(const SensorSample& s, double dt);
+
+  /// The estimate as qpos / qvel of the model's layout.
+  void State(double* qpos, double* qvel) const;
+
+  const Vec3& position() const { return p_; }
+  const Vec3& velocity() const { return v_; }
+  const Eigen::Quaterniond& attitude() const { return q_; }
+  const Vec3& gyro_bias() const { return b_; }
+  const Mat12& covariance() const { return P_; }
+  long rejected() const { return rejected_; }
+
+  /// Kalman update with measurement z, prediction h, Jacobian H (m x 12) and noise std; gated.
+  /// Returns false (and counts a rejection) for non-finite or gated-out measurements.
+  template <int M>
+  bool Correct(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, 12>& H,
+               double noise_std);
+
+ private:
+  void Inject(const Eigen::Matrix<double, 12, 1>& dx);
+  bool LegVelocity(const SensorSample& s, Vec3* v_body);
+
+  EstimatorConfig config_;
+  ModelPtr model_;
+  DataPtr scratch_;  // leg kinematics with the trunk at the origin
+  std::array<int, 12> joint_qpos_{}, joint_dof_{};
+  std::array<int, 4> foot_geom_{};
+  int root_qpos_ = 0, root_dof_ = 0, box_qpos_ = -1, box_dof_ = -1;
+  std::vector<double> jac_;  // 3 x nv
+  Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero(), b_ = Vec3::Zero(), omega_ = Vec3::Zero();
+  Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
+  Mat12 P_ = Mat12::Identity() * 1e-2;
+  std::array<double, 12> q_joint_{}, qd_joint_{};
+  Vec3 box_p_ = Vec3::Zero(), box_v_ = Vec3::Zero();
+  double box_time_ = -1;
+  long rejected_ = 0;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,87 @@
+#include "wbmppi/estimation/sensors.h"
+
+#include <cmath>
+#include <string>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+SimulatedSensors::SimulatedSensors(const mjModel* m, const SensorConfig& config)
+    : config_(config), noise_(config.seed, 0, 0) {
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  if (trunk < 0 || m->body_jntadr[trunk] < 0) throw ConfigError("sensors: plant has no free 'trunk'");
+  root_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk]];
+  root_dof_ = m->jnt_dofadr[m->body_jntadr[trunk]];
+  const int box = mj_name2id(m, mjOBJ_BODY, "box");
+  if (box >= 0 && m->body_jntadr[box] >= 0) box_qpos_ = m->jnt_qposadr[m->body_jntadr[box]];
+  if (m->nu != 12) throw ConfigError("sensors: 12 joint actuators expected");
+  for (int i = 0; i < 12; ++i) {
+    const int j = m->actuator_trnid[2 * i];
+    joint_qpos_[i] = m->jnt_qposadr[j];
+    joint_dof_[i] = m->jnt_dofadr[j];
+  }
+  static const char* kFeet[4] = {"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
+  for (int f = 0; f < 4; ++f) {
+    foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
+    if (foot_geom_[f] < 0) throw ConfigError(std::string("sensors: plant has no geom ") + kFeet[f]);
+  }
+}
+
+void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* out) {
+  const SensorConfig& c = config_;
+  const double* p = d->qpos + root_qpos_;
+  const double* v = d->qvel + root_dof_;
+  out->time = d->time;
+  // Pose history for latency.
+  auto& h = history_[steps_ % kHistory];
+  for (int i = 0; i < 7; ++i) h[i] = p[i];
+  for (int i = 0; i < 3; ++i) h[7 + i] = box_qpos_ >= 0 ? d->qpos[box_qpos_ + i] : 0.0;
+  const long lag = std::min<long>(kHistory - 1, std::lround(c.mocap_latency_s / m->opt.timestep));
+  const auto& old = history_[(steps_ - std::min(lag, steps_)) % kHistory];
+  ++steps_;
+
+  const bool dropped = c.mocap_dropout_start_s >= 0 && d->time >= c.mocap_dropout_start_s &&
+                       d->time < c.mocap_dropout_start_s + c.mocap_dropout_s;
+  out->mocap = false;
+  if (d->time >= next_mocap_ - 1e-9) {
+    next_mocap_ += 1.0 / c.mocap_rate_hz;
+    if (!dropped) {
+      out->mocap = true;
+      for (int i = 0; i < 3; ++i) out->mocap_position[i] = old[i] + c.mocap_position_noise * noise_.Normal();
+      for (int i = 0; i < 3; ++i) out->box_position[i] = old[7 + i] + c.mocap_position_noise * noise_.Normal();
+      double dq[3] = {c.mocap_attitude_noise * noise_.Normal(), c.mocap_attitude_noise * noise_.Normal(),
+                      c.mocap_attitude_noise * noise_.Normal()};
+      double qtrue[4] = {old[3], old[4], old[5], old[6]};
+      double q[4];
+      mju_copy4(q, qtrue);
+      mju_quatIntegrate(q, dq, 1.0);
+      for (int i = 0; i < 4; ++i) out->mocap_quat[i] = q[i];
+    }
+  }
+  // IMU: gyro = body angular velocity (MuJoCo's free-joint angular velocity is in the body frame).
+  for (int i = 0; i < 3; ++i)
+    out->gyro[i] = v[3 + i] + c.gyro_bias[i] + c.gyro_noise * noise_.Normal();
+  // Accelerometer: specific force R^T (a - g), a from the change of world velocity over one step.
+  double a[3] = {0, 0, 0};
+  if (have_last_)
+    for (int i = 0; i < 3; ++i) a[i] = (v[i] - last_velocity_[i]) / m->opt.timestep;
+  for (int i = 0; i < 3; ++i) last_velocity_[i] = v[i];
+  have_last_ = true;
+  a[2] -= m->opt.gravity[2];
+  double qinv[4] = {p[3], -p[4], -p[5], -p[6]};
+  double ab[3];
+  mju_rotVecQuat(ab, a, qinv);
+  for (int i = 0; i < 3; ++i) out->accel[i] = ab[i] + c.accel_noise * noise_.Normal();
+  for (int i = 0; i < 12; ++i) {
+    out->q[i] = d->qpos[joint_qpos_[i]] + c.encoder_noise * noise_.Normal();
+    out->qd[i] = d->qvel[joint_dof_[i]] + c.encoder_velocity_noise * noise_.Normal();
+  }
+  out->contact = {false, false, false, false};
+  for (int k = 0; k < d->ncon; ++k)
+    for (int f = 0; f < 4; ++f)
+      if (d->contact[k].geom1 == foot_geom_[f] || d->contact[k].geom2 == foot_geom_[f])
+        out->contact[f] = true;
+}
+
+}  // namespace wbmppi
