@@ -62,7 +62,7 @@ int RunCommand(const RunOptions& o) {
     throw wbmppi::ConfigError("cannot create output folder '" + out.string() +
                               "': " + ec.message());
   WriteFile(out / "config.yaml", wbmppi::ToYaml(config));
-  wbmppi::RunLog log((out / "log.csv").string(), plant_model);
+  wbmppi::RunLog log((out / "log.csv").string(), plant_model, config.estimator.enabled);
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);

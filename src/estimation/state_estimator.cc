@@ -188,7 +188,29 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
     // Position and attitude have different noise: scale the attitude rows to the position std.
     innovation.segment<3>(3) *= sp / sa;
     H.block<3, 3>(3, 6) *= sp / sa;
-    Correct<6>(innovation, H, sp);
+    if (Correct<6>(innovation, H, sp)) {
+      mocap_rejected_in_row_ = 0;
+    } else if (pm.allFinite() && qm.coeffs().allFinite()) {
+      // Rejected but finite: if the rejected samples agree with each other, the estimate has drifted
+      // (e.g. through a dropout), not the measurement: re-anchor after a few of them.
+      const bool consistent = mocap_rejected_in_row_ == 0 || (pm - last_rejected_p_).norm() < 0.05;
+      mocap_rejected_in_row_ = consistent ? mocap_rejected_in_row_ + 1 : 1;
+      last_rejected_p_ = pm;
+      if (mocap_rejected_in_row_ >= config_.mocap_reset_after) {
+        p_ = pm;
+        q_ = qm.normalized();
+        P_.block<3, 3>(0, 0) = Mat3::Identity() * sp * sp;
+        P_.block<3, 3>(6, 6) = Mat3::Identity() * sa * sa;
+        P_.block<3, 9>(0, 3).setZero();
+        P_.block<9, 3>(3, 0).setZero();
+        P_.block<3, 3>(6, 9).setZero();
+        P_.block<3, 3>(9, 6).setZero();
+        P_.block<3, 3>(3, 6).setZero();
+        P_.block<3, 3>(6, 3).setZero();
+        mocap_rejected_in_row_ = 0;
+        ++resets_;
+      }
+    }
     if (box_qpos_ >= 0) {
       const Vec3 bp(s.box_position[0], s.box_position[1], s.box_position[2]);
       if (bp.allFinite()) {

@@ -1,5 +1,7 @@
 #include "wbmppi/sim/run_log.h"
 
+#include <cmath>
+
 #include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
@@ -35,7 +37,8 @@ std::vector<std::string> JointColumns(const mjModel* m, bool velocity) {
 
 }  // namespace
 
-RunLog::RunLog(const std::string& path, const mjModel* m) : nq_(m->nq), nv_(m->nv), nu_(m->nu) {
+RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
+    : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw ConfigError("cannot open log file '" + path + "' for writing");
   std::fprintf(file_, "time,phase,goal_x,goal_y,goal_z");
@@ -45,7 +48,9 @@ RunLog::RunLog(const std::string& path, const mjModel* m) : nq_(m->nq), nv_(m->n
     const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
     std::fprintf(file_, ",u_%s", n ? n : std::to_string(i).c_str());
   }
-  std::fprintf(file_, ",cost_nominal,cost_best,planning_ms\n");
+  std::fprintf(file_, ",cost_nominal,cost_best,planning_ms");
+  if (estimate_) std::fprintf(file_, ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz");
+  std::fprintf(file_, "\n");
   std::fflush(file_);
 }
 
@@ -58,7 +63,10 @@ void RunLog::Write(const LogRow& r) {
   for (int i = 0; i < nq_; ++i) std::fprintf(file_, ",%.6g", r.qpos[i]);
   for (int i = 0; i < nv_; ++i) std::fprintf(file_, ",%.6g", r.qvel[i]);
   for (int i = 0; i < nu_; ++i) std::fprintf(file_, ",%.6g", r.ctrl[i]);
-  std::fprintf(file_, ",%.6g,%.6g,%.4f\n", r.cost_nominal, r.cost_best, r.planning_ms);
+  std::fprintf(file_, ",%.6g,%.6g,%.4f", r.cost_nominal, r.cost_best, r.planning_ms);
+  if (estimate_)
+    for (int i = 0; i < 10; ++i) std::fprintf(file_, ",%.6g", r.estimate ? r.estimate[i] : NAN);
+  std::fprintf(file_, "\n");
   std::fflush(file_);
 }
 

@@ -113,6 +113,12 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       row.cost_nominal = planner_->nominal_cost();
       row.cost_best = planner_->best_cost();
       row.planning_ms = ms;
+      double est[10];
+      if (estimator_) {
+        for (int i = 0; i < 7; ++i) est[i] = est_qpos[i];
+        for (int i = 0; i < 3; ++i) est[7 + i] = est_qvel[i];
+        row.estimate = est;
+      }
       log->Write(row);
     }
     const double t_next = t_start + (it + 1) * period;

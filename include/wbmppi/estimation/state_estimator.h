@@ -24,6 +24,9 @@ struct EstimatorConfig {
   double mocap_attitude_noise = 0.005;  ///< measurement std [rad]
   double leg_velocity_noise = 0.1;   ///< std of the leg-kinematics body velocity [m/s]
   double gate_chi2 = 40.0;           ///< innovations with a larger Mahalanobis^2 are rejected
+  /// After this many consecutive gated-out mocap samples (which agree with each other, e.g. after a
+  /// dropout during which the estimate drifted) the pose is re-anchored to mocap.
+  int mocap_reset_after = 5;
   SensorConfig sensors;
 };
 
@@ -37,6 +40,7 @@ void Visit(V& v, EstimatorConfig& c) {
   v.Double("mocap_attitude_noise", c.mocap_attitude_noise, 1e-6, 1.0);
   v.Double("leg_velocity_noise", c.leg_velocity_noise, 1e-4, 10.0);
   v.Double("gate_chi2", c.gate_chi2, 1.0, 1e9);
+  v.Int("mocap_reset_after", c.mocap_reset_after, 1, 1000000);
   v.Struct("sensors", c.sensors);
 }
 
@@ -66,6 +70,8 @@ class StateEstimator {
   const Vec3& gyro_bias() const { return b_; }
   const Mat12& covariance() const { return P_; }
   long rejected() const { return rejected_; }
+  /// Number of times the pose was re-anchored to mocap.
+  long resets() const { return resets_; }
 
   /// Kalman update with measurement z, prediction h, Jacobian H (m x 12) and noise std; gated.
   /// Returns false (and counts a rejection) for non-finite or gated-out measurements.
@@ -91,6 +97,9 @@ class StateEstimator {
   Vec3 box_p_ = Vec3::Zero(), box_v_ = Vec3::Zero();
   double box_time_ = -1;
   long rejected_ = 0;
+  long resets_ = 0;
+  int mocap_rejected_in_row_ = 0;
+  Vec3 last_rejected_p_ = Vec3::Zero();
 };
 
 }  // namespace wbmppi

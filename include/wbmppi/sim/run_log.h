@@ -21,6 +21,7 @@ struct LogRow {
   double cost_nominal = 0;
   double cost_best = 0;
   double planning_ms = 0;
+  const double* estimate = nullptr;  ///< est. trunk x y z qw qx qy qz vx vy vz (logs with an estimator)
 };
 
 /// CSV with a header naming every column (time, phase, goal, qpos by joint, qvel by joint, ctrl by
@@ -29,7 +30,8 @@ struct LogRow {
 class RunLog {
  public:
   /// Opens `path` for writing; throws ConfigError if it cannot.
-  RunLog(const std::string& path, const mjModel* model);
+  /// @param estimate add the estimator's trunk pose and velocity columns (est_*) beside the truth.
+  RunLog(const std::string& path, const mjModel* model, bool estimate = false);
   ~RunLog();
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
@@ -39,6 +41,7 @@ class RunLog {
  private:
   std::FILE* file_ = nullptr;
   int nq_ = 0, nv_ = 0, nu_ = 0;
+  bool estimate_ = false;
 };
 
 }  // namespace wbmppi
