@@ -10,7 +10,8 @@ namespace wbmppi {
 SimulatedSensors::SimulatedSensors(const mjModel* m, const SensorConfig& config)
     : config_(config), noise_(config.seed, 0, 0) {
   const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
-  if (trunk < 0 || m->body_jntadr[trunk] < 0) throw ConfigError("sensors: plant has no free 'trunk'");
+  if (trunk < 0 || m->body_jntadr[trunk] < 0)
+    throw ConfigError("sensors: plant has no free 'trunk'");
   root_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk]];
   root_dof_ = m->jnt_dofadr[m->body_jntadr[trunk]];
   const int box = mj_name2id(m, mjOBJ_BODY, "box");
@@ -48,9 +49,12 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
     next_mocap_ += 1.0 / c.mocap_rate_hz;
     if (!dropped) {
       out->mocap = true;
-      for (int i = 0; i < 3; ++i) out->mocap_position[i] = old[i] + c.mocap_position_noise * noise_.Normal();
-      for (int i = 0; i < 3; ++i) out->box_position[i] = old[7 + i] + c.mocap_position_noise * noise_.Normal();
-      double dq[3] = {c.mocap_attitude_noise * noise_.Normal(), c.mocap_attitude_noise * noise_.Normal(),
+      for (int i = 0; i < 3; ++i)
+        out->mocap_position[i] = old[i] + c.mocap_position_noise * noise_.Normal();
+      for (int i = 0; i < 3; ++i)
+        out->box_position[i] = old[7 + i] + c.mocap_position_noise * noise_.Normal();
+      double dq[3] = {c.mocap_attitude_noise * noise_.Normal(),
+                      c.mocap_attitude_noise * noise_.Normal(),
                       c.mocap_attitude_noise * noise_.Normal()};
       double qtrue[4] = {old[3], old[4], old[5], old[6]};
       double q[4];

@@ -20,7 +20,8 @@ Mat3 Skew(const Vec3& w) {
 
 Eigen::Quaterniond Exp(const Vec3& dtheta) {
   const double a = dtheta.norm();
-  if (a < 1e-12) return Eigen::Quaterniond(1, 0.5 * dtheta.x(), 0.5 * dtheta.y(), 0.5 * dtheta.z()).normalized();
+  if (a < 1e-12)
+    return Eigen::Quaterniond(1, 0.5 * dtheta.x(), 0.5 * dtheta.y(), 0.5 * dtheta.z()).normalized();
   const Vec3 axis = dtheta / a;
   return Eigen::Quaterniond(Eigen::AngleAxisd(a, axis));
 }
@@ -39,7 +40,8 @@ StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config) 
   model_ = ModelPtr(mj_copyModel(nullptr, m));
   scratch_ = DataPtr(mj_makeData(model_.get()));
   const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
-  if (trunk < 0 || m->body_jntadr[trunk] < 0) throw ConfigError("estimator: model has no free 'trunk'");
+  if (trunk < 0 || m->body_jntadr[trunk] < 0)
+    throw ConfigError("estimator: model has no free 'trunk'");
   root_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk]];
   root_dof_ = m->jnt_dofadr[m->body_jntadr[trunk]];
   const int box = mj_name2id(m, mjOBJ_BODY, "box");
@@ -56,7 +58,8 @@ StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config) 
   static const char* kFeet[4] = {"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
   for (int f = 0; f < 4; ++f) {
     foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
-    if (foot_geom_[f] < 0) throw ConfigError(std::string("estimator: model has no geom ") + kFeet[f]);
+    if (foot_geom_[f] < 0)
+      throw ConfigError(std::string("estimator: model has no geom ") + kFeet[f]);
   }
   jac_.assign(3 * m->nv, 0.0);
   mj_resetData(model_.get(), scratch_.get());
@@ -179,8 +182,8 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
     const Eigen::Quaterniond qm(s.mocap_quat[0], s.mocap_quat[1], s.mocap_quat[2], s.mocap_quat[3]);
     Eigen::Matrix<double, 6, 1> innovation;
     innovation.segment<3>(0) = pm - p_;
-    innovation.segment<3>(3) = qm.coeffs().allFinite() ? Log(q_.conjugate() * qm.normalized())
-                                                       : Vec3::Constant(NAN);
+    innovation.segment<3>(3) =
+        qm.coeffs().allFinite() ? Log(q_.conjugate() * qm.normalized()) : Vec3::Constant(NAN);
     Eigen::Matrix<double, 6, 12> H = Eigen::Matrix<double, 6, 12>::Zero();
     H.block<3, 3>(0, 0).setIdentity();
     H.block<3, 3>(3, 6).setIdentity();
@@ -191,8 +194,8 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
     if (Correct<6>(innovation, H, sp)) {
       mocap_rejected_in_row_ = 0;
     } else if (pm.allFinite() && qm.coeffs().allFinite()) {
-      // Rejected but finite: if the rejected samples agree with each other, the estimate has drifted
-      // (e.g. through a dropout), not the measurement: re-anchor after a few of them.
+      // Rejected but finite: if the rejected samples agree with each other, the estimate has
+      // drifted (e.g. through a dropout), not the measurement: re-anchor after a few of them.
       const bool consistent = mocap_rejected_in_row_ == 0 || (pm - last_rejected_p_).norm() < 0.05;
       mocap_rejected_in_row_ = consistent ? mocap_rejected_in_row_ + 1 : 1;
       last_rejected_p_ = pm;

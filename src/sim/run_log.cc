@@ -49,7 +49,8 @@ RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
     std::fprintf(file_, ",u_%s", n ? n : std::to_string(i).c_str());
   }
   std::fprintf(file_, ",cost_nominal,cost_best,planning_ms");
-  if (estimate_) std::fprintf(file_, ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz");
+  if (estimate_)
+    std::fprintf(file_, ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz");
   std::fprintf(file_, "\n");
   std::fflush(file_);
 }

@@ -72,12 +72,13 @@ std::string ToText(const RunSummary& s) {
   }
   text += "\n";
   if (s.estimation) {
-    std::snprintf(buf, sizeof(buf),
-                  "  estimation RMS: position %.4f m, attitude %.3f deg, velocity %.3f m/s, angular "
-                  "%.3f rad/s, joints %.3f rad/s; %ld rejected\n",
-                  s.estimation->position_rms_m, s.estimation->attitude_rms_deg,
-                  s.estimation->linear_velocity_rms_mps, s.estimation->angular_velocity_rms_radps,
-                  s.estimation->joint_velocity_rms_radps, s.estimation->rejected_measurements);
+    std::snprintf(
+        buf, sizeof(buf),
+        "  estimation RMS: position %.4f m, attitude %.3f deg, velocity %.3f m/s, angular "
+        "%.3f rad/s, joints %.3f rad/s; %ld rejected\n",
+        s.estimation->position_rms_m, s.estimation->attitude_rms_deg,
+        s.estimation->linear_velocity_rms_mps, s.estimation->angular_velocity_rms_radps,
+        s.estimation->joint_velocity_rms_radps, s.estimation->rejected_measurements);
     text += buf;
   }
   if (s.realtime) {

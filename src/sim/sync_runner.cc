@@ -37,8 +37,8 @@ class EstimationErrors {
     }
     double qe[4], qt[4] = {truth->qpos[3], -truth->qpos[4], -truth->qpos[5], -truth->qpos[6]};
     mju_mulQuat(qe, qt, est_qpos + 3);
-    const double angle = 2 * std::atan2(std::sqrt(qe[1] * qe[1] + qe[2] * qe[2] + qe[3] * qe[3]),
-                                        std::abs(qe[0]));
+    const double angle =
+        2 * std::atan2(std::sqrt(qe[1] * qe[1] + qe[2] * qe[2] + qe[3] * qe[3]), std::abs(qe[0]));
     for (int i = 6; i < m->nv && i < 18; ++i) dq += std::pow(est_qvel[i] - truth->qvel[i], 2) / 12;
     sum_p_ += dp;
     sum_v_ += dv;

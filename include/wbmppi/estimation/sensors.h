@@ -14,18 +14,18 @@
 namespace wbmppi {
 
 struct SensorConfig {
-  std::uint64_t seed = 7;               ///< noise seed (independent of the planner's)
-  double mocap_rate_hz = 100;           ///< motion capture rate
-  double mocap_position_noise = 0.0005; ///< std [m]
-  double mocap_attitude_noise = 0.002;  ///< std per axis [rad]
-  double mocap_latency_s = 0.0;         ///< age of a mocap sample when it arrives [s]
-  double mocap_dropout_start_s = -1;    ///< mocap silent from this time... (< 0: never)
-  double mocap_dropout_s = 0.5;         ///< ...for this long [s]
-  double gyro_noise = 0.005;            ///< std [rad/s]
+  std::uint64_t seed = 7;                ///< noise seed (independent of the planner's)
+  double mocap_rate_hz = 100;            ///< motion capture rate
+  double mocap_position_noise = 0.0005;  ///< std [m]
+  double mocap_attitude_noise = 0.002;   ///< std per axis [rad]
+  double mocap_latency_s = 0.0;          ///< age of a mocap sample when it arrives [s]
+  double mocap_dropout_start_s = -1;     ///< mocap silent from this time... (< 0: never)
+  double mocap_dropout_s = 0.5;          ///< ...for this long [s]
+  double gyro_noise = 0.005;             ///< std [rad/s]
   std::vector<double> gyro_bias = {0.01, -0.008, 0.005};  ///< constant bias [rad/s]
-  double accel_noise = 0.05;            ///< std [m/s^2]
-  double encoder_noise = 1e-4;          ///< joint angle std [rad]
-  double encoder_velocity_noise = 0.02; ///< joint velocity std [rad/s]
+  double accel_noise = 0.05;                              ///< std [m/s^2]
+  double encoder_noise = 1e-4;                            ///< joint angle std [rad]
+  double encoder_velocity_noise = 0.02;                   ///< joint velocity std [rad/s]
 };
 
 template <class V>
@@ -57,8 +57,8 @@ struct SensorSample {
   std::array<bool, 4> contact{};         ///< foot contact FR, FL, RR, RL
 };
 
-/// Reads the plant's true state into noisy sensor samples. Call once per plant step. Allocation-free after
-/// construction.
+/// Reads the plant's true state into noisy sensor samples. Call once per plant step.
+/// Allocation-free after construction.
 class SimulatedSensors {
  public:
   SimulatedSensors(const mjModel* plant, const SensorConfig& config);

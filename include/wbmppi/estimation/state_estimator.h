@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Full-state estimator: an error-state EKF on trunk position, velocity, attitude and gyro bias, fusing
-/// IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper SS III-C, S7).
+/// Full-state estimator: an error-state EKF on trunk position, velocity, attitude and gyro bias,
+/// fusing IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper SS
+/// III-C, S7).
 
 #include <mujoco/mujoco.h>
 
@@ -16,14 +17,14 @@
 namespace wbmppi {
 
 struct EstimatorConfig {
-  bool enabled = false;              ///< plan from the estimate instead of the true state
-  double accel_noise = 0.5;          ///< process noise on velocity [m/s^2 / sqrt(Hz)]
-  double gyro_noise = 0.02;          ///< process noise on attitude [rad/s / sqrt(Hz)]
-  double bias_walk = 1e-3;           ///< gyro bias random walk [rad/s^2 / sqrt(Hz)]
+  bool enabled = false;                 ///< plan from the estimate instead of the true state
+  double accel_noise = 0.5;             ///< process noise on velocity [m/s^2 / sqrt(Hz)]
+  double gyro_noise = 0.02;             ///< process noise on attitude [rad/s / sqrt(Hz)]
+  double bias_walk = 1e-3;              ///< gyro bias random walk [rad/s^2 / sqrt(Hz)]
   double mocap_position_noise = 0.002;  ///< measurement std [m]
   double mocap_attitude_noise = 0.005;  ///< measurement std [rad]
-  double leg_velocity_noise = 0.1;   ///< std of the leg-kinematics body velocity [m/s]
-  double gate_chi2 = 40.0;           ///< innovations with a larger Mahalanobis^2 are rejected
+  double leg_velocity_noise = 0.1;      ///< std of the leg-kinematics body velocity [m/s]
+  double gate_chi2 = 40.0;              ///< innovations with a larger Mahalanobis^2 are rejected
   /// After this many consecutive gated-out mocap samples (which agree with each other, e.g. after a
   /// dropout during which the estimate drifted) the pose is re-anchored to mocap.
   int mocap_reset_after = 5;
@@ -44,9 +45,9 @@ void Visit(V& v, EstimatorConfig& c) {
   v.Struct("sensors", c.sensors);
 }
 
-/// Runs at the sensor rate (Update once per plant step). Joint angles and velocities come straight from
-/// the encoders, angular velocity from the bias-corrected gyro, the box pose from its mocap (velocity by
-/// differencing). Allocation-free after construction (fixed-size Eigen).
+/// Runs at the sensor rate (Update once per plant step). Joint angles and velocities come straight
+/// from the encoders, angular velocity from the bias-corrected gyro, the box pose from its mocap
+/// (velocity by differencing). Allocation-free after construction (fixed-size Eigen).
 class StateEstimator {
  public:
   using Vec3 = Eigen::Vector3d;
@@ -58,7 +59,8 @@ class StateEstimator {
   /// Initialises the nominal state from a pose (qpos layout of `model`), zero velocity.
   void Reset(const double* qpos);
 
-  /// One estimator step: IMU propagation over dt [s], then leg-velocity and (if present) mocap updates.
+  /// One estimator step: IMU propagation over dt [s], then leg-velocity and (if present) mocap
+  /// updates.
   void Update(const SensorSample& s, double dt);
 
   /// The estimate as qpos / qvel of the model's layout.

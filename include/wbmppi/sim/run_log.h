@@ -21,7 +21,8 @@ struct LogRow {
   double cost_nominal = 0;
   double cost_best = 0;
   double planning_ms = 0;
-  const double* estimate = nullptr;  ///< est. trunk x y z qw qx qy qz vx vy vz (logs with an estimator)
+  const double* estimate =
+      nullptr;  ///< est. trunk x y z qw qx qy qz vx vy vz (logs with an estimator)
 };
 
 /// CSV with a header naming every column (time, phase, goal, qpos by joint, qvel by joint, ctrl by

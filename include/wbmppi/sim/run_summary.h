@@ -17,7 +17,8 @@ struct RealtimeStats {
   double realtime_factor = 0;  ///< plant time / wall time (1 = kept up)
 };
 
-/// Estimation error against the plant's truth, sampled at every plant step (runs with an estimator).
+/// Estimation error against the plant's truth, sampled at every plant step (runs with an
+/// estimator).
 struct EstimationStats {
   double position_rms_m = 0;
   double attitude_rms_deg = 0;
@@ -50,7 +51,7 @@ struct RunSummary {
   std::optional<bool> reached_top;        ///< trunk reached run.require_height (climbs)
   std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
   std::optional<double> box_final_error_m;
-  std::optional<RealtimeStats> realtime;  ///< present for real-time runs
+  std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
 };
 

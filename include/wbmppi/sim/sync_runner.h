@@ -28,12 +28,12 @@ struct Progress {
 };
 using ProgressFn = std::function<void(const Progress&)>;
 
-/// With `estimator.enabled`, the planner and the goal logic see the StateEstimator's estimate built from
-/// SimulatedSensors at every plant step; the plant's truth is used only for scoring.
-/// Builds plant, planner and task from a RunConfig and runs them in lock step: every iteration
-/// plans from the plant's true state at time t, then advances the plant to t + 1/rate_hz, applying
-/// the time-indexed plan at each plant step. Deterministic for a given config and seed, whatever
-/// the thread count or machine speed.
+/// With `estimator.enabled`, the planner and the goal logic see the StateEstimator's estimate built
+/// from SimulatedSensors at every plant step; the plant's truth is used only for scoring. Builds
+/// plant, planner and task from a RunConfig and runs them in lock step: every iteration plans from
+/// the plant's true state at time t, then advances the plant to t + 1/rate_hz, applying the
+/// time-indexed plan at each plant step. Deterministic for a given config and seed, whatever the
+/// thread count or machine speed.
 class SyncRunner {
  public:
   /// Loads both models and builds everything; throws ConfigError on any inconsistency.
