@@ -60,3 +60,25 @@ TEST(WalkClosedLoopTest, RecoversFromALateralPush) {
 
 }  // namespace
 }  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+// The straight walk planned from the EKF's estimate (mocap 100 Hz, IMU and encoders 500 Hz, default
+// noise), scored against the truth: the goal is still reached and the estimate stays within the
+// paper-level accuracy (1 cm, 1 degree, 0.1 m/s RMS).
+TEST(WalkClosedLoopTest, WalksOnTheEstimatedState) {
+  RunConfig config = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                                   {"run.duration_s=4.5", "estimator.enabled=true"});
+  SyncRunner runner(config);
+  const RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell);
+  EXPECT_TRUE(s.success);
+  ASSERT_TRUE(s.estimation.has_value());
+  EXPECT_LE(s.estimation->position_rms_m, 0.01);
+  EXPECT_LE(s.estimation->attitude_rms_deg, 1.0);
+  EXPECT_LE(s.estimation->linear_velocity_rms_mps, 0.1);
+}
+
+}  // namespace
+}  // namespace wbmppi

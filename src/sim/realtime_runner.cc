@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/sim/run_monitor.h"
 #include "wbmppi/sim/triple_buffer.h"
 
@@ -36,6 +37,9 @@ struct PlanSample {
 }  // namespace
 
 RealtimeRunner::RealtimeRunner(const RunConfig& config) : config_(config), plant_(config) {
+  if (config.estimator.enabled)
+    throw ConfigError(
+        "field 'estimator.enabled': the estimator runs in synchronous mode only (run.realtime: false)");
   planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(planner_model_.get(), config.model.planner_solver);
   CheckCompatible(planner_model_.get(), plant_.model());
