@@ -76,9 +76,12 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
   double qinv[4] = {p[3], -p[4], -p[5], -p[6]};
   double ab[3];
   mju_rotVecQuat(ab, a, qinv);
-  for (int i = 0; i < 3; ++i) out->accel[i] = ab[i] + c.accel_noise * noise_.Normal();
+  for (int i = 0; i < 3; ++i)
+    out->accel[i] = ab[i] + c.accel_bias[i] + c.accel_noise * noise_.Normal();
   for (int i = 0; i < 12; ++i) {
-    out->q[i] = d->qpos[joint_qpos_[i]] + c.encoder_noise * noise_.Normal();
+    double q = d->qpos[joint_qpos_[i]] + c.encoder_noise * noise_.Normal();
+    if (c.encoder_resolution > 0) q = c.encoder_resolution * std::round(q / c.encoder_resolution);
+    out->q[i] = q;
     out->qd[i] = d->qvel[joint_dof_[i]] + c.encoder_velocity_noise * noise_.Normal();
   }
   out->contact = {false, false, false, false};

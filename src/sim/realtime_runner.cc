@@ -39,7 +39,8 @@ struct PlanSample {
 RealtimeRunner::RealtimeRunner(const RunConfig& config) : config_(config), plant_(config) {
   if (config.estimator.enabled)
     throw ConfigError(
-        "field 'estimator.enabled': the estimator runs in synchronous mode only (run.realtime: false)");
+        "field 'estimator.enabled': the estimator runs in synchronous mode only (run.realtime: "
+        "false)");
   planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(planner_model_.get(), config.model.planner_solver);
   CheckCompatible(planner_model_.get(), plant_.model());

@@ -24,8 +24,10 @@ struct SensorConfig {
   double gyro_noise = 0.005;             ///< std [rad/s]
   std::vector<double> gyro_bias = {0.01, -0.008, 0.005};  ///< constant bias [rad/s]
   double accel_noise = 0.05;                              ///< std [m/s^2]
+  std::vector<double> accel_bias = {0.0, 0.0, 0.0};       ///< constant bias [m/s^2] (not estimated)
   double encoder_noise = 1e-4;                            ///< joint angle std [rad]
   double encoder_velocity_noise = 0.02;                   ///< joint velocity std [rad/s]
+  double encoder_resolution = 0.0;  ///< joint angle quantisation step [rad] (0 = none)
 };
 
 template <class V>
@@ -40,8 +42,10 @@ void Visit(V& v, SensorConfig& c) {
   v.Double("gyro_noise", c.gyro_noise, 0.0, 10.0);
   v.Doubles("gyro_bias", c.gyro_bias, 3, 3, -1.0, 1.0);
   v.Double("accel_noise", c.accel_noise, 0.0, 100.0);
+  v.Doubles("accel_bias", c.accel_bias, 3, 3, -10.0, 10.0);
   v.Double("encoder_noise", c.encoder_noise, 0.0, 1.0);
   v.Double("encoder_velocity_noise", c.encoder_velocity_noise, 0.0, 100.0);
+  v.Double("encoder_resolution", c.encoder_resolution, 0.0, 0.1);
 }
 
 /// One sensor sample at plant rate. Mocap fields are valid only when `mocap` is true.
