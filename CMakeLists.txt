@@ -39,6 +39,7 @@ add_library(wbmppi
   src/task/gait.cc
   src/task/goal_sequence.cc
   src/task/walk_task.cc
+  src/estimation/robot_layout.cc
   src/estimation/sensors.cc
   src/estimation/state_estimator.cc
   src/sim/mujoco_model.cc

@@ -48,10 +48,8 @@ TEST(StateEstimatorTest, StaticRobotConvergesToTheTruthAndLearnsTheGyroBias) {
   EXPECT_EQ(est.rejected(), 0);
 }
 
-// Synthetic constant-velocity motion: mocap and leg kinematics report a trunk moving at 0.5 m/s in
-// x (every foot "in contact" and the legs sweeping back at the same speed is what J qd encodes;
-// here the joints are frozen and we feed the body velocity through mocap only, so v must come from
-// mocap alone).
+// Synthetic constant-velocity motion: the trunk moves at 0.5 m/s in x with no foot in contact, so
+// the velocity must come from the mocap positions and the IMU alone.
 TEST(StateEstimatorTest, TracksAConstantVelocityTrajectoryFromMocap) {
   ModelPtr m = Go1();
   EstimatorConfig c;

@@ -1,43 +1,22 @@
 #include "wbmppi/estimation/sensors.h"
 
 #include <cmath>
-#include <string>
-
-#include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
 
 SimulatedSensors::SimulatedSensors(const mjModel* m, const SensorConfig& config)
-    : config_(config), noise_(config.seed, 0, 0) {
-  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
-  if (trunk < 0 || m->body_jntadr[trunk] < 0)
-    throw ConfigError("sensors: plant has no free 'trunk'");
-  root_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk]];
-  root_dof_ = m->jnt_dofadr[m->body_jntadr[trunk]];
-  const int box = mj_name2id(m, mjOBJ_BODY, "box");
-  if (box >= 0 && m->body_jntadr[box] >= 0) box_qpos_ = m->jnt_qposadr[m->body_jntadr[box]];
-  if (m->nu != 12) throw ConfigError("sensors: 12 joint actuators expected");
-  for (int i = 0; i < 12; ++i) {
-    const int j = m->actuator_trnid[2 * i];
-    joint_qpos_[i] = m->jnt_qposadr[j];
-    joint_dof_[i] = m->jnt_dofadr[j];
-  }
-  static const char* kFeet[4] = {"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
-  for (int f = 0; f < 4; ++f) {
-    foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
-    if (foot_geom_[f] < 0) throw ConfigError(std::string("sensors: plant has no geom ") + kFeet[f]);
-  }
-}
+    : config_(config), noise_(config.seed, 0, 0), layout_(RobotLayout::Find(m, "sensors")) {}
 
 void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* out) {
   const SensorConfig& c = config_;
-  const double* p = d->qpos + root_qpos_;
-  const double* v = d->qvel + root_dof_;
+  const double* p = d->qpos + layout_.root_qpos;
+  const double* v = d->qvel + layout_.root_dof;
   out->time = d->time;
   // Pose history for latency.
   auto& h = history_[steps_ % kHistory];
   for (int i = 0; i < 7; ++i) h[i] = p[i];
-  for (int i = 0; i < 3; ++i) h[7 + i] = box_qpos_ >= 0 ? d->qpos[box_qpos_ + i] : 0.0;
+  for (int i = 0; i < 3; ++i)
+    h[7 + i] = layout_.box_qpos >= 0 ? d->qpos[layout_.box_qpos + i] : 0.0;
   const long lag = std::min<long>(kHistory - 1, std::lround(c.mocap_latency_s / m->opt.timestep));
   const auto& old = history_[(steps_ - std::min(lag, steps_)) % kHistory];
   ++steps_;
@@ -79,15 +58,16 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
   for (int i = 0; i < 3; ++i)
     out->accel[i] = ab[i] + c.accel_bias[i] + c.accel_noise * noise_.Normal();
   for (int i = 0; i < 12; ++i) {
-    double q = d->qpos[joint_qpos_[i]] + c.encoder_noise * noise_.Normal();
+    double q = d->qpos[layout_.joint_qpos[i]] + c.encoder_noise * noise_.Normal();
     if (c.encoder_resolution > 0) q = c.encoder_resolution * std::round(q / c.encoder_resolution);
     out->q[i] = q;
-    out->qd[i] = d->qvel[joint_dof_[i]] + c.encoder_velocity_noise * noise_.Normal();
+    out->qd[i] = d->qvel[layout_.joint_dof[i]] + c.encoder_velocity_noise * noise_.Normal();
   }
   out->contact = {false, false, false, false};
   for (int k = 0; k < d->ncon; ++k)
     for (int f = 0; f < 4; ++f)
-      if (d->contact[k].geom1 == foot_geom_[f] || d->contact[k].geom2 == foot_geom_[f])
+      if (d->contact[k].geom1 == layout_.foot_geom[f] ||
+          d->contact[k].geom2 == layout_.foot_geom[f])
         out->contact[f] = true;
 }
 

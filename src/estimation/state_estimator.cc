@@ -1,9 +1,6 @@
 #include "wbmppi/estimation/state_estimator.h"
 
 #include <cmath>
-#include <string>
-
-#include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
 
@@ -36,37 +33,16 @@ Vec3 Log(Eigen::Quaterniond q) {
 
 }  // namespace
 
-StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config) : config_(config) {
+StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config)
+    : config_(config), layout_(RobotLayout::Find(m, "estimator")) {
   model_ = ModelPtr(mj_copyModel(nullptr, m));
   scratch_ = DataPtr(mj_makeData(model_.get()));
-  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
-  if (trunk < 0 || m->body_jntadr[trunk] < 0)
-    throw ConfigError("estimator: model has no free 'trunk'");
-  root_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk]];
-  root_dof_ = m->jnt_dofadr[m->body_jntadr[trunk]];
-  const int box = mj_name2id(m, mjOBJ_BODY, "box");
-  if (box >= 0 && m->body_jntadr[box] >= 0 && m->jnt_type[m->body_jntadr[box]] == mjJNT_FREE) {
-    box_qpos_ = m->jnt_qposadr[m->body_jntadr[box]];
-    box_dof_ = m->jnt_dofadr[m->body_jntadr[box]];
-  }
-  if (m->nu != 12) throw ConfigError("estimator: 12 joint actuators expected");
-  for (int i = 0; i < 12; ++i) {
-    const int j = m->actuator_trnid[2 * i];
-    joint_qpos_[i] = m->jnt_qposadr[j];
-    joint_dof_[i] = m->jnt_dofadr[j];
-  }
-  static const char* kFeet[4] = {"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
-  for (int f = 0; f < 4; ++f) {
-    foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
-    if (foot_geom_[f] < 0)
-      throw ConfigError(std::string("estimator: model has no geom ") + kFeet[f]);
-  }
   jac_.assign(3 * m->nv, 0.0);
   mj_resetData(model_.get(), scratch_.get());
 }
 
 void StateEstimator::Reset(const double* qpos) {
-  const double* r = qpos + root_qpos_;
+  const double* r = qpos + layout_.root_qpos;
   p_ = Vec3(r[0], r[1], r[2]);
   q_ = Eigen::Quaterniond(r[3], r[4], r[5], r[6]).normalized();
   v_.setZero();
@@ -74,8 +50,9 @@ void StateEstimator::Reset(const double* qpos) {
   P_.setZero();
   P_.diagonal() << Vec3::Constant(1e-4), Vec3::Constant(1e-2), Vec3::Constant(1e-4),
       Vec3::Constant(1e-4);
-  for (int i = 0; i < 12; ++i) q_joint_[i] = qpos[joint_qpos_[i]];
-  if (box_qpos_ >= 0) box_p_ = Vec3(qpos[box_qpos_], qpos[box_qpos_ + 1], qpos[box_qpos_ + 2]);
+  for (int i = 0; i < 12; ++i) q_joint_[i] = qpos[layout_.joint_qpos[i]];
+  if (layout_.box_qpos >= 0)
+    box_p_ = Vec3(qpos[layout_.box_qpos], qpos[layout_.box_qpos + 1], qpos[layout_.box_qpos + 2]);
 }
 
 template <int M>
@@ -113,21 +90,22 @@ bool StateEstimator::LegVelocity(const SensorSample& s, Vec3* v_body) {
   const mjModel* m = model_.get();
   mjData* d = scratch_.get();
   // Trunk at the origin with identity attitude: world frame = body frame.
-  for (int i = 0; i < 3; ++i) d->qpos[root_qpos_ + i] = 0;
-  d->qpos[root_qpos_ + 3] = 1;
-  for (int i = 4; i < 7; ++i) d->qpos[root_qpos_ + i] = 0;
-  for (int i = 0; i < 12; ++i) d->qpos[joint_qpos_[i]] = s.q[i];
+  for (int i = 0; i < 3; ++i) d->qpos[layout_.root_qpos + i] = 0;
+  d->qpos[layout_.root_qpos + 3] = 1;
+  for (int i = 4; i < 7; ++i) d->qpos[layout_.root_qpos + i] = 0;
+  for (int i = 0; i < 12; ++i) d->qpos[layout_.joint_qpos[i]] = s.q[i];
   mj_kinematics(m, d);
   mj_comPos(m, d);
   Vec3 sum = Vec3::Zero();
   int n = 0;
   for (int f = 0; f < 4; ++f) {
     if (!s.contact[f]) continue;
-    mj_jacGeom(m, d, jac_.data(), nullptr, foot_geom_[f]);
+    mj_jacGeom(m, d, jac_.data(), nullptr, layout_.foot_geom[f]);
     Vec3 jqd = Vec3::Zero();
     for (int k = 0; k < 3; ++k)
-      for (int j = 3 * f; j < 3 * f + 3; ++j) jqd[k] += jac_[k * m->nv + joint_dof_[j]] * s.qd[j];
-    const double* x = d->geom_xpos + 3 * foot_geom_[f];
+      for (int j = 3 * f; j < 3 * f + 3; ++j)
+        jqd[k] += jac_[k * m->nv + layout_.joint_dof[j]] * s.qd[j];
+    const double* x = d->geom_xpos + 3 * layout_.foot_geom[f];
     const Vec3 r(x[0], x[1], x[2]);
     sum += -(omega_.cross(r) + jqd);  // a stance foot does not move: v + w x r + J qd = 0
     ++n;
@@ -214,7 +192,7 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
         ++resets_;
       }
     }
-    if (box_qpos_ >= 0) {
+    if (layout_.box_qpos >= 0) {
       const Vec3 bp(s.box_position[0], s.box_position[1], s.box_position[2]);
       if (bp.allFinite()) {
         if (box_time_ >= 0 && s.time > box_time_)
@@ -230,21 +208,21 @@ void StateEstimator::State(double* qpos, double* qvel) const {
   const mjModel* m = model_.get();
   mju_copy(qpos, m->qpos0, m->nq);
   mju_zero(qvel, m->nv);
-  double* r = qpos + root_qpos_;
+  double* r = qpos + layout_.root_qpos;
   for (int i = 0; i < 3; ++i) r[i] = p_[i];
   r[3] = q_.w();
   r[4] = q_.x();
   r[5] = q_.y();
   r[6] = q_.z();
-  for (int i = 0; i < 3; ++i) qvel[root_dof_ + i] = v_[i];
-  for (int i = 0; i < 3; ++i) qvel[root_dof_ + 3 + i] = omega_[i];
+  for (int i = 0; i < 3; ++i) qvel[layout_.root_dof + i] = v_[i];
+  for (int i = 0; i < 3; ++i) qvel[layout_.root_dof + 3 + i] = omega_[i];
   for (int i = 0; i < 12; ++i) {
-    qpos[joint_qpos_[i]] = q_joint_[i];
-    qvel[joint_dof_[i]] = qd_joint_[i];
+    qpos[layout_.joint_qpos[i]] = q_joint_[i];
+    qvel[layout_.joint_dof[i]] = qd_joint_[i];
   }
-  if (box_qpos_ >= 0) {
-    for (int i = 0; i < 3; ++i) qpos[box_qpos_ + i] = box_p_[i];
-    for (int i = 0; i < 3; ++i) qvel[box_dof_ + i] = box_v_[i];
+  if (layout_.box_qpos >= 0) {
+    for (int i = 0; i < 3; ++i) qpos[layout_.box_qpos + i] = box_p_[i];
+    for (int i = 0; i < 3; ++i) qvel[layout_.box_dof + i] = box_v_[i];
   }
 }
 

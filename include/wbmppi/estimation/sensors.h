@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/estimation/robot_layout.h"
 #include "wbmppi/planner/noise.h"
 
 namespace wbmppi {
@@ -72,9 +73,7 @@ class SimulatedSensors {
   static constexpr int kHistory = 64;  // plant steps of pose history for mocap latency
   SensorConfig config_;
   NoiseStream noise_;
-  int root_qpos_ = 0, root_dof_ = 0, box_qpos_ = -1;
-  std::array<int, 12> joint_qpos_{}, joint_dof_{};
-  std::array<int, 4> foot_geom_{};
+  RobotLayout layout_;
   std::array<double, 3> last_velocity_{};
   bool have_last_ = false;
   double next_mocap_ = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/estimation/robot_layout.h"
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/sim/mujoco_model.h"
 
@@ -88,9 +89,7 @@ class StateEstimator {
   EstimatorConfig config_;
   ModelPtr model_;
   DataPtr scratch_;  // leg kinematics with the trunk at the origin
-  std::array<int, 12> joint_qpos_{}, joint_dof_{};
-  std::array<int, 4> foot_geom_{};
-  int root_qpos_ = 0, root_dof_ = 0, box_qpos_ = -1, box_dof_ = -1;
+  RobotLayout layout_;
   std::vector<double> jac_;  // 3 x nv
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero(), b_ = Vec3::Zero(), omega_ = Vec3::Zero();
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();

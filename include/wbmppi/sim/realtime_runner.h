@@ -20,13 +20,12 @@ namespace wbmppi {
 /// - the plant thread (the caller) steps the plant every plant timestep (0.002 s) of wall-clock
 /// time,
 ///   applying the newest plan evaluated at the current plant time, and publishes the state each
-///   step;
+///   step.
 /// - the planner thread takes the newest state, advances the goal phases, runs one iteration,
-/// publishes
-///   the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once if it
-///   overran).
+///   publishes the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once
+///   if it overran).
 /// Plans and states cross between the threads through TripleBuffers: lock-free, never blocking the
-/// plant. Results depend on the machine's speed; use SyncRunner for reproducible runs.
+/// plant. Results depend on the machine's speed: use SyncRunner for reproducible runs.
 class RealtimeRunner {
  public:
   explicit RealtimeRunner(const RunConfig& config);

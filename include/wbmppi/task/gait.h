@@ -66,8 +66,8 @@ class TrotGait {
   double Phase(int leg, double t) const;
   bool InStance(int leg, double t) const { return Phase(leg, t) < config_.duty; }
 
-  /// Foot centre (x ahead, z down) relative to the thigh joint at time t for forward speed v [m/s];
-  /// `depth_offset` [m] is added to the stance depth (terrain-aware references).
+  /// Foot centre (x ahead, z down) relative to the thigh joint at time t for forward speed v [m/s],
+  /// with `depth_offset` [m] added to the stance depth (terrain-aware references).
   std::array<double, 2> Foot(int leg, double t, double v, double depth_offset = 0) const;
 
   /// Joint targets at time t for forward speed v [m/s] (hip targets 0), with optional per-leg
