@@ -8,18 +8,13 @@
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/thread_pool.h"
 #include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/run_monitor.h"
 
 namespace wbmppi {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
-  return v[i];
-}
 
 double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -75,11 +70,11 @@ BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfi
   for (const auto& [name, e] : InterpolationNames())
     if (e == config.interpolation) r.interpolation = name;
   const double steps = static_cast<double>(config.samples) * config.horizon;
-  r.iteration_ms_p50 = Quantile(plan_ms, 0.5);
-  r.iteration_ms_p99 = Quantile(plan_ms, 0.99);
+  r.iteration_ms_p50 = Percentile(plan_ms, 0.5);
+  r.iteration_ms_p99 = Percentile(plan_ms, 0.99);
   r.rate_hz = 1000.0 / r.iteration_ms_p50;
   r.planner_steps_per_s = steps * r.rate_hz;
-  r.raw_steps_per_s = steps * 1000.0 / Quantile(raw_ms, 0.5);
+  r.raw_steps_per_s = steps * 1000.0 / Percentile(raw_ms, 0.5);
   r.efficiency = r.planner_steps_per_s / r.raw_steps_per_s;
   return r;
 }
