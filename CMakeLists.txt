@@ -44,6 +44,7 @@ add_library(wbmppi
   src/estimation/state_estimator.cc
   src/sim/mujoco_model.cc
   src/sim/mujoco_plant.cc
+  src/sim/planning_stack.cc
   src/sim/run_monitor.cc
   src/sim/planner_benchmark.cc
   src/sim/run_log.cc

@@ -36,17 +36,12 @@ struct PlanSample {
 
 }  // namespace
 
-RealtimeRunner::RealtimeRunner(const RunConfig& config) : config_(config), plant_(config) {
+RealtimeRunner::RealtimeRunner(const RunConfig& config)
+    : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
   if (config.estimator.enabled)
     throw ConfigError(
         "field 'estimator.enabled': the estimator runs in synchronous mode only (run.realtime: "
         "false)");
-  planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(planner_model_.get(), config.model.planner_solver);
-  CheckCompatible(planner_model_.get(), plant_.model());
-  task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
-  planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);
-  planner_->ResetPlan(plant_.data()->ctrl, plant_.time());
 }
 
 RealtimeRunner::~RealtimeRunner() = default;
@@ -59,12 +54,12 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   const double period = 1.0 / config_.planner.rate_hz;
   RunMonitor monitor(config_, plant_);
   RunSummary& s = monitor.summary();
-  s.threads = planner_->threads();
+  s.threads = stack_.planner->threads();
 
   StateSample initial_state{d->time, std::vector<double>(d->qpos, d->qpos + m->nq),
                             std::vector<double>(d->qvel, d->qvel + m->nv), 0};
   TripleBuffer<StateSample> states(initial_state);
-  TripleBuffer<PlanSample> plans(PlanSample{planner_->plan()});
+  TripleBuffer<PlanSample> plans(PlanSample{stack_.planner->plan()});
   std::atomic<bool> done{false};
   const Clock::time_point wall0 = Clock::now();
   const double sim0 = d->time;
@@ -79,17 +74,17 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
     while (!done.load(std::memory_order_acquire)) {
       states.Fetch();
       const StateSample& x = states.front();
-      task_->Observe(x.qpos.data(), x.time);
+      stack_.task->Observe(x.qpos.data(), x.time);
       const Clock::time_point a = Clock::now();
-      const Plan& plan = planner_->Iterate(x.qpos.data(), x.qvel.data(), x.time);
+      const Plan& plan = stack_.planner->Iterate(x.qpos.data(), x.qvel.data(), x.time);
       const Clock::time_point b = Clock::now();
       PlanSample& out = plans.back();
       out.plan.CopyFrom(plan);
-      out.phase = task_->goals().index();
-      out.completed = task_->goals().completed();
-      out.goal = task_->Goal(x.qpos.data());
-      out.cost_nominal = planner_->nominal_cost();
-      out.cost_best = planner_->best_cost();
+      out.phase = stack_.task->goals().index();
+      out.completed = stack_.task->goals().completed();
+      out.goal = stack_.task->Goal(x.qpos.data());
+      out.cost_nominal = stack_.planner->nominal_cost();
+      out.cost_best = stack_.planner->best_cost();
       out.planning_ms = Seconds(b - a) * 1e3;
       out.iteration = iterations;
       plans.Publish();
@@ -143,7 +138,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       const bool fell = monitor.Update(plant_, p.phase, p.completed);
       last_planning_ms = p.planning_ms;
       if (progress)
-        progress(Progress{d->time, p.phase, task_->goals().size(), s.final_position_error_m,
+        progress(Progress{d->time, p.phase, stack_.task->goals().size(), s.final_position_error_m,
                           last_planning_ms});
       if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     }

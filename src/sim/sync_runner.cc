@@ -9,16 +9,11 @@
 
 namespace wbmppi {
 
-SyncRunner::SyncRunner(const RunConfig& config) : config_(config), plant_(config) {
-  planner_model_ = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(planner_model_.get(), config.model.planner_solver);
-  CheckCompatible(planner_model_.get(), plant_.model());
-  task_ = std::make_unique<WalkTask>(planner_model_.get(), config.task, config.planner.horizon);
-  planner_ = std::make_unique<MppiPlanner>(planner_model_.get(), config.planner, *task_);
-  planner_->ResetPlan(plant_.data()->ctrl, plant_.time());
+SyncRunner::SyncRunner(const RunConfig& config)
+    : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
   if (config.estimator.enabled) {
     sensors_ = std::make_unique<SimulatedSensors>(plant_.model(), config.estimator.sensors);
-    estimator_ = std::make_unique<StateEstimator>(planner_model_.get(), config.estimator);
+    estimator_ = std::make_unique<StateEstimator>(stack_.model.get(), config.estimator);
     estimator_->Reset(plant_.data()->qpos);
   }
 }
@@ -72,7 +67,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   const RunSettings& rs = config_.run;
   const double period = 1.0 / config_.planner.rate_hz;
   RunMonitor monitor(config_, plant_);
-  monitor.summary().threads = planner_->threads();
+  monitor.summary().threads = stack_.planner->threads();
   const mjData* d = plant_.data();
   const double t_start = d->time;
   std::vector<double> u(plant_.model()->nu);
@@ -94,9 +89,9 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       qpos = est_qpos.data();
       qvel = est_qvel.data();
     }
-    task_->Observe(qpos, d->time);
+    stack_.task->Observe(qpos, d->time);
     const auto t0 = std::chrono::steady_clock::now();
-    const Plan& plan = planner_->Iterate(qpos, qvel, d->time);
+    const Plan& plan = stack_.planner->Iterate(qpos, qvel, d->time);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     monitor.AddPlanningTime(ms);
@@ -104,14 +99,14 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       plan.Evaluate(d->time, u.data());
       LogRow row;
       row.time = d->time;
-      row.phase = task_->goals().index();
-      const auto goal = task_->Goal(d->qpos);
+      row.phase = stack_.task->goals().index();
+      const auto goal = stack_.task->Goal(d->qpos);
       row.goal = goal.data();
       row.qpos = d->qpos;
       row.qvel = d->qvel;
       row.ctrl = u.data();
-      row.cost_nominal = planner_->nominal_cost();
-      row.cost_best = planner_->best_cost();
+      row.cost_nominal = stack_.planner->nominal_cost();
+      row.cost_best = stack_.planner->best_cost();
       row.planning_ms = ms;
       double est[10];
       if (estimator_) {
@@ -130,10 +125,11 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       estimator_->State(est_qpos.data(), est_qvel.data());
       errors.Add(pm, est_qpos.data(), est_qvel.data(), d);
     }
-    const bool fell = monitor.Update(plant_, task_->goals().index(), task_->goals().completed());
+    const bool fell =
+        monitor.Update(plant_, stack_.task->goals().index(), stack_.task->goals().completed());
     if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     if (progress)
-      progress(Progress{d->time, task_->goals().index(), task_->goals().size(),
+      progress(Progress{d->time, stack_.task->goals().index(), stack_.task->goals().size(),
                         monitor.summary().final_position_error_m, ms});
   }
   RunSummary summary = monitor.Finish();

@@ -9,6 +9,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/run_log.h"
 #include "wbmppi/sim/run_summary.h"
 #include "wbmppi/sim/sync_runner.h"
@@ -36,14 +37,12 @@ class RealtimeRunner {
                  const std::atomic<bool>* stop = nullptr);
 
   const mjModel* plant_model() const { return plant_.model(); }
-  int threads() const { return planner_->threads(); }
+  int threads() const { return stack_.planner->threads(); }
 
  private:
   RunConfig config_;
   MujocoPlant plant_;
-  ModelPtr planner_model_;
-  std::unique_ptr<WalkTask> task_;
-  std::unique_ptr<MppiPlanner> planner_;
+  PlanningStack stack_;
 };
 
 }  // namespace wbmppi

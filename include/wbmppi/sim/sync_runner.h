@@ -12,6 +12,7 @@
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/run_log.h"
 #include "wbmppi/sim/run_summary.h"
 #include "wbmppi/task/walk_task.h"
@@ -46,15 +47,13 @@ class SyncRunner {
 
   const mjModel* plant_model() const { return plant_.model(); }
   const mjData* plant_data() const { return plant_.data(); }
-  const MppiPlanner& planner() const { return *planner_; }
-  const WalkTask& task() const { return *task_; }
+  const MppiPlanner& planner() const { return *stack_.planner; }
+  const WalkTask& task() const { return *stack_.task; }
 
  private:
   RunConfig config_;
   MujocoPlant plant_;
-  ModelPtr planner_model_;
-  std::unique_ptr<WalkTask> task_;
-  std::unique_ptr<MppiPlanner> planner_;
+  PlanningStack stack_;
   std::unique_ptr<SimulatedSensors> sensors_;
   std::unique_ptr<StateEstimator> estimator_;
 };
