@@ -24,6 +24,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's lcm.pc requires glib's -dev packages; only the library and headers are needed here.
+find_library(LCM_LIBRARY lcm REQUIRED)
+find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
+find_program(LCM_GEN lcm-gen REQUIRED)
 
 set(WBMPPI_WARNINGS -Wall -Wextra)
 
@@ -52,16 +56,47 @@ add_library(wbmppi
   src/sim/scene.cc
   src/sim/realtime_runner.cc
   src/sim/sync_runner.cc
+  src/safety/pd_command.cc
+  src/safety/joint_limit_clamp.cc
+  src/safety/torque_limit.cc
+  src/safety/watchdog.cc
+  src/safety/tilt_check.cc
+  src/safety/safety_supervisor.cc
 )
 target_include_directories(wbmppi PUBLIC include)
 target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc apps/eval_command.cc)
+# LCM message types (lcm/*.lcm) -> C++ headers in the build tree, generated at build time.
+file(GLOB WBMPPI_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcm/*.lcm)
+set(WBMPPI_LCM_DIR ${CMAKE_BINARY_DIR}/lcmtypes)
+set(WBMPPI_LCM_HEADERS)
+foreach(type ${WBMPPI_LCM_TYPES})
+  get_filename_component(name ${type} NAME_WE)
+  list(APPEND WBMPPI_LCM_HEADERS ${WBMPPI_LCM_DIR}/${name}.hpp)
+endforeach()
+add_custom_command(OUTPUT ${WBMPPI_LCM_HEADERS}
+  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${WBMPPI_LCM_DIR} ${WBMPPI_LCM_TYPES}
+  DEPENDS ${WBMPPI_LCM_TYPES} COMMENT "lcm-gen: LCM message types")
+add_custom_target(wbmppi_lcmtypes DEPENDS ${WBMPPI_LCM_HEADERS})
+
+# The robot bridge: LCM messages, controller node and simulated robot node.
+add_library(wbmppi_bridge
+  src/bridge/messages.cc
+  src/bridge/controller_node.cc
+  src/bridge/sim_robot_node.cc
+)
+add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
+target_include_directories(wbmppi_bridge PUBLIC include ${WBMPPI_LCM_DIR} ${LCM_INCLUDE_DIR})
+target_compile_options(wbmppi_bridge PRIVATE ${WBMPPI_WARNINGS})
+target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
+               apps/eval_command.cc apps/bridge_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi_cli PRIVATE wbmppi CLI11::CLI11)
+target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -39,4 +39,18 @@ struct EvalOptions {
 };
 int EvalCommand(const EvalOptions& options);
 
+/// `wbmppi control` and `wbmppi sim-robot`.
+struct NodeOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  std::optional<int> threads;
+  std::string url;  ///< bridge.url override
+  std::string out;
+  bool quiet = false;
+};
+int ControlCommand(const NodeOptions& options);
+int SimRobotCommand(const NodeOptions& options);
+
 }  // namespace wbmppi::app

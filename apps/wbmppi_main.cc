@@ -48,10 +48,28 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--set", eval.sets, "override a field in every trial: key.path=value");
   eval_cmd->add_option("--out", eval.out, "output folder (default runs/<config>-eval)");
 
+  NodeOptions control, robot;
+  CLI::App* control_cmd = app.add_subcommand(
+      "control", "controller node: LCM state in -> estimator, MPPI, safety -> PD targets out");
+  CLI::App* robot_cmd = app.add_subcommand(
+      "sim-robot", "robot node backed by the plant, speaking the Go1 LCM driver's messages");
+  for (auto [cmd, o] : {std::pair{control_cmd, &control}, std::pair{robot_cmd, &robot}}) {
+    cmd->add_option("config", o->config, "task config (YAML)")->required();
+    cmd->add_option("--set", o->sets, "override a field: key.path=value (repeatable)");
+    cmd->add_option("--seed", o->seed, "planner seed (planner.seed)");
+    cmd->add_option("--duration", o->duration, "plant seconds to run (run.duration_s)");
+    cmd->add_option("--threads", o->threads, "rollout threads (planner.threads)");
+    cmd->add_option("--url", o->url, "LCM URL (bridge.url)");
+    cmd->add_option("--out", o->out, "output folder");
+    cmd->add_flag("--quiet", o->quiet, "no progress line");
+  }
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (run_cmd->parsed()) return RunCommand(run);
     if (eval_cmd->parsed()) return EvalCommand(eval);
+    if (control_cmd->parsed()) return ControlCommand(control);
+    if (robot_cmd->parsed()) return SimRobotCommand(robot);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));
       if (horizon) bench.sets.push_back("planner.horizon=" + std::to_string(*horizon));

@@ -7,6 +7,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev     # MuJoCo 2.2.2 (its CMake config names qhull's include folder)
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  liblcm-dev liblcm-bin iproute2  # robot bridge (lcm-gen, lcm-logger); ip for the bridge tests' netns
 )
 
 missing=()

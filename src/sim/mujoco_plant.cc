@@ -27,8 +27,32 @@ MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
 }
 
 void MujocoPlant::Step(const Plan& plan) {
+  plan.Evaluate(data_->time, data_->ctrl);
+  Advance();
+}
+
+void MujocoPlant::StepPd(const PdCommand& c) {
+  mjModel* m = model_.get();
   mjData* d = data_.get();
-  plan.Evaluate(d->time, d->ctrl);
+  for (int i = 0; i < 12; ++i) {
+    const int jnt = m->actuator_trnid[2 * i];
+    const int dof = m->jnt_dofadr[jnt];
+    m->actuator_gainprm[mjNGAIN * i] = c.kp[i];
+    m->actuator_biasprm[mjNBIAS * i + 1] = -c.kp[i];
+    m->dof_damping[dof] = c.kd[i];
+    d->ctrl[i] = c.q_des[i];
+    d->qfrc_applied[dof] = c.kd[i] * c.qd_des[i] + c.tau_ff[i];
+  }
+  Advance();
+}
+
+double MujocoPlant::JointTorque(int i) const {
+  const int dof = model_->jnt_dofadr[model_->actuator_trnid[2 * i]];
+  return data_->actuator_force[i] + data_->qfrc_passive[dof] + data_->qfrc_applied[dof];
+}
+
+void MujocoPlant::Advance() {
+  mjData* d = data_.get();
   if (push_body_ >= 0) {
     const bool on = d->time >= push_.start_s && d->time < push_.start_s + push_.duration_s;
     double* f = d->xfrc_applied + 6 * push_body_;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "wbmppi/bridge/bridge_config.h"
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
@@ -102,6 +103,7 @@ struct RunConfig {
   WalkTaskConfig task;
   EstimatorConfig estimator;
   RunSettings run;
+  BridgeConfig bridge;  ///< robot bridge and safety layer (`wbmppi control` / `sim-robot`)
 };
 
 template <class V>
@@ -112,6 +114,7 @@ void Visit(V& v, RunConfig& c) {
   v.Struct("task", c.task);
   v.Struct("estimator", c.estimator);
   v.Struct("run", c.run);
+  v.Struct("bridge", c.bridge);
 }
 
 /// Loads `path`, applies overrides "key.path=value" (list entries as key[i] or key.i; the value is

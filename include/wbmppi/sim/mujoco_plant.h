@@ -6,6 +6,7 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
+#include "wbmppi/safety/pd_command.h"
 #include "wbmppi/sim/mujoco_model.h"
 
 namespace wbmppi {
@@ -19,6 +20,13 @@ class MujocoPlant {
   explicit MujocoPlant(const RunConfig& config);
 
   void Step(const Plan& plan);
+  /// One plant step with PD targets and their own gains, as the robot's motor drivers apply them:
+  /// actuator j's stiffness becomes kp_j (its force range still clips that part), joint damping
+  /// kd_j (integrated implicitly, like the model's own damping), and kd_j qd_des_j + tau_ff_j is
+  /// applied as a joint force. Requires the 12 position actuators of the robot model.
+  void StepPd(const PdCommand& command);
+  /// Joint torque estimate [N m] of actuator i: actuator force plus the joint's damping force.
+  double JointTorque(int i) const;
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -33,6 +41,7 @@ class MujocoPlant {
   double trunk_upright() const { return data_->xmat[9 * trunk_body_ + 8]; }
 
  private:
+  void Advance();  // push, then mj_step
   ModelPtr model_;
   DataPtr data_;
   PushConfig push_;

@@ -22,4 +22,8 @@ struct PlanningStack {
 /// ConfigError.
 PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant);
 
+/// The planner side alone, for a controller whose plant is elsewhere: call
+/// planner->ResetPlan(measured joint angles, time) at the first state. Throws ConfigError.
+PlanningStack BuildPlanningStack(const RunConfig& config);
+
 }  // namespace wbmppi

@@ -1,0 +1,97 @@
+// `wbmppi control` and `wbmppi sim-robot`: the two nodes of the LCM robot bridge.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.h"
+#include "wbmppi/bridge/controller_node.h"
+#include "wbmppi/bridge/sim_robot_node.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
+
+namespace wbmppi::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop.store(true); }
+
+std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunConfig* config) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> sets = o.sets;
+  if (o.seed) sets.push_back("planner.seed=" + std::to_string(*o.seed));
+  if (o.duration) sets.push_back("run.duration_s=" + std::to_string(*o.duration));
+  if (o.threads) sets.push_back("planner.threads=" + std::to_string(*o.threads));
+  if (!o.url.empty()) sets.push_back("bridge.url=" + o.url);
+  *config = LoadRunConfig(o.config, sets);
+  const fs::path out = o.out.empty()
+                           ? fs::path("runs") / (fs::path(o.config).stem().string() + suffix)
+                           : fs::path(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw ConfigError("cannot create output folder '" + out.string() + "': " + ec.message());
+  std::ofstream(out / "config.yaml") << ToYaml(*config);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  return out;
+}
+
+void Write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f.good()) throw ConfigError("cannot write '" + path.string() + "'");
+}
+
+}  // namespace
+
+int ControlCommand(const NodeOptions& o) {
+  RunConfig config;
+  const auto out = PrepareOut(o, "-control", &config);
+  ControllerNode node(config);
+  std::fprintf(stderr, "wbmppi control %s on %s -> %s\n", o.config.c_str(),
+               config.bridge.url.c_str(), out.c_str());
+  const ControllerReport r = node.Run(&g_stop, (out / "transitions.csv").string());
+  Write(out / "controller.json", ToJson(r));
+  std::printf(
+      "controller: final mode %s, %ld iterations at %.1f Hz (%ld overruns), %ld targets, "
+      "%ld messages rejected\n",
+      ModeName(r.final_mode), r.iterations, r.planning_rate_hz, r.overruns, r.targets_published,
+      r.rejected());
+  return r.interrupted ? 130 : 0;
+}
+
+int SimRobotCommand(const NodeOptions& o) {
+  RunConfig config;
+  const auto out = PrepareOut(o, "-robot", &config);
+  SimRobotNode node(config);
+  RunLog log((out / "log.csv").string(), node.plant_model(), false);
+  std::fprintf(stderr, "wbmppi sim-robot %s on %s -> %s\n", o.config.c_str(),
+               config.bridge.url.c_str(), out.c_str());
+  const bool tty = !o.quiet && isatty(STDERR_FILENO);
+  double last = -1;
+  auto progress = [&](const Progress& p) {
+    if (!tty || p.time - last < 0.1) return;
+    last = p.time;
+    std::fprintf(stderr, "\r  t %5.2f / %.2f s   phase %d/%d   to goal %.2f m   ", p.time,
+                 config.run.duration_s, p.phase + 1, p.phases, p.distance);
+  };
+  RobotReport report;
+  const RunSummary s = node.Run(&log, progress, &g_stop, &report);
+  if (tty) std::fprintf(stderr, "\n");
+  Write(out / "summary.json", ToJson(s));
+  Write(out / "robot.json", ToJson(report));
+  std::printf("%s  robot: %ld targets (%ld rejected), watchdog %s\n", ToText(s).c_str(),
+              report.targets_received, report.targets_rejected,
+              report.watchdog_trip_s ? "tripped" : "ok");
+  if (report.no_controller) {
+    std::fprintf(stderr, "error: no controller targets within bridge.robot.wait_timeout_s\n");
+    return 3;
+  }
+  return s.interrupted ? 130 : 0;
+}
+
+}  // namespace wbmppi::app

@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// Settings of the LCM robot bridge: transport, robot node, controller node and safety layer.
+
+#include <cstdint>
+#include <string>
+
+#include "wbmppi/config/fields.h"
+#include "wbmppi/safety/safety_supervisor.h"
+
+namespace wbmppi {
+
+/// The robot node (`wbmppi sim-robot`): plant-backed robot with its own watchdog, plus fault
+/// injection for tests.
+struct RobotNodeConfig {
+  double command_timeout_s = 0.05;  ///< no valid targets for longer -> damping (latched)
+  bool wait_for_controller = true;  ///< plant paused until the first valid targets arrive
+  double wait_timeout_s = 60.0;     ///< give up (exit 3) if no targets arrive within this [s]
+  std::uint64_t seed = 11;          ///< fault-injection random stream
+  double state_drop_probability =
+      0;  ///< each state/IMU/mocap message dropped with this probability
+  double state_pause_start_s =
+      -1;                      ///< all state messages withheld from this plant time... (< 0: never)
+  double state_pause_s = 0.3;  ///< ...for this long [s]
+  int corrupt_every = 0;       ///< every n-th state step sends one corrupted message (0 = never)
+};
+
+template <class V>
+void Visit(V& v, RobotNodeConfig& c) {
+  v.Double("command_timeout_s", c.command_timeout_s, 1e-3, 10.0);
+  v.Bool("wait_for_controller", c.wait_for_controller);
+  v.Double("wait_timeout_s", c.wait_timeout_s, 0.1, 3600.0);
+  v.UInt64("seed", c.seed);
+  v.Double("state_drop_probability", c.state_drop_probability, 0.0, 0.95);
+  v.Double("state_pause_start_s", c.state_pause_start_s, -1.0, 1e6);
+  v.Double("state_pause_s", c.state_pause_s, 0.0, 1e6);
+  v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
+}
+
+/// The controller node (`wbmppi control`).
+struct ControllerNodeConfig {
+  double kp = 55.0;              ///< joint stiffness sent with the targets [N m/rad]
+  double kd = 3.0;               ///< joint damping sent with the targets [N m s/rad]
+  double control_rate_hz = 500;  ///< targets published at this rate
+  double status_rate_hz = 10;    ///< status published at this rate (and on every mode change)
+  double duration_s = 0;         ///< exit after this much wall time (0 = run until stopped)
+  int corrupt_every = 0;         ///< fault injection: every n-th targets message has a NaN
+};
+
+template <class V>
+void Visit(V& v, ControllerNodeConfig& c) {
+  v.Double("kp", c.kp, 0.0, 200.0);
+  v.Double("kd", c.kd, 0.0, 20.0);
+  v.Double("control_rate_hz", c.control_rate_hz, 1.0, 5000.0);
+  v.Double("status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
+  v.Double("duration_s", c.duration_s, 0.0, 1e6);
+  v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
+}
+
+struct BridgeConfig {
+  /// LCM URL. ttl=0 keeps multicast on this host.
+  std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  RobotNodeConfig robot;
+  ControllerNodeConfig controller;
+  SafetyConfig safety;
+};
+
+template <class V>
+void Visit(V& v, BridgeConfig& c) {
+  v.String("url", c.url);
+  v.Struct("robot", c.robot);
+  v.Struct("controller", c.controller);
+  v.Struct("safety", c.safety);
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// The controller node: robot state and mocap in over LCM -> state estimator -> real-time MPPI ->
+/// safety layer -> joint PD targets out. Knows nothing of the plant.
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/safety/safety_supervisor.h"
+
+namespace wbmppi {
+
+/// What a controller run did, for controller.json.
+struct ControllerReport {
+  SafetyMode final_mode = SafetyMode::kWaiting;
+  std::vector<SafetyTransition> transitions;
+  long states_received = 0;  ///< valid leg_control_data messages
+  long imu_received = 0;     ///< valid state_estimator_data messages
+  long mocap_received = 0;   ///< valid mocap messages
+  long rejected_leg = 0, rejected_imu = 0, rejected_mocap = 0, rejected_command = 0;
+  long targets_published = 0;
+  long targets_corrupted = 0;  ///< fault injection (bridge.controller.corrupt_every)
+  long joints_clamped = 0;     ///< joint-limit clamp activations (joint x message)
+  long torques_limited = 0;    ///< torque/power limit activations (joint x message)
+  long iterations = 0;
+  long overruns = 0;            ///< planning iterations that ended after the next period began
+  double planning_rate_hz = 0;  ///< iterations / time spent running
+  double wall_s = 0;
+  bool interrupted = false;
+  std::string last_error;
+
+  long rejected() const { return rejected_leg + rejected_imu + rejected_mocap + rejected_command; }
+};
+
+std::string ToJson(const ControllerReport& report);
+
+/// Runs until a stop command, *stop, or bridge.controller.duration_s of wall time.
+class ControllerNode {
+ public:
+  /// Loads the planner side of `config`; opens the LCM URL. Throws ConfigError.
+  explicit ControllerNode(const RunConfig& config);
+  ~ControllerNode();
+
+  /// @param transitions_csv if not empty, each mode change is appended (flushed) to this file.
+  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv = "");
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// The bridge's LCM messages: channel names, conversions to and from wbmppi types, and validation.
+/// Joint order on the wire: FR, FL, RR, RL x (hip, thigh, calf), the Go1 model's actuator order.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+
+#include "controller_command_lcmt.hpp"
+#include "controller_status_lcmt.hpp"
+#include "leg_control_data_lcmt.hpp"
+#include "mocap_pose_lcmt.hpp"
+#include "pd_tau_targets_lcmt.hpp"
+#include "state_estimator_lcmt.hpp"
+#include "wbmppi/estimation/sensors.h"
+#include "wbmppi/safety/pd_command.h"
+
+namespace wbmppi {
+
+/// Channel names: the first three as the walk-these-ways / MIT Cheetah Go1 driver uses them.
+namespace channel {
+inline constexpr const char* kTargets = "pd_plustau_targets";
+inline constexpr const char* kLegData = "leg_control_data";
+inline constexpr const char* kStateEstimator = "state_estimator_data";
+inline constexpr const char* kMocap = "wbmppi_mocap";
+inline constexpr const char* kStatus = "wbmppi_status";
+inline constexpr const char* kCommand = "wbmppi_command";
+}  // namespace channel
+
+/// Operator commands on channel::kCommand.
+enum class OperatorCommand : std::int8_t { kDamp = 1, kStop = 2, kResume = 3 };
+
+/// What a valid message may hold. Anything else (NaN, inf, out of range) is rejected.
+struct MessageLimits {
+  std::array<double, 12> q_lo{}, q_hi{};  ///< joint range +- tolerance [rad]
+  double qd_max = 60;                     ///< |joint velocity| [rad/s]
+  double tau_max = 100;                   ///< |torque| (estimate and feed-forward) [N m]
+  double kp_max = 200, kd_max = 20;       ///< gains
+  double omega_max = 50;                  ///< |angular velocity| per axis [rad/s]
+  double accel_max = 300;                 ///< |specific force| per axis [m/s^2]
+  double quat_norm_tolerance = 0.05;      ///< | |q| - 1 |
+  double position_max = 1000;             ///< |mocap position| per axis [m]
+
+  /// Joint ranges from the model's 12 actuated joints, widened by tolerance_rad.
+  static MessageLimits FromModel(const mjModel* m, double tolerance_rad = 0.2);
+};
+
+/// Each returns nullptr for a valid message, else a static string naming the bad field.
+const char* Check(const pd_tau_targets_lcmt& m, const MessageLimits& l);
+const char* Check(const leg_control_data_lcmt& m, const MessageLimits& l);
+const char* Check(const state_estimator_lcmt& m, const MessageLimits& l);
+const char* Check(const mocap_pose_lcmt& m, const MessageLimits& l);
+const char* Check(const controller_command_lcmt& m);
+
+void ToMessage(const PdCommand& c, std::int64_t timestamp_us, std::int64_t id,
+               pd_tau_targets_lcmt* out);
+PdCommand FromMessage(const pd_tau_targets_lcmt& m);
+
+/// A sensor sample as the robot's driver would publish it: encoders and torques [N m], IMU (with
+/// the onboard attitude estimate imu_quat, w x y z), mocap.
+void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_quat,
+                std::int64_t id, leg_control_data_lcmt* leg, state_estimator_lcmt* imu,
+                mocap_pose_lcmt* mocap);
+/// Fills the joint fields of a SensorSample (time from the timestamp).
+void FromMessage(const leg_control_data_lcmt& m, SensorSample* s);
+/// Fills gyro, accel and contact.
+void FromMessage(const state_estimator_lcmt& m, SensorSample* s);
+/// Fills the mocap fields and sets s->mocap.
+void FromMessage(const mocap_pose_lcmt& m, SensorSample* s);
+
+inline std::int64_t ToMicros(double seconds) {
+  return static_cast<std::int64_t>(seconds * 1e6 + (seconds >= 0 ? 0.5 : -0.5));
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Safety check: PD commands limited in joint torque and mechanical power.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+
+#include "wbmppi/safety/pd_command.h"
+
+namespace wbmppi {
+
+/// For the measured q, qd, limits |tau_j| to min(tau_max_j, power_max / |qd_j|) (power_max <= 0:
+/// no power limit) by moving q_des_j (kp > 0) or, with kp = 0, tau_ff_j, so that the command's
+/// torque at (q, qd) equals the limit exactly. The motor-side PD runs faster than the commands, so
+/// this bounds the torque at the state the command was computed for. Allocation-free.
+class TorqueLimit {
+ public:
+  /// Throws std::invalid_argument for a non-positive torque limit.
+  TorqueLimit(const std::array<double, 12>& tau_max, double power_max_w);
+  /// Torque limits from the model's actuator force ranges, scaled by `fraction` (0, 1].
+  static TorqueLimit FromModel(const mjModel* m, double fraction, double power_max_w);
+
+  /// Limits in place; returns the number of joints limited.
+  int Apply(PdCommand* command, const double* q, const double* qd) const;
+
+  /// The torque bound at joint velocity qd [N m].
+  double Bound(int j, double qd) const;
+
+ private:
+  std::array<double, 12> tau_max_{};
+  double power_max_ = 0;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,414 @@
+#include "wbmppi/bridge/controller_node.h"
+
+#include <poll.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "wbmppi/bridge/messages.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/estimation/state_estimator.h"
+#include "wbmppi/safety/joint_limit_clamp.h"
+#include "wbmppi/safety/tilt_check.h"
+#include "wbmppi/safety/torque_limit.h"
+#include "wbmppi/safety/watchdog.h"
+#include "wbmppi/sim/planning_stack.h"
+#include "wbmppi/sim/triple_buffer.h"
+
+namespace wbmppi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The estimate handed to the planner thread. epoch 0: not running (the planner idles); a new
+// epoch makes the planner restart its plan from q_init.
+struct PlannerInput {
+  long epoch = 0;
+  double time = 0;
+  std::vector<double> qpos, qvel;
+  std::array<double, 12> q_init{};
+};
+
+struct PlannerOutput {
+  Plan plan;
+  long epoch = 0;
+  int phase = 0, completed = 0;
+};
+
+}  // namespace
+
+std::string ToJson(const ControllerReport& r) {
+  nlohmann::json j;
+  j["final_mode"] = ModeName(r.final_mode);
+  nlohmann::json tr = nlohmann::json::array();
+  for (const SafetyTransition& t : r.transitions)
+    tr.push_back({{"time_s", t.time},
+                  {"from", ModeName(t.from)},
+                  {"to", ModeName(t.to)},
+                  {"reason", t.reason}});
+  j["transitions"] = tr;
+  j["states_received"] = r.states_received;
+  j["imu_received"] = r.imu_received;
+  j["mocap_received"] = r.mocap_received;
+  j["rejected"] = {{"leg_control_data", r.rejected_leg},
+                   {"state_estimator_data", r.rejected_imu},
+                   {"mocap", r.rejected_mocap},
+                   {"command", r.rejected_command},
+                   {"total", r.rejected()}};
+  j["targets_published"] = r.targets_published;
+  j["targets_corrupted"] = r.targets_corrupted;
+  j["joints_clamped"] = r.joints_clamped;
+  j["torques_limited"] = r.torques_limited;
+  j["iterations"] = r.iterations;
+  j["overruns"] = r.overruns;
+  j["planning_rate_hz"] = r.planning_rate_hz;
+  j["wall_s"] = r.wall_s;
+  j["interrupted"] = r.interrupted;
+  j["last_error"] = r.last_error;
+  return j.dump(2) + "\n";
+}
+
+struct ControllerNode::Impl {
+  explicit Impl(const RunConfig& c)
+      : config(c),
+        bc(c.bridge),
+        stack(BuildPlanningStack(c)),
+        lcm(c.bridge.url),
+        estimator(stack.model.get(), c.estimator),
+        supervisor(c.bridge.safety),
+        state_watchdog(c.bridge.safety.state_timeout_s),
+        clamp(JointLimitClamp::FromModel(stack.model.get(), c.bridge.safety.joint_margin_rad)),
+        torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
+                                      c.bridge.safety.power_max_w)),
+        limits(MessageLimits::FromModel(stack.model.get())),
+        layout(RobotLayout::Find(stack.model.get(), "controller")) {
+    if (!lcm.good()) throw ConfigError("field 'bridge.url': cannot open LCM URL '" + bc.url + "'");
+    const mjModel* m = stack.model.get();
+    qpos.assign(m->qpos0, m->qpos0 + m->nq);
+    qvel.assign(m->nv, 0.0);
+    lcm.subscribe(channel::kLegData, &Impl::OnLeg, this);
+    lcm.subscribe(channel::kStateEstimator, &Impl::OnImu, this);
+    lcm.subscribe(channel::kMocap, &Impl::OnMocap, this);
+    lcm.subscribe(channel::kCommand, &Impl::OnCommand, this);
+  }
+
+  double Now() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
+
+  // Full pose from the newest mocap and encoders; resets the estimator.
+  void ResetEstimator() {
+    for (int i = 0; i < 3; ++i) qpos[layout.root_qpos + i] = mocap.mocap_position[i];
+    for (int i = 0; i < 4; ++i) qpos[layout.root_qpos + 3 + i] = mocap.mocap_quat[i];
+    for (int j = 0; j < 12; ++j) qpos[layout.joint_qpos[j]] = sample.q[j];
+    if (layout.box_qpos >= 0)
+      for (int i = 0; i < 3; ++i) qpos[layout.box_qpos + i] = mocap.box_position[i];
+    estimator.Reset(qpos.data());
+    have_estimate = true;
+  }
+
+  void OnLeg(const lcm::ReceiveBuffer*, const std::string&, const leg_control_data_lcmt* msg) {
+    if (const char* bad = Check(*msg, limits)) {
+      ++report.rejected_leg;
+      report.last_error = std::string("leg_control_data.") + bad;
+      return;
+    }
+    const double t_prev = sample.time;
+    FromMessage(*msg, &sample);
+    ++report.states_received;
+    if (!have_imu || !have_mocap) return;  // the first estimate needs every sensor once
+    if (!have_estimate) {
+      ResetEstimator();
+    } else {
+      const double dt = std::clamp(sample.time - t_prev, 1e-4, 0.02);
+      estimator.Update(sample, dt);
+    }
+    sample.mocap = false;
+    state_watchdog.Feed(Now());
+    last_state_wall = Now();
+    PublishEstimate();
+  }
+
+  void OnImu(const lcm::ReceiveBuffer*, const std::string&, const state_estimator_lcmt* msg) {
+    if (const char* bad = Check(*msg, limits)) {
+      ++report.rejected_imu;
+      report.last_error = std::string("state_estimator_data.") + bad;
+      return;
+    }
+    FromMessage(*msg, &sample);
+    for (int i = 0; i < 4; ++i) imu_quat[i] = msg->quat[i];
+    have_imu = true;
+    ++report.imu_received;
+  }
+
+  void OnMocap(const lcm::ReceiveBuffer*, const std::string&, const mocap_pose_lcmt* msg) {
+    if (const char* bad = Check(*msg, limits)) {
+      ++report.rejected_mocap;
+      report.last_error = std::string("wbmppi_mocap.") + bad;
+      return;
+    }
+    FromMessage(*msg, &sample);
+    FromMessage(*msg, &mocap);
+    have_mocap = true;
+    ++report.mocap_received;
+  }
+
+  void OnCommand(const lcm::ReceiveBuffer*, const std::string&,
+                 const controller_command_lcmt* msg) {
+    if (const char* bad = Check(*msg)) {
+      ++report.rejected_command;
+      report.last_error = std::string("wbmppi_command.") + bad;
+      return;
+    }
+    switch (static_cast<OperatorCommand>(msg->command)) {
+      case OperatorCommand::kDamp:
+        supervisor.RequestDamp(Now());
+        break;
+      case OperatorCommand::kStop:
+        supervisor.RequestStop(Now());
+        break;
+      case OperatorCommand::kResume:
+        supervisor.RequestResume();
+        break;
+    }
+  }
+
+  // Hands the newest estimate to the planner (epoch 0 outside running).
+  void PublishEstimate() {
+    if (!have_estimate) return;
+    PlannerInput& x = states->back();
+    estimator.State(x.qpos.data(), x.qvel.data());
+    x.time = sample.time;
+    x.epoch = supervisor.mode() == SafetyMode::kRunning ? epoch : 0;
+    x.q_init = q_init;
+    states->Publish();
+  }
+
+  void PublishTargets(const PdCommand& c) {
+    ToMessage(c, ToMicros(sample.time), report.targets_published, &targets_msg);
+    const int n = bc.controller.corrupt_every;
+    if (n > 0 && (report.targets_published + 1) % n == 0) {
+      targets_msg.q_des[report.targets_published % 12] = std::nan("");
+      ++report.targets_corrupted;
+    }
+    lcm.publish(channel::kTargets, &targets_msg);
+    ++report.targets_published;
+  }
+
+  void PublishStatus(double now) {
+    controller_status_lcmt s;
+    s.timestamp_us = ToMicros(now);
+    s.mode = static_cast<std::int8_t>(supervisor.mode());
+    s.reason = supervisor.transitions().empty() ? "" : supervisor.transitions().back().reason;
+    s.planning_rate_hz = report.planning_rate_hz;
+    s.iterations = iterations.load();
+    s.overruns = overruns.load();
+    s.rejected = report.rejected();
+    s.phase = phase.load();
+    s.phases_completed = completed.load();
+    s.last_error = report.last_error;
+    lcm.publish(channel::kStatus, &s);
+  }
+
+  void ControlStep(double now) {
+    const bool have_state = have_estimate;
+    const bool stale = !state_watchdog.fed() || state_watchdog.Expired(now);
+    double q_est[4] = {1, 0, 0, 0};
+    if (have_estimate)
+      for (int i = 0; i < 4; ++i) q_est[i] = estimator.attitude().coeffs()[(i + 3) % 4];
+    const bool tilted = have_state && Tilted(q_est, bc.safety.tilt_max_rad);
+    const SafetyMode before = supervisor.mode();
+    const SafetyMode mode = supervisor.Update(now, have_state, stale, tilted);
+    if (mode != before) {
+      const SafetyTransition& t = supervisor.transitions().back();
+      if (log) {
+        log << t.time << "," << ModeName(t.from) << "," << ModeName(t.to) << "," << t.reason
+            << "\n";
+        log.flush();
+      }
+      if (mode == SafetyMode::kRunning) {
+        if (before != SafetyMode::kWaiting) ResetEstimator();  // resume: re-anchor to mocap
+        ++epoch;
+        q_init = sample.q;
+      }
+      PublishEstimate();
+      PublishStatus(now);
+    }
+    switch (mode) {
+      case SafetyMode::kWaiting:
+        return;
+      case SafetyMode::kRunning: {
+        plans->Fetch();
+        const PlannerOutput& p = plans->front();
+        PdCommand c;
+        if (p.epoch == epoch)
+          p.plan.Evaluate(sample.time + (now - last_state_wall), c.q_des.data());
+        else
+          c.q_des = q_init;
+        c.kp.fill(bc.controller.kp);
+        c.kd.fill(bc.controller.kd);
+        report.joints_clamped += clamp.Apply(&c);
+        report.torques_limited += torque.Apply(&c, sample.q.data(), sample.qd.data());
+        last_command = c;
+        PublishTargets(c);
+        return;
+      }
+      case SafetyMode::kHold:
+        PublishTargets(last_command);
+        return;
+      case SafetyMode::kDamping:
+      case SafetyMode::kStopped:
+        PublishTargets(DampingCommand(bc.safety.damping_kd));
+        return;
+    }
+  }
+
+  void PlannerLoop() {
+    const double period = 1.0 / config.planner.rate_hz;
+    long planned_epoch = 0;
+    Clock::time_point next = Clock::now();
+    double running_s = 0;
+    while (!done.load(std::memory_order_acquire)) {
+      states->Fetch();
+      const PlannerInput& x = states->front();
+      if (x.epoch == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        next = Clock::now();
+        continue;
+      }
+      const Clock::time_point a = Clock::now();
+      if (x.epoch != planned_epoch) {
+        stack.planner->ResetPlan(x.q_init.data(), x.time);
+        planned_epoch = x.epoch;
+      }
+      stack.task->Observe(x.qpos.data(), x.time);
+      const Plan& plan = stack.planner->Iterate(x.qpos.data(), x.qvel.data(), x.time);
+      PlannerOutput& out = plans->back();
+      out.plan.CopyFrom(plan);
+      out.epoch = planned_epoch;
+      out.phase = stack.task->goals().index();
+      out.completed = stack.task->goals().completed();
+      plans->Publish();
+      phase = out.phase;
+      completed = out.completed;
+      ++iterations;
+      next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+      const Clock::time_point now = Clock::now();
+      if (now > next) {
+        ++overruns;
+        next = now;
+      } else {
+        std::this_thread::sleep_until(next);
+      }
+      running_s += std::chrono::duration<double>(Clock::now() - a).count();
+      rate_hz = running_s > 0 ? iterations.load() / running_s : 0;
+    }
+  }
+
+  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv) {
+    if (!transitions_csv.empty()) {
+      log.open(transitions_csv);
+      if (!log) throw ConfigError("cannot write '" + transitions_csv + "'");
+      log << "time_s,from,to,reason\n";
+      log.flush();
+    }
+    const mjModel* m = stack.model.get();
+    PlannerInput init;
+    init.qpos = qpos;
+    init.qvel = qvel;
+    states = std::make_unique<TripleBuffer<PlannerInput>>(init);
+    plans = std::make_unique<TripleBuffer<PlannerOutput>>(PlannerOutput{stack.planner->plan()});
+    (void)m;
+    wall0 = Clock::now();
+    std::thread planner([this] { PlannerLoop(); });
+
+    const double period = 1.0 / bc.controller.control_rate_hz;
+    const double status_period = 1.0 / bc.controller.status_rate_hz;
+    double next_tick = 0, next_status = 0, stop_until = -1;
+    const int fd = lcm.getFileno();
+    for (;;) {
+      const double now = Now();
+      if (stop && stop->load() && supervisor.mode() != SafetyMode::kStopped) {
+        report.interrupted = true;
+        supervisor.RequestStop(now);
+      }
+      if (bc.controller.duration_s > 0 && now >= bc.controller.duration_s &&
+          supervisor.mode() != SafetyMode::kStopped)
+        supervisor.RequestStop(now);
+      if (now >= next_tick) {
+        ControlStep(now);
+        next_tick = std::max(next_tick + period, now - period);
+        report.planning_rate_hz = rate_hz.load();
+      }
+      if (now >= next_status) {
+        PublishStatus(now);
+        next_status = now + status_period;
+      }
+      if (supervisor.mode() == SafetyMode::kStopped) {
+        // Keep sending damping for a moment so the robot gets it, then exit.
+        if (stop_until < 0) stop_until = now + 0.1;
+        if (now >= stop_until) break;
+      }
+      const double wait = std::max(0.0, std::min(next_tick, next_status) - Now());
+      timespec ts{static_cast<time_t>(wait), static_cast<long>((wait - std::floor(wait)) * 1e9)};
+      pollfd pfd{fd, POLLIN, 0};
+      if (ppoll(&pfd, 1, &ts, nullptr) > 0 && (pfd.revents & POLLIN)) lcm.handle();
+    }
+    PublishStatus(Now());
+    done.store(true, std::memory_order_release);
+    planner.join();
+    report.final_mode = supervisor.mode();
+    report.transitions = supervisor.transitions();
+    report.iterations = iterations.load();
+    report.overruns = overruns.load();
+    report.planning_rate_hz = rate_hz.load();
+    report.wall_s = Now();
+    return report;
+  }
+
+  RunConfig config;
+  const BridgeConfig& bc;
+  PlanningStack stack;
+  lcm::LCM lcm;
+  StateEstimator estimator;
+  SafetySupervisor supervisor;
+  Watchdog state_watchdog;
+  JointLimitClamp clamp;
+  TorqueLimit torque;
+  MessageLimits limits;
+  RobotLayout layout;
+  Clock::time_point wall0 = Clock::now();
+
+  SensorSample sample, mocap;
+  double imu_quat[4] = {1, 0, 0, 0};
+  bool have_imu = false, have_mocap = false, have_estimate = false;
+  double last_state_wall = 0;
+  std::vector<double> qpos, qvel;
+  std::array<double, 12> q_init{};
+  PdCommand last_command;
+  long epoch = 0;
+  pd_tau_targets_lcmt targets_msg{};
+  std::ofstream log;
+  ControllerReport report;
+
+  std::unique_ptr<TripleBuffer<PlannerInput>> states;
+  std::unique_ptr<TripleBuffer<PlannerOutput>> plans;
+  std::atomic<bool> done{false};
+  std::atomic<long> iterations{0}, overruns{0};
+  std::atomic<int> phase{0}, completed{0};
+  std::atomic<double> rate_hz{0};
+};
+
+ControllerNode::ControllerNode(const RunConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+ControllerNode::~ControllerNode() = default;
+
+ControllerReport ControllerNode::Run(const std::atomic<bool>* stop,
+                                     const std::string& transitions_csv) {
+  return impl_->Run(stop, transitions_csv);
+}
+
+}  // namespace wbmppi

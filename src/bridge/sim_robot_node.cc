@@ -1,0 +1,271 @@
+#include "wbmppi/bridge/sim_robot_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "wbmppi/bridge/messages.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/estimation/sensors.h"
+#include "wbmppi/planner/noise.h"
+#include "wbmppi/safety/joint_limit_clamp.h"
+#include "wbmppi/safety/torque_limit.h"
+#include "wbmppi/safety/watchdog.h"
+#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/run_monitor.h"
+
+namespace wbmppi {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+template <class T>
+nlohmann::json Opt(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+std::string ToJson(const RobotReport& r) {
+  nlohmann::json j;
+  j["targets_received"] = r.targets_received;
+  j["targets_rejected"] = r.targets_rejected;
+  j["steps"] = r.steps;
+  j["damping_steps"] = r.damping_steps;
+  j["steps_kp_after_trip"] = r.steps_kp_after_trip;
+  j["watchdog_trip_s"] = Opt(r.watchdog_trip_s);
+  j["last_target_s"] = Opt(r.last_target_s);
+  j["first_damping_command_s"] = Opt(r.first_damping_command_s);
+  j["states_sent"] = r.states_sent;
+  j["states_dropped"] = r.states_dropped;
+  j["corrupted"] = {{"leg_control_data", r.corrupted_leg},
+                    {"state_estimator_data", r.corrupted_imu},
+                    {"mocap", r.corrupted_mocap}};
+  j["no_controller"] = r.no_controller;
+  return j.dump(2) + "\n";
+}
+
+struct SimRobotNode::Impl {
+  explicit Impl(const RunConfig& c)
+      : config(c),
+        rc(c.bridge.robot),
+        plant(c),
+        sensors(plant.model(), c.estimator.sensors),
+        lcm(c.bridge.url),
+        watchdog(c.bridge.robot.command_timeout_s),
+        clamp(JointLimitClamp::FromModel(plant.model(), c.bridge.safety.joint_margin_rad)),
+        torque(TorqueLimit::FromModel(plant.model(), c.bridge.safety.torque_fraction,
+                                      c.bridge.safety.power_max_w)),
+        limits(MessageLimits::FromModel(plant.model())),
+        faults(c.bridge.robot.seed, 0, 0),
+        layout(RobotLayout::Find(plant.model(), "plant")) {
+    if (!lcm.good())
+      throw ConfigError("field 'bridge.url': cannot open LCM URL '" + c.bridge.url + "'");
+    lcm.subscribe(channel::kTargets, &Impl::OnTargets, this);
+    lcm.subscribe(channel::kStatus, &Impl::OnStatus, this);
+    // Until the first targets: hold the keyframe pose with the controller's gains.
+    const mjData* d = plant.data();
+    for (int j = 0; j < 12; ++j) {
+      command.q_des[j] = d->qpos[layout.joint_qpos[j]];
+      command.kp[j] = c.bridge.controller.kp;
+      command.kd[j] = c.bridge.controller.kd;
+    }
+  }
+
+  double Wall() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
+
+  void OnTargets(const lcm::ReceiveBuffer*, const std::string&, const pd_tau_targets_lcmt* msg) {
+    if (Check(*msg, limits)) {
+      ++report->targets_rejected;
+      return;
+    }
+    ++report->targets_received;
+    if (tripped) return;  // latched: nothing applied after the watchdog tripped
+    command = FromMessage(*msg);
+    have_command = true;
+    watchdog.Feed(Wall());
+    last_target_time = plant.time();
+    if (command.IsDamping() && !report->first_damping_command_s)
+      report->first_damping_command_s = plant.time();
+  }
+
+  void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const controller_status_lcmt* msg) {
+    phase = std::max(0, msg->phase);
+    completed = std::max(0, msg->phases_completed);
+  }
+
+  void Drain() {
+    while (lcm.handleTimeout(0) > 0) {
+    }
+  }
+
+  // Publishes this step's sensor messages, with the configured drops, pause and corruption.
+  // force_mocap: also send the newest mocap sample when none is due (while paused).
+  void PublishState(bool force_mocap = false) {
+    const mjModel* m = plant.model();
+    const mjData* d = plant.data();
+    sensors.Sample(m, d, &sample);
+    if (sample.mocap) {
+      last_mocap = sample;
+    } else if (force_mocap && last_mocap.mocap) {
+      sample.mocap = true;
+      sample.mocap_position = last_mocap.mocap_position;
+      sample.mocap_quat = last_mocap.mocap_quat;
+      sample.box_position = last_mocap.box_position;
+    }
+    double tau[12];
+    for (int j = 0; j < 12; ++j) tau[j] = plant.JointTorque(j);
+    leg_control_data_lcmt leg;
+    state_estimator_lcmt imu;
+    mocap_pose_lcmt mocap;
+    ToMessages(sample, tau, d->qpos + layout.root_qpos + 3, report->steps, &leg, &imu, &mocap);
+    mocap.box_valid = layout.box_qpos >= 0 ? 1 : 0;
+    const double t = d->time;
+    if (rc.state_pause_start_s >= 0 && t >= rc.state_pause_start_s &&
+        t < rc.state_pause_start_s + rc.state_pause_s) {
+      report->states_dropped += 1;
+      return;
+    }
+    const bool corrupt = rc.corrupt_every > 0 && (report->steps + 1) % rc.corrupt_every == 0;
+    int victim = corrupt ? static_cast<int>(corrupt_count++ % 3) : -1;
+    if (victim == 2 && !sample.mocap) victim = 0;  // mocap is sent at its own rate only
+    if (victim == 0) {
+      leg.q[report->steps % 12] = std::nanf("");
+      ++report->corrupted_leg;
+    } else if (victim == 1) {
+      imu.quat[0] = 3.0f;  // not a unit quaternion
+      ++report->corrupted_imu;
+    } else if (victim == 2) {
+      mocap.position[0] = std::nan("");
+      ++report->corrupted_mocap;
+    }
+    auto send = [&](const char* ch, const auto* msg) {
+      if (rc.state_drop_probability > 0 && faults.Uniform() < rc.state_drop_probability) {
+        ++report->states_dropped;
+        return;
+      }
+      lcm.publish(ch, msg);
+    };
+    if (sample.mocap) send(channel::kMocap, &mocap);
+    send(channel::kStateEstimator, &imu);
+    send(channel::kLegData, &leg);
+    ++report->states_sent;
+  }
+
+  RunSummary Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop,
+                 RobotReport* out) {
+    report = out;
+    const RunSettings& rs = config.run;
+    RunMonitor monitor(config, plant);
+    RunSummary& s = monitor.summary();
+    const mjData* d = plant.data();
+    const double dt = plant.timestep();
+    wall0 = Clock::now();
+
+    // Wait for the controller: publish the (paused) state every plant period until targets come.
+    if (rc.wait_for_controller) {
+      while (!have_command) {
+        if (stop && stop->load()) {
+          s.interrupted = true;
+          return monitor.Finish();
+        }
+        if (Wall() > rc.wait_timeout_s) {
+          report->no_controller = true;
+          return monitor.Finish();
+        }
+        PublishState(true);
+        lcm.handleTimeout(2);
+      }
+    }
+    wall0 = Clock::now();
+    watchdog.Feed(0.0);
+    const double period = 1.0 / config.planner.rate_hz;
+    const double t0 = d->time;
+    double next_log = t0;
+    const long steps = static_cast<long>(rs.duration_s / dt + 0.5);
+    for (long k = 0; k < steps; ++k) {
+      if (stop && stop->load()) {
+        s.interrupted = true;
+        break;
+      }
+      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(k * dt)));
+      Drain();
+      if (!tripped && watchdog.Expired(Wall())) {
+        tripped = true;
+        report->watchdog_trip_s = d->time;
+        report->last_target_s = last_target_time;
+      }
+      PdCommand c = tripped ? DampingCommand(config.bridge.safety.damping_kd) : command;
+      clamp.Apply(&c);
+      double q[12], qd[12];
+      for (int j = 0; j < 12; ++j) {
+        q[j] = d->qpos[layout.joint_qpos[j]];
+        qd[j] = d->qvel[layout.joint_dof[j]];
+      }
+      torque.Apply(&c, q, qd);
+      if (c.IsDamping()) ++report->damping_steps;
+      if (tripped && !c.IsDamping()) ++report->steps_kp_after_trip;
+      if (d->time >= next_log - 1e-9) {
+        next_log += period;
+        if (log) {
+          const auto& goals = config.task.goals;
+          const std::vector<double>& goal =
+              goals[std::min<size_t>(phase, goals.size() - 1)].position;
+          LogRow row;
+          row.time = d->time;
+          row.phase = phase;
+          row.goal = goal.data();
+          row.qpos = d->qpos;
+          row.qvel = d->qvel;
+          row.ctrl = c.q_des.data();
+          log->Write(row);
+        }
+        const bool fell = monitor.Update(plant, phase, completed);
+        if (progress)
+          progress(Progress{d->time, phase, static_cast<int>(config.task.goals.size()),
+                            s.final_position_error_m, 0.0});
+        if ((fell && rs.stop_on_fall) || monitor.Done()) break;
+      }
+      plant.StepPd(c);
+      ++report->steps;
+      PublishState();
+    }
+    return monitor.Finish();
+  }
+
+  RunConfig config;
+  const RobotNodeConfig& rc;
+  MujocoPlant plant;
+  SimulatedSensors sensors;
+  lcm::LCM lcm;
+  Watchdog watchdog;
+  JointLimitClamp clamp;
+  TorqueLimit torque;
+  MessageLimits limits;
+  NoiseStream faults;
+  RobotLayout layout;
+  Clock::time_point wall0 = Clock::now();
+  SensorSample sample, last_mocap;
+  PdCommand command;
+  bool have_command = false, tripped = false;
+  double last_target_time = 0;
+  int phase = 0, completed = 0;
+  long corrupt_count = 0;
+  RobotReport* report = nullptr;
+};
+
+SimRobotNode::SimRobotNode(const RunConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+SimRobotNode::~SimRobotNode() = default;
+
+RunSummary SimRobotNode::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop,
+                             RobotReport* report) {
+  RobotReport local;
+  return impl_->Run(log, progress, stop, report ? report : &local);
+}
+
+const mjModel* SimRobotNode::plant_model() const { return impl_->plant.model(); }
+
+}  // namespace wbmppi
