@@ -5,14 +5,14 @@ set(WBMPPI_TEST_DEFS
   WBMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WBMPPI_CLI="$<TARGET_FILE:wbmppi_cli>")
 
-# wbmppi_add_test(name LABELS... SOURCES...)
+# wbmppi_add_test(name LABELS... SOURCES... [LIBS...] [PROPS ctest properties...])
 function(wbmppi_add_test name)
-  cmake_parse_arguments(T "" "" "LABELS;SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS;PROPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_compile_options(${name} PRIVATE ${WBMPPI_WARNINGS})
   target_compile_definitions(${name} PRIVATE ${WBMPPI_TEST_DEFS})
-  target_link_libraries(${name} PRIVATE wbmppi GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  target_link_libraries(${name} PRIVATE wbmppi ${T_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" ${T_PROPS} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 wbmppi_add_test(interpolation_test LABELS unit SOURCES interpolation_test.cc)
@@ -30,3 +30,9 @@ wbmppi_add_test(cli_test LABELS integration SOURCES cli_test.cc)
 add_dependencies(cli_test wbmppi_cli)
 wbmppi_add_test(walk_closed_loop_test LABELS closed_loop SOURCES walk_closed_loop_test.cc)
 wbmppi_add_test(task_closed_loop_test LABELS closed_loop SOURCES task_closed_loop_test.cc)
+wbmppi_add_test(safety_test LABELS unit SOURCES safety_test.cc)
+wbmppi_add_test(messages_test LABELS unit SOURCES messages_test.cc test_models.cc LIBS wbmppi_bridge)
+# Two processes over LCM in a private network namespace, in real time: run alone.
+wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc LIBS nlohmann_json::nlohmann_json
+                PROPS RUN_SERIAL TRUE TIMEOUT 150)
+add_dependencies(bridge_test wbmppi_cli)

@@ -47,10 +47,14 @@ MessageLimits MessageLimits::FromModel(const mjModel* m, double tolerance_rad) {
 }
 
 const char* Check(const pd_tau_targets_lcmt& m, const MessageLimits& l) {
-  if (!Joints(m.q_des, l)) return "q_des";
+  // q_des must be finite, and inside the joint range wherever it acts (kp > 0).
+  if (!AllWithin(m.kp, 12, 0.0, l.kp_max)) return "kp";
+  for (int j = 0; j < 12; ++j) {
+    if (!std::isfinite(m.q_des[j])) return "q_des";
+    if (m.kp[j] > 0 && !(m.q_des[j] >= l.q_lo[j] && m.q_des[j] <= l.q_hi[j])) return "q_des";
+  }
   if (!AllWithin(m.qd_des, 12, -l.qd_max, l.qd_max)) return "qd_des";
   if (!AllWithin(m.tau_ff, 12, -l.tau_max, l.tau_max)) return "tau_ff";
-  if (!AllWithin(m.kp, 12, 0.0, l.kp_max)) return "kp";
   if (!AllWithin(m.kd, 12, 0.0, l.kd_max)) return "kd";
   if (!AllWithin(m.se_contactState, 4, -1.0, 1.0)) return "se_contactState";
   if (m.timestamp_us < 0) return "timestamp_us";

@@ -38,6 +38,7 @@ std::string ToJson(const RobotReport& r) {
   j["watchdog_trip_s"] = Opt(r.watchdog_trip_s);
   j["last_target_s"] = Opt(r.last_target_s);
   j["first_damping_command_s"] = Opt(r.first_damping_command_s);
+  j["stiff_after_damping"] = r.stiff_after_damping;
   j["states_sent"] = r.states_sent;
   j["states_dropped"] = r.states_dropped;
   j["corrupted"] = {{"leg_control_data", r.corrupted_leg},
@@ -89,6 +90,7 @@ struct SimRobotNode::Impl {
     last_target_time = plant.time();
     if (command.IsDamping() && !report->first_damping_command_s)
       report->first_damping_command_s = plant.time();
+    if (!command.IsDamping() && report->first_damping_command_s) ++report->stiff_after_damping;
   }
 
   void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const controller_status_lcmt* msg) {
@@ -130,7 +132,14 @@ struct SimRobotNode::Impl {
     }
     const bool corrupt = rc.corrupt_every > 0 && (report->steps + 1) % rc.corrupt_every == 0;
     int victim = corrupt ? static_cast<int>(corrupt_count++ % 3) : -1;
-    if (victim == 2 && !sample.mocap) victim = 0;  // mocap is sent at its own rate only
+    if (victim == 2 && !sample.mocap) {  // mocap is sent at its own rate: corrupt the next one
+      mocap_corruption_pending = true;
+      victim = -1;
+    }
+    if (victim < 0 && mocap_corruption_pending && sample.mocap) {
+      mocap_corruption_pending = false;
+      victim = 2;
+    }
     if (victim == 0) {
       leg.q[report->steps % 12] = std::nanf("");
       ++report->corrupted_leg;
@@ -207,7 +216,7 @@ struct SimRobotNode::Impl {
       }
       torque.Apply(&c, q, qd);
       if (c.IsDamping()) ++report->damping_steps;
-      if (tripped && !c.IsDamping()) ++report->steps_kp_after_trip;
+      if (tripped && *std::max_element(c.kp.begin(), c.kp.end()) > 0) ++report->steps_kp_after_trip;
       if (d->time >= next_log - 1e-9) {
         next_log += period;
         if (log) {
@@ -254,6 +263,7 @@ struct SimRobotNode::Impl {
   double last_target_time = 0;
   int phase = 0, completed = 0;
   long corrupt_count = 0;
+  bool mocap_corruption_pending = false;
   RobotReport* report = nullptr;
 };
 

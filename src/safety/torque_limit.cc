@@ -26,9 +26,9 @@ TorqueLimit TorqueLimit::FromModel(const mjModel* m, double fraction, double pow
   return TorqueLimit(tau, power_max_w);
 }
 
-double TorqueLimit::Bound(int j, double qd) const {
+double TorqueLimit::Bound(int j, double tau, double qd) const {
   double bound = tau_max_[j];
-  if (power_max_ > 0 && std::abs(qd) > 0) bound = std::min(bound, power_max_ / std::abs(qd));
+  if (power_max_ > 0 && tau * qd > 0) bound = std::min(bound, power_max_ / std::abs(qd));
   return bound;
 }
 
@@ -36,7 +36,7 @@ int TorqueLimit::Apply(PdCommand* c, const double* q, const double* qd) const {
   int n = 0;
   for (int j = 0; j < 12; ++j) {
     const double tau = c->Torque(j, q[j], qd[j]);
-    const double bound = Bound(j, qd[j]);
+    const double bound = Bound(j, tau, qd[j]);
     if (std::abs(tau) <= bound) continue;
     const double target = std::copysign(bound, tau);
     const double rest = c->kd[j] * (c->qd_des[j] - qd[j]) + c->tau_ff[j];

@@ -47,7 +47,8 @@ struct MessageLimits {
   static MessageLimits FromModel(const mjModel* m, double tolerance_rad = 0.2);
 };
 
-/// Each returns nullptr for a valid message, else a static string naming the bad field.
+/// Each returns nullptr for a valid message, else a static string naming the bad field. Targets:
+/// q_des must be finite, and inside the joint range (+- tolerance) for joints with kp > 0.
 const char* Check(const pd_tau_targets_lcmt& m, const MessageLimits& l);
 const char* Check(const leg_control_data_lcmt& m, const MessageLimits& l);
 const char* Check(const state_estimator_lcmt& m, const MessageLimits& l);

@@ -26,6 +26,7 @@ struct RobotReport {
   std::optional<double> watchdog_trip_s;  ///< plant time the command watchdog tripped
   std::optional<double> last_target_s;    ///< plant time of the last valid targets before the trip
   std::optional<double> first_damping_command_s;  ///< first valid targets with kp 0 everywhere
+  long stiff_after_damping = 0;                   ///< valid targets with kp > 0 received after that
   long states_sent = 0, states_dropped = 0;
   long corrupted_leg = 0, corrupted_imu = 0, corrupted_mocap = 0;  ///< fault injection
   bool no_controller = false;  ///< wait_for_controller timed out

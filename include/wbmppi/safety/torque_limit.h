@@ -10,10 +10,12 @@
 
 namespace wbmppi {
 
-/// For the measured q, qd, limits |tau_j| to min(tau_max_j, power_max / |qd_j|) (power_max <= 0:
-/// no power limit) by moving q_des_j (kp > 0) or, with kp = 0, tau_ff_j, so that the command's
-/// torque at (q, qd) equals the limit exactly. The motor-side PD runs faster than the commands, so
-/// this bounds the torque at the state the command was computed for. Allocation-free.
+/// For the measured q, qd, limits |tau_j| to tau_max_j and, where the torque delivers power
+/// (tau_j qd_j > 0), to power_max / |qd_j| (power_max <= 0: no power limit; braking torques are
+/// never power-limited, so damping stays damping) by moving q_des_j (kp > 0) or, with kp = 0,
+/// tau_ff_j, so that the command's torque at (q, qd) equals the limit exactly. The motor-side PD
+/// runs faster than the commands, so this bounds the torque at the state the command was computed
+/// for. Allocation-free.
 class TorqueLimit {
  public:
   /// Throws std::invalid_argument for a non-positive torque limit.
@@ -24,8 +26,8 @@ class TorqueLimit {
   /// Limits in place; returns the number of joints limited.
   int Apply(PdCommand* command, const double* q, const double* qd) const;
 
-  /// The torque bound at joint velocity qd [N m].
-  double Bound(int j, double qd) const;
+  /// The bound [N m] on |tau| for a torque tau [N m] at joint velocity qd [rad/s].
+  double Bound(int j, double tau, double qd) const;
 
  private:
   std::array<double, 12> tau_max_{};

@@ -1,0 +1,221 @@
+// The controller and simulated robot as two processes over LCM, inside a private network
+// namespace that each test creates for itself (multicast routed on its own loopback): nothing
+// reaches the host's interfaces. Skipped where network namespaces cannot be created.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Starts `args` with stdout and stderr to `log`; returns the pid.
+pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for pid up to limit_s, killing it after that; returns the exit status (or -signal).
+int Wait(pid_t pid, double limit_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > end) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return -1000;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+json Read(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return json();
+  return json::parse(f);
+}
+
+struct Result {
+  int robot_exit = 0, controller_exit = 0;
+  json summary, robot, controller;
+};
+
+class BridgeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (unshare(CLONE_NEWNET) != 0)
+      GTEST_SKIP() << "cannot create a network namespace (needs root / CAP_SYS_ADMIN)";
+    ASSERT_EQ(std::system("ip link set lo up && ip link set lo multicast on && "
+                          "ip route add 224.0.0.0/4 dev lo"),
+              0)
+        << "iproute2's ip is needed (scripts/setup.sh installs it)";
+    out_ = fs::path(::testing::TempDir()) /
+           ("wbmppi_bridge_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(out_);
+    fs::create_directories(out_);
+  }
+
+  // Runs sim-robot in the foreground and control in the background (killed with SIGKILL after
+  // kill_controller_s of wall time if > 0, else SIGTERM once the robot is done).
+  Result RunPair(const std::string& config, const std::vector<std::string>& robot_sets,
+                 const std::vector<std::string>& controller_sets, double kill_controller_s = 0) {
+    const std::string cli = WBMPPI_CLI;
+    const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/" + config;
+    std::vector<std::string> c = {cli, "control", cfg, "--quiet", "--out", out_ / "control"};
+    for (const auto& s : controller_sets) c.insert(c.end(), {"--set", s});
+    std::vector<std::string> r = {cli, "sim-robot", cfg, "--quiet", "--out", out_ / "robot"};
+    for (const auto& s : robot_sets) r.insert(r.end(), {"--set", s});
+    const pid_t controller = Spawn(c, out_ / "control.log");
+    const pid_t robot = Spawn(r, out_ / "robot.log");
+    Result res;
+    if (kill_controller_s > 0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(kill_controller_s));
+      kill(controller, SIGKILL);
+    }
+    res.robot_exit = Wait(robot, 90);
+    kill(controller, SIGTERM);
+    res.controller_exit = Wait(controller, 10);
+    res.summary = Read(out_ / "robot" / "summary.json");
+    res.robot = Read(out_ / "robot" / "robot.json");
+    res.controller = Read(out_ / "control" / "controller.json");
+    return res;
+  }
+
+  fs::path out_;
+};
+
+// The controller's mode changes as (from, to, reason, time).
+std::vector<std::tuple<std::string, std::string, std::string, double>> Transitions(const json& c) {
+  std::vector<std::tuple<std::string, std::string, std::string, double>> t;
+  for (const json& x : c["transitions"])
+    t.emplace_back(x["from"], x["to"], x["reason"], x["time_s"].get<double>());
+  return t;
+}
+
+TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
+  const Result r = RunPair("walk.yaml", {}, {});
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_EQ(r.controller_exit, 130);  // SIGTERM: a clean, reported stop
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_FALSE(r.summary["fell"]);
+  EXPECT_EQ(r.robot["targets_rejected"], 0);
+  EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());
+  EXPECT_EQ(r.controller["rejected"]["total"], 0);
+  EXPECT_EQ(r.controller["final_mode"], "stopped");
+  EXPECT_GT(r.controller["iterations"].get<long>(), 100);
+}
+
+TEST_F(BridgeTest, BoxPushSucceedsAcrossTwoProcesses) {
+  // Real time on 2 cores plans at ~45 Hz (synchronous runs at 100 Hz push in ~4 s): allow 20 s.
+  const std::vector<std::string> sets = {"run.duration_s=20"};
+  const Result r = RunPair("box_push_forward.yaml", sets, sets);
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_LE(r.summary["box_min_error_m"].get<double>(), 0.3);
+  EXPECT_FALSE(r.summary["fell"]);
+}
+
+TEST_F(BridgeTest, KilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
+  const Result r = RunPair("walk.yaml", {"run.duration_s=4", "run.stop_on_fall=false"}, {}, 2.5);
+  ASSERT_EQ(r.robot_exit, 0);
+  ASSERT_FALSE(r.robot["watchdog_trip_s"].is_null()) << r.robot.dump(2);
+  const double trip = r.robot["watchdog_trip_s"], last = r.robot["last_target_s"];
+  // Watchdog 0.05 s, checked every plant step (0.002 s) on the plant's wall clock.
+  EXPECT_GT(trip - last, 0.05 - 1e-9);
+  EXPECT_LE(trip - last, 0.05 + 0.002 + 1e-6);
+  EXPECT_EQ(r.robot["steps_kp_after_trip"], 0);
+  // Every plant step from the trip to the end was in damping.
+  const long steps = r.robot["steps"], damping = r.robot["damping_steps"];
+  EXPECT_GE(damping, steps - static_cast<long>(trip / 0.002) - 1);
+}
+
+TEST_F(BridgeTest, StaleStateHoldsAndResumesCleanly) {
+  const Result r = RunPair(
+      "walk.yaml", {"bridge.robot.state_pause_start_s=1.5", "bridge.robot.state_pause_s=0.3"}, {});
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());  // the controller kept sending (hold)
+  const auto t = Transitions(r.controller);
+  double hold = -1, back = -1;
+  for (const auto& [from, to, reason, time] : t) {
+    EXPECT_NE(to, "damping") << reason;
+    if (to == "hold") hold = time;
+    if (from == "hold" && to == "running") back = time;
+  }
+  ASSERT_GT(hold, 0);
+  ASSERT_GT(back, hold);
+  // Held for the pause less the state timeout (0.3 - 0.05 s), within scheduling jitter.
+  EXPECT_NEAR(back - hold, 0.25, 0.05);
+}
+
+TEST_F(BridgeTest, TwentyPercentOfStateMessagesDroppedStillReachesTheGoal) {
+  const Result r = RunPair("walk.yaml", {"bridge.robot.state_drop_probability=0.2"}, {});
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  const double sent = r.robot["states_sent"], dropped = r.robot["states_dropped"];
+  // Three messages per step (mocap every 5th step): 2.2 per step, 20 % of them dropped.
+  EXPECT_NEAR(dropped / (2.2 * sent), 0.2, 0.02);
+}
+
+TEST_F(BridgeTest, CorruptedMessagesAreRejectedCountedAndNeverApplied) {
+  const Result r = RunPair("walk.yaml", {"bridge.robot.corrupt_every=10"},
+                           {"bridge.controller.corrupt_every=50"});
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  const json& sent = r.robot["corrupted"];
+  const json& rejected = r.controller["rejected"];
+  for (const char* ch : {"leg_control_data", "state_estimator_data", "mocap"}) {
+    EXPECT_GT(sent[ch].get<long>(), 50) << ch;
+    EXPECT_EQ(rejected[ch], sent[ch]) << ch;
+  }
+  // Targets corrupted by the controller: all rejected by the robot (a last one or two may have
+  // been sent after the robot finished).
+  const long corrupted = r.controller["targets_corrupted"],
+             robot_rejected = r.robot["targets_rejected"];
+  EXPECT_GT(robot_rejected, 50);
+  EXPECT_LE(robot_rejected, corrupted);
+  EXPECT_GE(robot_rejected, corrupted - 2);
+}
+
+TEST_F(BridgeTest, TiltBeyondTheThresholdDamps) {
+  const Result r = RunPair("walk.yaml",
+                           {"run.duration_s=4", "run.stop_on_fall=false", "run.push.enabled=true",
+                            "run.push.force=[0,200,0]", "run.push.duration_s=0.2"},
+                           {});
+  ASSERT_EQ(r.robot_exit, 0);
+  bool tilt = false;
+  for (const auto& [from, to, reason, time] : Transitions(r.controller))
+    tilt |= to == "damping" && reason == "tilt";
+  EXPECT_TRUE(tilt) << r.controller.dump(2);
+  ASSERT_FALSE(r.robot["first_damping_command_s"].is_null());
+  const double damp = r.robot["first_damping_command_s"];
+  EXPECT_GE(damp, 2.0);  // the push starts at 2 s
+  EXPECT_LE(damp, 2.6);
+  EXPECT_EQ(r.robot["stiff_after_damping"], 0);  // latched: damping only from then on
+}
+
+}  // namespace
