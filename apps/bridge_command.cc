@@ -1,14 +1,17 @@
-// `wbmppi control` and `wbmppi sim-robot`: the two nodes of the LCM robot bridge.
+// `wbmppi control`, `wbmppi sim-robot` (the two nodes of the LCM robot bridge) and `wbmppi send`.
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
 
 #include "commands.h"
 #include "wbmppi/bridge/controller_node.h"
+#include "wbmppi/bridge/messages.h"
 #include "wbmppi/bridge/sim_robot_node.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
@@ -92,6 +95,30 @@ int SimRobotCommand(const NodeOptions& o) {
     return 3;
   }
   return s.interrupted ? 130 : 0;
+}
+
+}  // namespace wbmppi::app
+
+namespace wbmppi::app {
+
+int SendCommand(const std::string& what, const std::string& url) {
+  static const std::pair<const char*, OperatorCommand> kNames[] = {
+      {"damp", OperatorCommand::kDamp},
+      {"stop", OperatorCommand::kStop},
+      {"resume", OperatorCommand::kResume}};
+  controller_command_lcmt msg{};
+  for (const auto& [name, c] : kNames)
+    if (what == name) msg.command = static_cast<std::int8_t>(c);
+  if (msg.command == 0)
+    throw ConfigError("command '" + what + "' is not one of: damp, stop, resume");
+  const std::string address = url.empty() ? BridgeConfig{}.url : url;
+  lcm::LCM bus(address);
+  if (!bus.good()) throw ConfigError("cannot open LCM URL '" + address + "'");
+  msg.timestamp_us = ToMicros(
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+  if (bus.publish(channel::kCommand, &msg) != 0) throw ConfigError("publish failed");
+  std::printf("sent '%s' on %s\n", what.c_str(), channel::kCommand);
+  return 0;
 }
 
 }  // namespace wbmppi::app

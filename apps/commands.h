@@ -52,5 +52,7 @@ struct NodeOptions {
 };
 int ControlCommand(const NodeOptions& options);
 int SimRobotCommand(const NodeOptions& options);
+/// `wbmppi send damp|stop|resume`: one operator command to the controller node.
+int SendCommand(const std::string& command, const std::string& url);
 
 }  // namespace wbmppi::app

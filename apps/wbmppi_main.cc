@@ -64,12 +64,20 @@ int main(int argc, char** argv) {
     cmd->add_flag("--quiet", o->quiet, "no progress line");
   }
 
+  std::string send_what, send_url;
+  CLI::App* send_cmd =
+      app.add_subcommand("send", "operator command to the controller node: damp | stop | resume");
+  send_cmd->add_option("command", send_what, "damp (latched), stop (damp and exit), resume")
+      ->required();
+  send_cmd->add_option("--url", send_url, "LCM URL (default bridge.url's default)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (run_cmd->parsed()) return RunCommand(run);
     if (eval_cmd->parsed()) return EvalCommand(eval);
     if (control_cmd->parsed()) return ControlCommand(control);
     if (robot_cmd->parsed()) return SimRobotCommand(robot);
+    if (send_cmd->parsed()) return SendCommand(send_what, send_url);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));
       if (horizon) bench.sets.push_back("planner.horizon=" + std::to_string(*horizon));

@@ -33,6 +33,7 @@ wbmppi_add_test(task_closed_loop_test LABELS closed_loop SOURCES task_closed_loo
 wbmppi_add_test(safety_test LABELS unit SOURCES safety_test.cc)
 wbmppi_add_test(messages_test LABELS unit SOURCES messages_test.cc test_models.cc LIBS wbmppi_bridge)
 # Two processes over LCM in a private network namespace, in real time: run alone.
-wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc LIBS nlohmann_json::nlohmann_json
+wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
+                LIBS wbmppi_bridge nlohmann_json::nlohmann_json
                 PROPS RUN_SERIAL TRUE TIMEOUT 150)
 add_dependencies(bridge_test wbmppi_cli)

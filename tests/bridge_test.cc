@@ -11,10 +11,15 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "pd_tau_targets_lcmt.hpp"
 
 namespace {
 
@@ -82,7 +87,8 @@ class BridgeTest : public ::testing::Test {
   // Runs sim-robot in the foreground and control in the background (killed with SIGKILL after
   // kill_controller_s of wall time if > 0, else SIGTERM once the robot is done).
   Result RunPair(const std::string& config, const std::vector<std::string>& robot_sets,
-                 const std::vector<std::string>& controller_sets, double kill_controller_s = 0) {
+                 const std::vector<std::string>& controller_sets, double kill_controller_s = 0,
+                 const std::function<void()>& during = nullptr) {
     const std::string cli = WBMPPI_CLI;
     const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/" + config;
     std::vector<std::string> c = {cli, "control", cfg, "--quiet", "--out", out_ / "control"};
@@ -96,6 +102,7 @@ class BridgeTest : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::duration<double>(kill_controller_s));
       kill(controller, SIGKILL);
     }
+    if (during) during();
     res.robot_exit = Wait(robot, 90);
     kill(controller, SIGTERM);
     res.controller_exit = Wait(controller, 10);
@@ -117,7 +124,14 @@ std::vector<std::tuple<std::string, std::string, std::string, double>> Transitio
 }
 
 TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
+  // Recorded with lcm-logger, as a lab would (README: recording and replay).
+  const fs::path lcmlog = out_ / "walk.lcmlog";
+  const pid_t logger =
+      Spawn({"/usr/bin/lcm-logger", "-f", "--lcm-url=udpm://239.255.76.67:7667?ttl=0", lcmlog},
+            out_ / "logger.log");
   const Result r = RunPair("walk.yaml", {}, {});
+  kill(logger, SIGINT);
+  Wait(logger, 10);
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_EQ(r.controller_exit, 130);  // SIGTERM: a clean, reported stop
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
@@ -127,6 +141,45 @@ TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
   EXPECT_EQ(r.controller["rejected"]["total"], 0);
   EXPECT_EQ(r.controller["final_mode"], "stopped");
   EXPECT_GT(r.controller["iterations"].get<long>(), 100);
+
+  // The log holds every channel; targets decode and match what the controller published.
+  lcm::LogFile log(lcmlog, "r");
+  ASSERT_TRUE(log.good());
+  std::map<std::string, long> events;
+  long valid_targets = 0;
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    ++events[e->channel];
+    pd_tau_targets_lcmt m;
+    if (e->channel == "pd_plustau_targets" && m.decode(e->data, 0, e->datalen) > 0) ++valid_targets;
+  }
+  const long published = r.controller["targets_published"];
+  EXPECT_NEAR(events["pd_plustau_targets"], published, 0.02 * published);
+  EXPECT_EQ(valid_targets, events["pd_plustau_targets"]);
+  EXPECT_NEAR(events["leg_control_data"], r.robot["states_sent"].get<long>(), 0.02 * published);
+  EXPECT_GT(events["state_estimator_data"], 0);
+  EXPECT_GT(events["wbmppi_mocap"], 0);
+  EXPECT_GT(events["wbmppi_status"], 0);
+}
+
+TEST_F(BridgeTest, DampCommandDampsAndStopEndsTheController) {
+  const std::string cli = WBMPPI_CLI;
+  const Result r = RunPair("walk.yaml", {"run.duration_s=4", "run.stop_on_fall=false"}, {}, 0, [&] {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    EXPECT_EQ(Wait(Spawn({cli, "send", "damp"}, out_ / "send_damp.log"), 10), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_EQ(Wait(Spawn({cli, "send", "stop"}, out_ / "send_stop.log"), 10), 0);
+  });
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_EQ(r.controller_exit, 0);  // stopped by the command, not by the signal
+  EXPECT_EQ(r.controller["final_mode"], "stopped");
+  std::vector<std::string> reasons;
+  for (const auto& [from, to, reason, time] : Transitions(r.controller)) reasons.push_back(reason);
+  EXPECT_EQ(reasons, (std::vector<std::string>{"first state", "damp command", "stop command"}));
+  ASSERT_FALSE(r.robot["first_damping_command_s"].is_null());
+  EXPECT_EQ(r.robot["stiff_after_damping"], 0);
+  // After the stop the controller is gone: the robot's own watchdog keeps it in damping.
+  EXPECT_FALSE(r.robot["watchdog_trip_s"].is_null());
+  EXPECT_EQ(r.robot["steps_kp_after_trip"], 0);
 }
 
 TEST_F(BridgeTest, BoxPushSucceedsAcrossTwoProcesses) {
