@@ -74,6 +74,17 @@ TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {
   ExpectError(kWalk, {"task.goals[0].position=[1, 2]"}, {"task.goals[0].position", "allowed 3"});
 }
 
+TEST(ConfigTest, BadBridgeAndSafetyValuesAreRejected) {
+  ExpectError(kWalk, {"bridge.safety.tilt_max_rad=2"},
+              {"bridge.safety.tilt_max_rad", "[0.05, 1.57]"});
+  ExpectError(kWalk, {"bridge.safety.state_timeout_s=0"}, {"bridge.safety.state_timeout_s"});
+  ExpectError(kWalk, {"bridge.robot.command_timeout_s=-1"}, {"bridge.robot.command_timeout_s"});
+  ExpectError(kWalk, {"bridge.robot.state_drop_probability=1"},
+              {"bridge.robot.state_drop_probability", "[0, 0.95]"});
+  ExpectError(kWalk, {"bridge.controller.kp=500"}, {"bridge.controller.kp", "[0, 200]"});
+  ExpectError(kWalk, {"bridge.safty.hold_s=1"}, {"unknown field 'bridge.safty'"});
+}
+
 TEST(ConfigTest, UnknownFieldsAndNamesAreRejected) {
   ExpectError(kWalk, {"planner.sampels=3"}, {"unknown field 'planner.sampels'", "samples"});
   ExpectError(kWalk, {"planner.interpolation=quintic"},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "test_models.h"
+#include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
 namespace {
@@ -152,6 +153,17 @@ TEST(MessagesTest, StateMessagesRejectNonFiniteAndOutOfRange) {
   EXPECT_STREQ(Check(cmd), "command");
   cmd.command = 2;
   EXPECT_EQ(Check(cmd), nullptr);
+}
+
+TEST(MessagesTest, BridgeUrlMustBeAnLcmUrl) {
+  EXPECT_NO_THROW(CheckBridgeUrl("udpm://239.255.76.67:7667?ttl=0"));
+  EXPECT_NO_THROW(CheckBridgeUrl("memq://"));
+  try {
+    CheckBridgeUrl("tcp://10.0.0.1:80");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'bridge.url'"), std::string::npos);
+  }
 }
 
 TEST(MessagesTest, LimitsFromTheGo1ModelWidenTheJointRanges) {

@@ -79,7 +79,7 @@ struct ControllerNode::Impl {
       : config(c),
         bc(c.bridge),
         stack(BuildPlanningStack(c)),
-        lcm(c.bridge.url),
+        lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
         estimator(stack.model.get(), c.estimator),
         supervisor(c.bridge.safety),
         state_watchdog(c.bridge.safety.state_timeout_s),

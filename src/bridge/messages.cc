@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/safety/tilt_check.h"
 
 namespace wbmppi {
@@ -34,6 +35,13 @@ bool UnitQuat(const T* q, double tolerance) {
 }
 
 }  // namespace
+
+void CheckBridgeUrl(const std::string& url) {
+  for (const char* scheme : {"udpm://", "memq://", "file://"})
+    if (url.rfind(scheme, 0) == 0) return;
+  throw ConfigError("field 'bridge.url': '" + url +
+                    "' is not an LCM URL (udpm://group:port?ttl=0, memq://, file://)");
+}
 
 MessageLimits MessageLimits::FromModel(const mjModel* m, double tolerance_rad) {
   if (m->nu != 12) throw std::invalid_argument("message limits: 12 actuators expected");

@@ -54,7 +54,7 @@ struct SimRobotNode::Impl {
         rc(c.bridge.robot),
         plant(c),
         sensors(plant.model(), c.estimator.sensors),
-        lcm(c.bridge.url),
+        lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
         watchdog(c.bridge.robot.command_timeout_s),
         clamp(JointLimitClamp::FromModel(plant.model(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(plant.model(), c.bridge.safety.torque_fraction,

@@ -65,6 +65,9 @@ struct BridgeConfig {
   SafetyConfig safety;
 };
 
+/// Throws ConfigError unless url is an LCM URL this bridge supports (udpm://, memq://, file://).
+void CheckBridgeUrl(const std::string& url);
+
 template <class V>
 void Visit(V& v, BridgeConfig& c) {
   v.String("url", c.url);
