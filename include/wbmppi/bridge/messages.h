@@ -14,6 +14,7 @@
 #include "mocap_pose_lcmt.hpp"
 #include "pd_tau_targets_lcmt.hpp"
 #include "state_estimator_lcmt.hpp"
+#include "wbmppi/bridge/bridge_config.h"
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/safety/pd_command.h"
 
