@@ -62,6 +62,7 @@ add_library(wbmppi
   src/safety/watchdog.cc
   src/safety/tilt_check.cc
   src/safety/safety_supervisor.cc
+  src/sweep/sweep_spec.cc
 )
 target_include_directories(wbmppi PUBLIC include)
 target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
@@ -93,7 +94,8 @@ target_compile_options(wbmppi_bridge PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
-               apps/eval_command.cc apps/bridge_command.cc)
+               apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
+               apps/child_process.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge CLI11::CLI11)

@@ -39,6 +39,14 @@ struct EvalOptions {
 };
 int EvalCommand(const EvalOptions& options);
 
+struct SweepOptions {
+  std::string sweep;  ///< the sweep file
+  int jobs = 0;       ///< parallel runs; 0 = one per core
+  std::string out;
+  std::string emit;  ///< "parallel" or "slurm": print the job list instead of running
+};
+int SweepCommand(const SweepOptions& options);
+
 /// `wbmppi control` and `wbmppi sim-robot`.
 struct NodeOptions {
   std::string config;

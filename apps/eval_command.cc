@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
@@ -32,33 +33,16 @@ struct Trial {
 
 // Starts `wbmppi run` for one trial with its output redirected to DIR/stdout.txt.
 pid_t Start(const EvalOptions& o, const Trial& t, int threads) {
-  std::vector<std::string> args = {"/proc/self/exe",
-                                   "run",
-                                   o.config,
-                                   "--seed",
-                                   std::to_string(t.seed),
-                                   "--threads",
-                                   std::to_string(threads),
-                                   "--out",
-                                   t.dir.string(),
+  std::vector<std::string> args = {"run",       o.config,
+                                   "--seed",    std::to_string(t.seed),
+                                   "--threads", std::to_string(threads),
+                                   "--out",     t.dir.string(),
                                    "--quiet"};
   for (const auto& s : o.sets) {
     args.push_back("--set");
     args.push_back(s);
   }
-  const std::string log = (t.dir / "stdout.txt").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
-    if (f) dup2(fileno(stdout), STDERR_FILENO);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  if (pid < 0) throw ConfigError("eval: cannot start a trial process");
-  return pid;
+  return SpawnSelf(args, (t.dir / "stdout.txt").string());
 }
 
 nlohmann::ordered_json TrialResult(const Trial& t) {

@@ -64,6 +64,16 @@ int main(int argc, char** argv) {
     cmd->add_flag("--quiet", o->quiet, "no progress line");
   }
 
+  SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "config overrides x seeds as parallel, resumable runs; one CSV row per run");
+  sweep_cmd->add_option("sweep", sweep.sweep, "sweep file (YAML, see sweeps/)")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "parallel runs (0 = one per core)")
+      ->check(CLI::Range(0, 4096));
+  sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-<name>)");
+  sweep_cmd->add_option("--emit", sweep.emit,
+                        "print the unfinished runs as a job list instead: parallel | slurm");
+
   std::string send_what, send_url;
   CLI::App* send_cmd =
       app.add_subcommand("send", "operator command to the controller node: damp | stop | resume");
@@ -77,6 +87,7 @@ int main(int argc, char** argv) {
     if (eval_cmd->parsed()) return EvalCommand(eval);
     if (control_cmd->parsed()) return ControlCommand(control);
     if (robot_cmd->parsed()) return SimRobotCommand(robot);
+    if (sweep_cmd->parsed()) return SweepCommand(sweep);
     if (send_cmd->parsed()) return SendCommand(send_what, send_url);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));

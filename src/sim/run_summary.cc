@@ -28,6 +28,7 @@ std::string ToJson(const RunSummary& s) {
   if (s.reached_top) j["reached_top"] = *s.reached_top;
   if (s.box_min_error_m) j["box_min_error_m"] = *s.box_min_error_m;
   if (s.box_final_error_m) j["box_final_error_m"] = *s.box_final_error_m;
+  if (s.closed_loop_cost) j["closed_loop_cost"] = *s.closed_loop_cost;
   if (s.estimation) {
     const EstimationStats& e = *s.estimation;
     j["estimation"] = {{"position_rms_m", e.position_rms_m},

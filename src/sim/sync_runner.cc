@@ -10,7 +10,10 @@
 namespace wbmppi {
 
 SyncRunner::SyncRunner(const RunConfig& config)
-    : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
+    : config_(config),
+      plant_(config),
+      stack_(BuildPlanningStack(config, plant_)),
+      cost_data_(mj_makeData(stack_.model.get())) {
   if (config.estimator.enabled) {
     sensors_ = std::make_unique<SimulatedSensors>(plant_.model(), config.estimator.sensors);
     estimator_ = std::make_unique<StateEstimator>(stack_.model.get(), config.estimator);
@@ -75,6 +78,23 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   std::vector<double> est_qpos(d->qpos, d->qpos + pm->nq), est_qvel(d->qvel, d->qvel + pm->nv);
   SensorSample sample;
   EstimationErrors errors;
+  // Closed-loop cost: the task's stage cost of the true state every planner dt, with the step
+  // index into the current iteration's references (clamped to the horizon).
+  const mjModel* cm = stack_.model.get();
+  mjData* cd = cost_data_.get();
+  const double cost_dt = config_.planner.dt;
+  double next_cost = t_start, closed_loop_cost = 0, iteration_start = t_start;
+  auto add_cost = [&] {
+    mju_copy(cd->qpos, d->qpos, cm->nq);
+    mju_copy(cd->qvel, d->qvel, cm->nv);
+    mju_copy(cd->ctrl, d->ctrl, cm->nu);
+    cd->time = d->time;
+    mj_forward(cm, cd);
+    const int k = std::clamp(static_cast<int>(std::lround((d->time - iteration_start) / cost_dt)),
+                             0, config_.planner.horizon);
+    closed_loop_cost += stack_.task->StageCost(cm, cd, k);
+    next_cost += cost_dt;
+  };
 
   for (long it = 0;; ++it) {
     if (t_start + it * period >= t_start + rs.duration_s - 1e-9) break;
@@ -92,6 +112,8 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     stack_.task->Observe(qpos, d->time);
     const auto t0 = std::chrono::steady_clock::now();
     const Plan& plan = stack_.planner->Iterate(qpos, qvel, d->time);
+    iteration_start = d->time;
+    if (d->time >= next_cost - 1e-9) add_cost();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     monitor.AddPlanningTime(ms);
@@ -119,6 +141,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     const double t_next = t_start + (it + 1) * period;
     while (d->time < t_next - 1e-9) {
       plant_.Step(plan);
+      if (d->time >= next_cost - 1e-9 && d->time < t_start + rs.duration_s - 1e-9) add_cost();
       if (!estimator_) continue;
       sensors_->Sample(pm, d, &sample);
       estimator_->Update(sample, pm->opt.timestep);
@@ -133,6 +156,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
                         monitor.summary().final_position_error_m, ms});
   }
   RunSummary summary = monitor.Finish();
+  summary.closed_loop_cost = closed_loop_cost;
   if (estimator_) summary.estimation = errors.Stats(estimator_->rejected());
   return summary;
 }

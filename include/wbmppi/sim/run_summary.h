@@ -51,6 +51,9 @@ struct RunSummary {
   std::optional<bool> reached_top;        ///< trunk reached run.require_height (climbs)
   std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
   std::optional<double> box_final_error_m;
+  /// Synchronous runs: the task's stage cost on the plant's true trajectory, summed over every
+  /// planner dt (0.01 s) of the run: the paper's Fig. 5/6 "cost", comparable across control rates.
+  std::optional<double> closed_loop_cost;
   std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
 };

@@ -56,6 +56,7 @@ class SyncRunner {
   PlanningStack stack_;
   std::unique_ptr<SimulatedSensors> sensors_;
   std::unique_ptr<StateEstimator> estimator_;
+  DataPtr cost_data_;  // planner-model copy of the plant state, for the closed-loop cost
 };
 
 }  // namespace wbmppi

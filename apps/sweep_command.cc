@@ -1,0 +1,218 @@
+// `wbmppi sweep`: a grid of config overrides x seeds, each run as its own `wbmppi run` process,
+// resumable, with one CSV row per run; or the same runs as a job list for another scheduler.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "child_process.h"
+#include "commands.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/sweep/sweep_spec.h"
+
+namespace wbmppi::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+std::atomic<bool> g_interrupted{false};
+void OnSignal(int) { g_interrupted.store(true); }
+
+std::vector<std::string> RunArgs(const SweepRun& r, const fs::path& dir) {
+  std::vector<std::string> a = {"run",       r.config, "--seed", std::to_string(r.seed),
+                                "--threads", "1",      "--out",  dir.string(),
+                                "--quiet"};
+  for (const auto& s : r.sets) {
+    a.push_back("--set");
+    a.push_back(s);
+  }
+  return a;
+}
+
+// A finished run has a summary of a run that was not interrupted.
+bool Finished(const fs::path& dir, nlohmann::json* summary) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return false;
+  try {
+    *summary = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return !summary->value("interrupted", false);
+}
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string CsvCell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// Rewrites results.csv (atomically) from every finished run.
+int WriteCsv(const SweepSpec& spec, const std::vector<SweepRun>& runs, const fs::path& out) {
+  const fs::path tmp = out / "results.csv.tmp";
+  std::ofstream csv(tmp);
+  const bool tasks = spec.configs.size() > 1;
+  if (tasks) csv << "task,";
+  for (const auto& [key, values] : spec.grid) csv << key << ",";
+  csv << "seed,plant,cost,success,fell,planning_ms_mean\n";
+  int rows = 0;
+  for (const SweepRun& r : runs) {
+    nlohmann::json s;
+    if (!Finished(out / "runs" / r.id, &s)) continue;
+    if (tasks) csv << CsvCell(r.task) << ",";
+    for (const auto& [key, value] : r.values) csv << CsvCell(value) << ",";
+    csv << r.seed << "," << r.plant << "," << s.value("closed_loop_cost", 0.0) << ","
+        << (s.value("success", false) ? 1 : 0) << "," << (s.value("fell", false) ? 1 : 0) << ","
+        << s.value("planning_ms_mean", 0.0) << "\n";
+    ++rows;
+  }
+  csv.close();
+  fs::rename(tmp, out / "results.csv");
+  return rows;
+}
+
+void WriteMeta(const SweepSpec& spec, const fs::path& out) {
+  nlohmann::ordered_json j;
+  j["sweep"] = fs::absolute(spec.path).string();
+  j["keys"] = nlohmann::json::array();
+  nlohmann::ordered_json defaults;
+  for (const auto& [key, values] : spec.grid) {
+    j["keys"].push_back(key);
+    for (const auto& [task, config] : spec.configs) defaults[key][task] = DefaultValue(config, key);
+  }
+  j["defaults"] = defaults;
+  j["tasks"] = nlohmann::json::array();
+  for (const auto& [task, config] : spec.configs) j["tasks"].push_back(task);
+  j["seeds"] = spec.seeds;
+  j["set"] = spec.sets;
+  std::ofstream(out / "sweep.json") << j.dump(2) << "\n";
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(s) % 60);
+  return buf;
+}
+
+}  // namespace
+
+int SweepCommand(const SweepOptions& o) {
+  const SweepSpec spec = LoadSweep(o.sweep);
+  const std::vector<SweepRun> runs = ExpandSweep(spec);
+  const fs::path out = o.out.empty()
+                           ? fs::path("runs") / ("sweep-" + fs::path(o.sweep).stem().string())
+                           : fs::path(o.out);
+  fs::create_directories(out / "runs");
+  WriteMeta(spec, out);
+
+  if (!o.emit.empty()) {
+    // One command per run, for GNU parallel / xargs -P, or a Slurm job array; finished runs are
+    // left out. Rerun `wbmppi sweep` (without --emit) afterwards to collect results.csv.
+    std::vector<std::string> lines;
+    for (const SweepRun& r : runs) {
+      nlohmann::json s;
+      const fs::path dir = fs::absolute(out / "runs" / r.id);
+      if (Finished(dir, &s)) continue;
+      std::string line = Quote(SelfPath());
+      for (const std::string& a : RunArgs(r, dir)) {
+        line += ' ';
+        line += Quote(a);
+      }
+      line += " > ";
+      line += Quote(dir.string() + ".log");
+      lines.push_back(line);
+    }
+    if (o.emit == "parallel") {
+      for (const std::string& l : lines) std::printf("%s\n", l.c_str());
+    } else if (o.emit == "slurm") {
+      std::printf("#!/bin/bash\n#SBATCH --job-name=wbmppi-sweep\n#SBATCH --cpus-per-task=1\n");
+      std::printf("#SBATCH --array=0-%d\n", std::max(0, static_cast<int>(lines.size()) - 1));
+      std::printf("# %zu runs of %s; collect with: wbmppi sweep %s --out %s\nset -e\nRUNS=(\n",
+                  lines.size(), o.sweep.c_str(), o.sweep.c_str(), out.c_str());
+      for (const std::string& l : lines) std::printf("  %s\n", Quote(l).c_str());
+      std::printf(")\neval \"${RUNS[$SLURM_ARRAY_TASK_ID]}\"\n");
+    } else {
+      throw ConfigError("--emit '" + o.emit + "' is not one of: parallel, slurm");
+    }
+    return 0;
+  }
+
+  std::vector<const SweepRun*> todo;
+  for (const SweepRun& r : runs) {
+    nlohmann::json s;
+    if (!Finished(out / "runs" / r.id, &s)) todo.push_back(&r);
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = o.jobs > 0 ? o.jobs : cores;
+  std::fprintf(
+      stderr, "wbmppi sweep %s: %zu runs, %zu finished before, %zu to run on %d jobs -> %s\n",
+      o.sweep.c_str(), runs.size(), runs.size() - todo.size(), todo.size(), jobs, out.c_str());
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const bool tty = isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<pid_t, const SweepRun*> running;
+  std::size_t next = 0, done = 0, failed = 0;
+  while (done < todo.size()) {
+    while (!g_interrupted && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const SweepRun& r = *todo[next++];
+      const fs::path dir = out / "runs" / r.id;
+      fs::remove_all(dir);
+      fs::create_directories(dir);
+      running[SpawnSelf(RunArgs(r, dir), (dir / "stdout.txt").string())] = &r;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) {
+        if (g_interrupted)
+          for (const auto& [p, r] : running) kill(p, SIGTERM);
+        continue;
+      }
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    nlohmann::json s;
+    if (!Finished(out / "runs" / it->second->id, &s)) ++failed;
+    running.erase(it);
+    ++done;
+    WriteCsv(spec, runs, out);
+    if (tty) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const int width = 30, fill = static_cast<int>(width * done / todo.size());
+      std::fprintf(stderr, "\r  [%s%s] %zu/%zu  elapsed %s  ETA %s   ",
+                   std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done,
+                   todo.size(), Duration(el).c_str(),
+                   Duration(el / done * (todo.size() - done)).c_str());
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  const int rows = WriteCsv(spec, runs, out);
+  std::printf("sweep: %d/%zu runs finished (%zu failed this time)  results: %s\n", rows,
+              runs.size(), failed, (out / "results.csv").c_str());
+  if (g_interrupted) return 130;
+  return rows == static_cast<int>(runs.size()) ? 0 : 1;
+}
+
+}  // namespace wbmppi::app

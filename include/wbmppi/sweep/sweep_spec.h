@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// A parameter sweep: base configs x plant engines x a grid of config overrides x seeds (SPEC S9).
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace wbmppi {
+
+/// A sweep file (YAML):
+///   configs: {walk: ../configs/walk.yaml}   # task name -> base config, relative to this file
+///   seeds: 10                               # seeds seed0 .. seed0 + seeds - 1
+///   seed0: 1
+///   set: [run.duration_s=3]                 # overrides of every run
+///   plants: [mujoco]                        # plant engines
+///   grid: {planner.rate_hz: [10, 50, 100]}  # config key path -> values (the product is swept)
+struct SweepSpec {
+  std::string path;                                          ///< the sweep file
+  std::vector<std::pair<std::string, std::string>> configs;  ///< (task, absolute config path)
+  int seeds = 10;
+  std::uint64_t seed0 = 1;
+  std::vector<std::string> sets;
+  std::vector<std::string> plants = {"mujoco"};
+  std::vector<std::pair<std::string, std::vector<std::string>>> grid;  ///< (key, values)
+};
+
+/// One run of a sweep.
+struct SweepRun {
+  std::string task, config, plant;
+  std::vector<std::pair<std::string, std::string>> values;  ///< (key, value), grid order
+  std::uint64_t seed = 0;
+  std::string id;                 ///< unique folder name, stable across reruns
+  std::vector<std::string> sets;  ///< every override of this run (spec sets + values + plant)
+};
+
+/// Loads and validates a sweep file: unknown keys, empty lists, bad seeds and every grid value
+/// (each is loaded into each base config, so key paths and ranges are checked before anything
+/// runs). Throws ConfigError naming the file and the field.
+SweepSpec LoadSweep(const std::string& path);
+
+/// The runs in a fixed order: task, plant, grid values (last key fastest), seed.
+std::vector<SweepRun> ExpandSweep(const SweepSpec& spec);
+
+/// The base config's resolved value of `key` (e.g. "planner.rate_hz") as YAML text.
+std::string DefaultValue(const std::string& config, const std::string& key);
+
+}  // namespace wbmppi

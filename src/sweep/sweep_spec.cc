@@ -1,0 +1,190 @@
+#include "wbmppi/sweep/sweep_spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
+
+namespace wbmppi {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void Fail(const SweepSpec& s, const std::string& field, const std::string& what) {
+  throw ConfigError(s.path + ": field '" + field + "': " + what);
+}
+
+std::string Scalar(const SweepSpec& s, const YAML::Node& n, const std::string& field) {
+  if (!n.IsScalar()) Fail(s, field, "expected a single value");
+  return n.Scalar();
+}
+
+// A folder-name-safe rendering of a value.
+std::string Safe(const std::string& v) {
+  std::string out;
+  for (char c : v)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  return out;
+}
+
+}  // namespace
+
+SweepSpec LoadSweep(const std::string& path) {
+  SweepSpec s;
+  s.path = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": file not found or unreadable");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw ConfigError(path + ": expected a map with configs, grid, ...");
+  static const std::set<std::string> kKeys = {"configs", "seeds", "seed0", "set", "plants", "grid"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (!kKeys.count(k))
+      Fail(s, k, "unknown field (allowed: configs, seeds, seed0, set, plants, grid)");
+  }
+  const fs::path base = fs::absolute(path).parent_path();
+
+  const YAML::Node configs = root["configs"];
+  if (!configs || !configs.IsMap() || configs.size() == 0)
+    Fail(s, "configs", "required: a map task name -> config file");
+  for (const auto& kv : configs) {
+    const std::string task = kv.first.as<std::string>();
+    fs::path p = Scalar(s, kv.second, "configs." + task);
+    if (p.is_relative()) p = base / p;
+    if (!fs::exists(p)) Fail(s, "configs." + task, "file '" + p.string() + "' not found");
+    s.configs.emplace_back(task, fs::weakly_canonical(p).string());
+  }
+  if (root["seeds"]) {
+    try {
+      s.seeds = root["seeds"].as<int>();
+    } catch (const YAML::Exception&) {
+      Fail(s, "seeds", "not an integer");
+    }
+    if (s.seeds < 1 || s.seeds > 100000)
+      Fail(s, "seeds", std::to_string(s.seeds) + " outside [1, 100000]");
+  }
+  if (root["seed0"]) {
+    try {
+      s.seed0 = root["seed0"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      Fail(s, "seed0", "not a non-negative integer");
+    }
+  }
+  if (const YAML::Node sets = root["set"]) {
+    if (!sets.IsSequence()) Fail(s, "set", "expected a list of key.path=value");
+    for (std::size_t i = 0; i < sets.size(); ++i)
+      s.sets.push_back(Scalar(s, sets[i], "set[" + std::to_string(i) + "]"));
+  }
+  if (const YAML::Node plants = root["plants"]) {
+    if (!plants.IsSequence() || plants.size() == 0) Fail(s, "plants", "expected a non-empty list");
+    s.plants.clear();
+    for (std::size_t i = 0; i < plants.size(); ++i) {
+      const std::string p = Scalar(s, plants[i], "plants[" + std::to_string(i) + "]");
+      if (p != "mujoco")
+        Fail(s, "plants[" + std::to_string(i) + "]",
+             "'" + p + "' is not an available plant engine (available: mujoco)");
+      s.plants.push_back(p);
+    }
+  }
+  const YAML::Node grid = root["grid"];
+  if (!grid || !grid.IsMap() || grid.size() == 0)
+    Fail(s, "grid", "required: a map config key -> list of values");
+  for (const auto& kv : grid) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      Fail(s, "grid." + key, "expected a non-empty list of values");
+    std::vector<std::string> values;
+    for (std::size_t i = 0; i < kv.second.size(); ++i) {
+      const YAML::Node v = kv.second[i];
+      if (v.IsScalar()) {
+        values.push_back(v.Scalar());
+      } else {
+        YAML::Emitter e;
+        e << YAML::Flow << v;
+        values.push_back(e.c_str());
+      }
+    }
+    s.grid.emplace_back(key, values);
+  }
+  // Every override on every base config: key paths and ranges checked now.
+  for (const auto& [task, config] : s.configs) {
+    try {
+      LoadRunConfig(config, s.sets);
+      for (const auto& [key, values] : s.grid)
+        for (const std::string& v : values) {
+          std::vector<std::string> sets = s.sets;
+          sets.push_back(key + "=" + v);
+          LoadRunConfig(config, sets);
+        }
+    } catch (const ConfigError& e) {
+      throw ConfigError(s.path + ": with configs." + task + ": " + e.what());
+    }
+  }
+  return s;
+}
+
+std::vector<SweepRun> ExpandSweep(const SweepSpec& s) {
+  std::vector<SweepRun> runs;
+  std::vector<std::size_t> index(s.grid.size(), 0);
+  for (const auto& [task, config] : s.configs)
+    for (const std::string& plant : s.plants) {
+      std::fill(index.begin(), index.end(), 0);
+      for (;;) {
+        for (int k = 0; k < s.seeds; ++k) {
+          SweepRun r;
+          r.task = task;
+          r.config = config;
+          r.plant = plant;
+          r.seed = s.seed0 + k;
+          r.sets = s.sets;
+          r.id = Safe(task) + "__" + plant;
+          for (std::size_t g = 0; g < s.grid.size(); ++g) {
+            const auto& [key, values] = s.grid[g];
+            r.values.emplace_back(key, values[index[g]]);
+            r.sets.push_back(key + "=" + values[index[g]]);
+            r.id += "__" + Safe(key) + "=" + Safe(values[index[g]]);
+          }
+          r.id += "__seed=" + std::to_string(r.seed);
+          runs.push_back(r);
+        }
+        // Next grid point (odometer, last key fastest).
+        int g = static_cast<int>(s.grid.size()) - 1;
+        for (; g >= 0; --g) {
+          if (++index[g] < s.grid[g].second.size()) break;
+          index[g] = 0;
+        }
+        if (g < 0) break;
+      }
+    }
+  return runs;
+}
+
+std::string DefaultValue(const std::string& config, const std::string& key) {
+  YAML::Node cur = YAML::Load(ToYaml(LoadRunConfig(config)));
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const YAML::Node& c = cur;
+    if (!c.IsMap() || !c[part]) return "";
+    cur.reset(c[part]);  // rebind (operator= would overwrite the tree)
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (cur.IsScalar()) return cur.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << cur;
+  return e.c_str();
+}
+
+}  // namespace wbmppi
