@@ -95,10 +95,11 @@ target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohman
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
-               apps/child_process.cc)
+               apps/child_process.cc apps/plot_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge CLI11::CLI11)
+target_compile_definitions(wbmppi_cli PRIVATE WBMPPI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(CTest)
 if(BUILD_TESTING)

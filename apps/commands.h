@@ -47,6 +47,12 @@ struct SweepOptions {
 };
 int SweepCommand(const SweepOptions& options);
 
+struct PlotOptions {
+  std::vector<std::string> csvs;  ///< results.csv files, one panel each
+  std::string out;                ///< PNG
+};
+int PlotCommand(const PlotOptions& options);
+
 /// `wbmppi control` and `wbmppi sim-robot`.
 struct NodeOptions {
   std::string config;

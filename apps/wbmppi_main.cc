@@ -74,6 +74,12 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--emit", sweep.emit,
                         "print the unfinished runs as a job list instead: parallel | slurm");
 
+  PlotOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "figures of sweep results: Fig. 5 bars (interpolation), Fig. 6 curves (others)");
+  plot_cmd->add_option("csv", plot.csvs, "results.csv files, one panel each")->required();
+  plot_cmd->add_option("--out", plot.out, "PNG to write")->required();
+
   std::string send_what, send_url;
   CLI::App* send_cmd =
       app.add_subcommand("send", "operator command to the controller node: damp | stop | resume");
@@ -88,6 +94,7 @@ int main(int argc, char** argv) {
     if (control_cmd->parsed()) return ControlCommand(control);
     if (robot_cmd->parsed()) return SimRobotCommand(robot);
     if (sweep_cmd->parsed()) return SweepCommand(sweep);
+    if (plot_cmd->parsed()) return PlotCommand(plot);
     if (send_cmd->parsed()) return SendCommand(send_what, send_url);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));

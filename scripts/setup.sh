@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liblcm-dev liblcm-bin iproute2  # robot bridge (lcm-gen, lcm-logger); ip for the bridge tests' netns
+  python3 python3-matplotlib      # wbmppi plot
 )
 
 missing=()

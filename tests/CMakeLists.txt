@@ -37,3 +37,5 @@ wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
                 LIBS wbmppi_bridge nlohmann_json::nlohmann_json
                 PROPS RUN_SERIAL TRUE TIMEOUT 150)
 add_dependencies(bridge_test wbmppi_cli)
+wbmppi_add_test(sweep_test LABELS integration SOURCES sweep_test.cc)
+add_dependencies(sweep_test wbmppi_cli)
