@@ -26,6 +26,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # Debian's lcm.pc requires glib's -dev packages; only the library and headers are needed here.
 find_library(LCM_LIBRARY lcm REQUIRED)
+find_library(ODE_LIBRARY ode REQUIRED)  # Debian libode-dev, double precision
+find_path(ODE_INCLUDE_DIR ode/ode.h REQUIRED)
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
@@ -56,6 +58,7 @@ add_library(wbmppi
   src/sim/scene.cc
   src/sim/realtime_runner.cc
   src/sim/sync_runner.cc
+  src/sim/ode_world.cc
   src/safety/pd_command.cc
   src/safety/joint_limit_clamp.cc
   src/safety/torque_limit.cc
@@ -67,7 +70,8 @@ add_library(wbmppi
 target_include_directories(wbmppi PUBLIC include)
 target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json ${ODE_LIBRARY})
+target_include_directories(wbmppi PRIVATE ${ODE_INCLUDE_DIR})
 
 # LCM message types (lcm/*.lcm) -> C++ headers in the build tree, generated at build time.
 file(GLOB WBMPPI_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcm/*.lcm)

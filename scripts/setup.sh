@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liblcm-dev liblcm-bin iproute2  # robot bridge (lcm-gen, lcm-logger); ip for the bridge tests' netns
   python3 python3-matplotlib      # wbmppi plot
+  libode-dev                      # the second plant engine (plant.engine: ode)
 )
 
 missing=()

@@ -39,3 +39,4 @@ wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
 add_dependencies(bridge_test wbmppi_cli)
 wbmppi_add_test(sweep_test LABELS integration SOURCES sweep_test.cc)
 add_dependencies(sweep_test wbmppi_cli)
+wbmppi_add_test(ode_world_test LABELS unit SOURCES ode_world_test.cc)

@@ -19,12 +19,16 @@ MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
   if (box >= 0 && model_->body_jntadr[box] >= 0 &&
       model_->jnt_type[model_->body_jntadr[box]] == mjJNT_FREE)
     box_qpos_ = model_->jnt_qposadr[model_->body_jntadr[box]];
+  if (config.plant.engine == PlantEngine::kOde)
+    ode_ = std::make_unique<OdeWorld>(model_.get(), data_.get(), config.plant.ode);
   if (push_.enabled) {
     push_body_ = mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
     if (push_body_ < 0)
       throw ConfigError("field 'run.push.body': plant model has no body '" + push_.body + "'");
   }
 }
+
+MujocoPlant::~MujocoPlant() = default;
 
 void MujocoPlant::Step(const Plan& plan) {
   plan.Evaluate(data_->time, data_->ctrl);
@@ -58,7 +62,10 @@ void MujocoPlant::Advance() {
     double* f = d->xfrc_applied + 6 * push_body_;
     for (int i = 0; i < 3; ++i) f[i] = on ? push_.force[i] : 0.0;
   }
-  mj_step(model_.get(), d);
+  if (ode_)
+    ode_->Step(model_.get(), d);
+  else
+    mj_step(model_.get(), d);
 }
 
 }  // namespace wbmppi

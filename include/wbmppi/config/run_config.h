@@ -9,6 +9,7 @@
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/sim/ode_world.h"
 #include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
 
@@ -28,6 +29,26 @@ void Visit(V& v, ModelConfig& c) {
   v.String("plant", c.plant);
   v.String("keyframe", c.keyframe);
   v.Struct("planner_solver", c.planner_solver);
+}
+
+enum class PlantEngine { kMujoco, kOde };
+
+inline const EnumNames<PlantEngine>& PlantEngineNames() {
+  static const EnumNames<PlantEngine> names = {{"mujoco", PlantEngine::kMujoco},
+                                               {"ode", PlantEngine::kOde}};
+  return names;
+}
+
+/// The physics engine of the plant (the planner always plans in MuJoCo).
+struct PlantConfig {
+  PlantEngine engine = PlantEngine::kMujoco;
+  OdeConfig ode;  ///< settings of the ODE plant
+};
+
+template <class V>
+void Visit(V& v, PlantConfig& c) {
+  v.Enum("engine", c.engine, PlantEngineNames());
+  v.Struct("ode", c.ode);
 }
 
 /// A horizontal push on a body of the plant: force [N] applied from start_s for duration_s.
@@ -98,6 +119,7 @@ void Visit(V& v, RunSettings& c) {
 
 struct RunConfig {
   ModelConfig model;
+  PlantConfig plant;  ///< plant physics engine: mujoco or ode (sim-to-sim transfer)
   SceneConfig scene;
   MppiConfig planner;
   WalkTaskConfig task;
@@ -109,6 +131,7 @@ struct RunConfig {
 template <class V>
 void Visit(V& v, RunConfig& c) {
   v.Struct("model", c.model);
+  v.Struct("plant", c.plant);
   v.Struct("scene", c.scene);
   v.Struct("planner", c.planner);
   v.Struct("task", c.task);

@@ -2,22 +2,26 @@
 /// @file
 /// The simulated robot: the plant model stepped with a plan's joint targets, plus perturbations.
 
+#include <memory>
 #include <string>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
 #include "wbmppi/safety/pd_command.h"
 #include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/ode_world.h"
 
 namespace wbmppi {
 
 /// Owns the plant model and data (MuJoCo, plant variant: dt 0.002 s, elliptic cone). Each Step()
 /// applies the plan evaluated at the plant's time as joint targets, the configured push when
-/// active, and advances one plant timestep.
+/// active, and advances one plant timestep, with MuJoCo or, with plant.engine: ode, with ODE
+/// (OdeWorld), whose state is mirrored into data() so every reader sees the same layout.
 class MujocoPlant {
  public:
   /// Loads config.model.plant, resets to config.model.keyframe. Throws ConfigError.
   explicit MujocoPlant(const RunConfig& config);
+  ~MujocoPlant();
 
   void Step(const Plan& plan);
   /// One plant step with PD targets and their own gains, as the robot's motor drivers apply them:
@@ -44,6 +48,7 @@ class MujocoPlant {
   void Advance();  // push, then mj_step
   ModelPtr model_;
   DataPtr data_;
+  std::unique_ptr<OdeWorld> ode_;  // plant.engine: ode
   PushConfig push_;
   int trunk_body_ = 0;
   int trunk_qpos_ = 0;
