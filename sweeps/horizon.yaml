@@ -1,6 +1,8 @@
 # Paper Fig. 6c: horizon T in planner steps of 0.01 s (knots stay 4: one cubic over the horizon).
+# 3 s walk-straight runs (configs/walk.yaml, goal (1, 0)), 10 seeds, MuJoCo and ODE plants.
 configs: {walk: ../configs/walk.yaml}
 seeds: 10
 set: [run.duration_s=3]
+plants: [mujoco, ode]
 grid:
-  planner.horizon: [5, 10, 20, 30, 40, 50, 60, 80, 100]
+  planner.horizon: [5, 10, 20, 40, 60, 100]

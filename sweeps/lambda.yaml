@@ -1,6 +1,8 @@
 # Paper Fig. 6b: temperature lambda of the (min-max normalised) MPPI weights.
+# 3 s walk-straight runs (configs/walk.yaml, goal (1, 0)), 10 seeds, MuJoCo and ODE plants.
 configs: {walk: ../configs/walk.yaml}
 seeds: 10
 set: [run.duration_s=3]
+plants: [mujoco, ode]
 grid:
-  planner.lambda: [0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3]
+  planner.lambda: [0.005, 0.02, 0.05, 0.1, 0.2, 0.3]

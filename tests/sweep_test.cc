@@ -79,8 +79,9 @@ TEST(SweepSpecTest, ExpansionIsTheFullProductWithStableUniqueIds) {
   EXPECT_EQ(runs[2].seed, 7u);
   EXPECT_EQ(runs[3].values[1].second, "linear");
   EXPECT_EQ(runs[9].values[0].second, "10");
-  EXPECT_EQ(runs[0].sets, (std::vector<std::string>{"run.duration_s=1", "planner.samples=5",
-                                                    "planner.interpolation=zero"}));
+  EXPECT_EQ(runs[0].sets,
+            (std::vector<std::string>{"run.duration_s=1", "plant.engine=mujoco",
+                                      "planner.samples=5", "planner.interpolation=zero"}));
   EXPECT_EQ(ExpandSweep(s)[7].id, runs[7].id);  // stable: reruns find their folders
   EXPECT_EQ(DefaultValue(s.configs[0].second, "planner.samples"), "30");
 }

@@ -23,6 +23,20 @@ TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
   EXPECT_EQ(s.phases_reached, 3);  // standing phase at the goal
 }
 
+// Sim-to-sim transfer: planning in MuJoCo, the plant in ODE (paper SS IV-F with Gazebo's engine).
+TEST(WalkClosedLoopTest, WalksToTheGoalWithTheOdePlant) {
+  RunConfig config = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                                   {"run.duration_s=4.5", "plant.engine=ode"});
+  SyncRunner runner(config);
+  const RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.time_to_goal_s.has_value());
+  EXPECT_LE(*s.time_to_goal_s, 4.0);
+  EXPECT_LE(s.final_position_error_m, 0.1);
+  ASSERT_TRUE(s.closed_loop_cost.has_value());
+  EXPECT_GT(*s.closed_loop_cost, 0);
+}
+
 }  // namespace
 }  // namespace wbmppi
 

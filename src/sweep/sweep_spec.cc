@@ -89,9 +89,9 @@ SweepSpec LoadSweep(const std::string& path) {
     s.plants.clear();
     for (std::size_t i = 0; i < plants.size(); ++i) {
       const std::string p = Scalar(s, plants[i], "plants[" + std::to_string(i) + "]");
-      if (p != "mujoco")
+      if (p != "mujoco" && p != "ode")
         Fail(s, "plants[" + std::to_string(i) + "]",
-             "'" + p + "' is not an available plant engine (available: mujoco)");
+             "'" + p + "' is not an available plant engine (available: mujoco, ode)");
       s.plants.push_back(p);
     }
   }
@@ -119,6 +119,11 @@ SweepSpec LoadSweep(const std::string& path) {
   for (const auto& [task, config] : s.configs) {
     try {
       LoadRunConfig(config, s.sets);
+      for (const std::string& plant : s.plants) {
+        std::vector<std::string> sets = s.sets;
+        sets.push_back("plant.engine=" + plant);
+        LoadRunConfig(config, sets);
+      }
       for (const auto& [key, values] : s.grid)
         for (const std::string& v : values) {
           std::vector<std::string> sets = s.sets;
@@ -146,6 +151,7 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& s) {
           r.plant = plant;
           r.seed = s.seed0 + k;
           r.sets = s.sets;
+          r.sets.push_back("plant.engine=" + plant);
           r.id = Safe(task) + "__" + plant;
           for (std::size_t g = 0; g < s.grid.size(); ++g) {
             const auto& [key, values] = s.grid[g];

@@ -14,7 +14,7 @@ namespace wbmppi {
 ///   seeds: 10                               # seeds seed0 .. seed0 + seeds - 1
 ///   seed0: 1
 ///   set: [run.duration_s=3]                 # overrides of every run
-///   plants: [mujoco]                        # plant engines
+///   plants: [mujoco, ode]                   # plant engines (plant.engine)
 ///   grid: {planner.rate_hz: [10, 50, 100]}  # config key path -> values (the product is swept)
 struct SweepSpec {
   std::string path;                                          ///< the sweep file
