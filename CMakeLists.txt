@@ -97,12 +97,23 @@ target_include_directories(wbmppi_bridge PUBLIC include ${WBMPPI_LCM_DIR} ${LCM_
 target_compile_options(wbmppi_bridge PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohmann_json::nlohmann_json)
 
+# Headless rendering: MuJoCo's renderer on an OSMesa context (Debian libosmesa6-dev), ffmpeg.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(wbmppi_render
+  src/render/offscreen_renderer.cc
+  src/render/video_writer.cc
+  src/render/run_video.cc
+)
+target_include_directories(wbmppi_render PUBLIC include)
+target_compile_options(wbmppi_render PRIVATE ${WBMPPI_WARNINGS})
+target_link_libraries(wbmppi_render PUBLIC wbmppi PRIVATE ${OSMESA_LIBRARY})
+
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
                apps/child_process.cc apps/plot_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge CLI11::CLI11)
+target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11)
 target_compile_definitions(wbmppi_cli PRIVATE WBMPPI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(CTest)

@@ -17,8 +17,13 @@ struct RunOptions {
   std::string out;
   bool quiet = false;
   bool realtime = false;
+  std::string video;  ///< MP4 to render while running ("" = none)
 };
 int RunCommand(const RunOptions& options);
+
+/// `wbmppi render RUN_DIR --video FILE.mp4`.
+int RenderCommand(const std::string& run_dir, const std::string& video,
+                  const std::vector<std::string>& sets);
 
 struct BenchOptions {
   std::string config = "configs/walk.yaml";

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/render/run_video.h"
 #include "wbmppi/sim/realtime_runner.h"
 #include "wbmppi/sim/sync_runner.h"
 
@@ -64,6 +65,12 @@ int RunCommand(const RunOptions& o) {
   WriteFile(out / "config.yaml", wbmppi::ToYaml(config));
   wbmppi::RunLog log((out / "log.csv").string(), plant_model, config.estimator.enabled);
 
+  std::unique_ptr<wbmppi::VideoRecorder> video;
+  if (!o.video.empty()) {
+    video = std::make_unique<wbmppi::VideoRecorder>(config, log.header(), o.video,
+                                                    (out / "frames.txt").string());
+    log.set_observer([&video](const std::string& line) { video->Push(line); });
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
@@ -82,7 +89,22 @@ int RunCommand(const RunOptions& o) {
   if (tty) std::fprintf(stderr, "\n");
   WriteFile(out / "summary.json", wbmppi::ToJson(summary));
   std::printf("%s  log: %s\n", wbmppi::ToText(summary).c_str(), (out / "log.csv").c_str());
+  if (video) {
+    log.set_observer(nullptr);
+    const long frames = video->Finish();
+    if (!video->error().empty()) throw wbmppi::ConfigError("video: " + video->error());
+    std::printf("video: %s (%ld frames)\n", o.video.c_str(), frames);
+  }
   return summary.interrupted ? 130 : 0;
+}
+
+int RenderCommand(const std::string& run_dir, const std::string& video,
+                  const std::vector<std::string>& sets) {
+  const long frames = wbmppi::RenderRun(
+      run_dir, video, (std::filesystem::path(run_dir) / "frames.txt").string() + ".render", sets);
+  std::printf("video: %s (%ld frames; hashes in %s/frames.txt.render)\n", video.c_str(), frames,
+              run_dir.c_str());
+  return 0;
 }
 
 }  // namespace wbmppi::app

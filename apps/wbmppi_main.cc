@@ -20,6 +20,15 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output folder (default runs/<config>-<time>)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--realtime", run.realtime, "real-time mode (run.realtime)");
+  run_cmd->add_option("--video", run.video, "also render an MP4 (own thread; video.* settings)");
+
+  std::string render_dir, render_video;
+  std::vector<std::string> render_sets;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "render a finished run (config.yaml + log.csv) to MP4");
+  render_cmd->add_option("run_dir", render_dir, "run folder")->required();
+  render_cmd->add_option("--video", render_video, "MP4 to write")->required();
+  render_cmd->add_option("--set", render_sets, "override a field (e.g. video.width=1280)");
 
   BenchOptions bench;
   std::optional<int> samples, horizon, knots, threads;
@@ -90,6 +99,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (run_cmd->parsed()) return RunCommand(run);
+    if (render_cmd->parsed()) return RenderCommand(render_dir, render_video, render_sets);
     if (eval_cmd->parsed()) return EvalCommand(eval);
     if (control_cmd->parsed()) return ControlCommand(control);
     if (robot_cmd->parsed()) return SimRobotCommand(robot);

@@ -10,6 +10,7 @@ PACKAGES=(
   liblcm-dev liblcm-bin iproute2  # robot bridge (lcm-gen, lcm-logger); ip for the bridge tests' netns
   python3 python3-matplotlib      # wbmppi plot
   libode-dev                      # the second plant engine (plant.engine: ode)
+  libosmesa6-dev ffmpeg           # headless video (wbmppi run --video, wbmppi render)
 )
 
 missing=()

@@ -2,11 +2,16 @@
      size, seed), level around the start. 8 m x 4 m at 2.5 cm resolution. -->
 <mujoco>
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.1 0.15 0.25" width="128" height="128"/>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.30 0.32 0.34" rgb2="0.42 0.44 0.46" width="256" height="256"/>
+    <material name="grid" texture="grid" texrepeat="4 4" texuniform="true" reflectance="0.05"/>
+  </asset>
+  <asset>
     <hfield name="terrain" nrow="161" ncol="321" size="4 2 0.05 0.1"/>
   </asset>
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 -0.001" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
+    <geom name="floor" type="plane" material="grid" size="0 0 0.05" pos="0 0 -0.001" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
     <geom name="terrain" type="hfield" hfield="terrain" pos="2.5 0 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.4 0.5 0.4 1"/>
   </worldbody>
   <keyframe>

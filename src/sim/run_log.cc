@@ -41,34 +41,47 @@ RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
     : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw ConfigError("cannot open log file '" + path + "' for writing");
-  std::fprintf(file_, "time,phase,goal_x,goal_y,goal_z");
-  for (const auto& c : JointColumns(m, false)) std::fprintf(file_, ",%s", c.c_str());
-  for (const auto& c : JointColumns(m, true)) std::fprintf(file_, ",%s", c.c_str());
+  header_ = "time,phase,goal_x,goal_y,goal_z";
+  for (const auto& c : JointColumns(m, false)) header_ += "," + c;
+  for (const auto& c : JointColumns(m, true)) header_ += "," + c;
   for (int i = 0; i < m->nu; ++i) {
     const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
-    std::fprintf(file_, ",u_%s", n ? n : std::to_string(i).c_str());
+    header_ += std::string(",u_") + (n ? n : std::to_string(i).c_str());
   }
-  std::fprintf(file_, ",cost_nominal,cost_best,planning_ms");
-  if (estimate_)
-    std::fprintf(file_, ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz");
-  std::fprintf(file_, "\n");
+  header_ += ",cost_nominal,cost_best,planning_ms";
+  if (estimate_) header_ += ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz";
+  std::fprintf(file_, "%s\n", header_.c_str());
   std::fflush(file_);
+  line_.reserve(4096);
 }
 
 RunLog::~RunLog() {
   if (file_) std::fclose(file_);
 }
 
+void RunLog::Append(const char* fmt, double value) {
+  char buf[48];
+  const int n = std::snprintf(buf, sizeof(buf), fmt, value);
+  line_.append(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+}
+
 void RunLog::Write(const LogRow& r) {
-  std::fprintf(file_, "%.4f,%d,%.4f,%.4f,%.4f", r.time, r.phase, r.goal[0], r.goal[1], r.goal[2]);
-  for (int i = 0; i < nq_; ++i) std::fprintf(file_, ",%.6g", r.qpos[i]);
-  for (int i = 0; i < nv_; ++i) std::fprintf(file_, ",%.6g", r.qvel[i]);
-  for (int i = 0; i < nu_; ++i) std::fprintf(file_, ",%.6g", r.ctrl[i]);
-  std::fprintf(file_, ",%.6g,%.6g,%.4f", r.cost_nominal, r.cost_best, r.planning_ms);
+  line_.clear();
+  Append("%.4f", r.time);
+  Append(",%.0f", r.phase);
+  for (int i = 0; i < 3; ++i) Append(",%.4f", r.goal[i]);
+  for (int i = 0; i < nq_; ++i) Append(",%.6g", r.qpos[i]);
+  for (int i = 0; i < nv_; ++i) Append(",%.6g", r.qvel[i]);
+  for (int i = 0; i < nu_; ++i) Append(",%.6g", r.ctrl[i]);
+  Append(",%.6g", r.cost_nominal);
+  Append(",%.6g", r.cost_best);
+  Append(",%.4f", r.planning_ms);
   if (estimate_)
-    for (int i = 0; i < 10; ++i) std::fprintf(file_, ",%.6g", r.estimate ? r.estimate[i] : NAN);
-  std::fprintf(file_, "\n");
+    for (int i = 0; i < 10; ++i) Append(",%.6g", r.estimate ? r.estimate[i] : NAN);
+  std::fputs(line_.c_str(), file_);
+  std::fputc('\n', file_);
   std::fflush(file_);
+  if (observer_) observer_(line_);
 }
 
 }  // namespace wbmppi

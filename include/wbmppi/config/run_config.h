@@ -9,6 +9,7 @@
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/render/video_config.h"
 #include "wbmppi/sim/ode_world.h"
 #include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
@@ -126,6 +127,7 @@ struct RunConfig {
   EstimatorConfig estimator;
   RunSettings run;
   BridgeConfig bridge;  ///< robot bridge and safety layer (`wbmppi control` / `sim-robot`)
+  VideoConfig video;    ///< `wbmppi run --video` and `wbmppi render`
 };
 
 template <class V>
@@ -138,6 +140,7 @@ void Visit(V& v, RunConfig& c) {
   v.Struct("estimator", c.estimator);
   v.Struct("run", c.run);
   v.Struct("bridge", c.bridge);
+  v.Struct("video", c.video);
 }
 
 /// Loads `path`, applies overrides "key.path=value" (list entries as key[i] or key.i; the value is

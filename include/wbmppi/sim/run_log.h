@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,19 @@ class RunLog {
 
   void Write(const LogRow& row);
 
+  /// Called with each row's text (no newline) after it is written: e.g. a video recorder, which
+  /// then sees exactly what a later `wbmppi render` reads back from the file.
+  void set_observer(std::function<void(const std::string& line)> observer) {
+    observer_ = std::move(observer);
+  }
+  /// The header line (column names, no newline).
+  const std::string& header() const { return header_; }
+
  private:
+  void Append(const char* fmt, double value);
   std::FILE* file_ = nullptr;
+  std::string header_, line_;
+  std::function<void(const std::string&)> observer_;
   int nq_ = 0, nv_ = 0, nu_ = 0;
   bool estimate_ = false;
 };

@@ -1,0 +1,169 @@
+#include "wbmppi/render/run_video.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/sim/scene.h"
+
+namespace wbmppi {
+
+LogParser::LogParser(const std::string& header, int nq) : nq_(nq) {
+  std::stringstream ss(header);
+  std::string col;
+  std::vector<std::string> cols;
+  while (std::getline(ss, col, ',')) cols.push_back(col);
+  columns_ = static_cast<int>(cols.size());
+  if (cols.size() < 5 || cols[0] != "time" || cols[1] != "phase" || cols[2] != "goal_x")
+    throw ConfigError("log: header does not start with time,phase,goal_x,goal_y,goal_z");
+  qpos_col_ = 5;
+  if (columns_ < qpos_col_ + nq) throw ConfigError("log: fewer columns than the model's qpos");
+}
+
+bool LogParser::Parse(const std::string& line, LoggedState* out) const {
+  const char* p = line.c_str();
+  char* end = nullptr;
+  std::vector<double>& q = out->qpos;
+  q.resize(nq_);
+  for (int c = 0; c < qpos_col_ + nq_; ++c) {
+    const double v = std::strtod(p, &end);
+    if (end == p) return false;
+    if (c == 0)
+      out->time = v;
+    else if (c == 1)
+      out->phase = static_cast<int>(v);
+    else if (c < 5)
+      out->goal[c - 2] = v;
+    else
+      q[c - qpos_col_] = v;
+    p = end;
+    if (*p == ',') ++p;
+  }
+  return true;
+}
+
+FrameMaker::FrameMaker(const RunConfig& config, const std::string& mp4, const std::string& hashes)
+    : config_(config) {
+  model_ = LoadScene(config.model.plant, "plant", config.scene);
+  data_ = DataPtr(mj_makeData(model_.get()));
+  const int trunk = mj_name2id(model_.get(), mjOBJ_BODY, config.task.trunk_body.c_str());
+  renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), config.video, trunk);
+  writer_ = std::make_unique<VideoWriter>(mp4, config.video.width, config.video.height,
+                                          config.video.fps, config.video.crf);
+  if (!hashes.empty()) {
+    hashes_.open(hashes);
+    if (!hashes_) throw ConfigError("cannot write '" + hashes + "'");
+  }
+  // Waypoints: fixed-target goal positions, and the box target of box tasks.
+  for (const GoalPhase& g : config.task.goals)
+    if (g.target == GoalTarget::kFixed)
+      markers_.waypoints.push_back({g.position[0], g.position[1], g.position[2]});
+  if (mj_name2id(model_.get(), mjOBJ_BODY, config.task.box_body.c_str()) >= 0)
+    markers_.waypoints.push_back({config.task.box_target[0], config.task.box_target[1], 0.02});
+}
+
+void FrameMaker::Emit(const LoggedState& s) {
+  mjData* d = data_.get();
+  std::memcpy(d->qpos, s.qpos.data(), sizeof(double) * model_->nq);
+  mju_zero(d->qvel, model_->nv);
+  d->time = s.time;
+  mj_forward(model_.get(), d);
+  markers_.goal = s.goal;
+  markers_.has_goal = true;
+  renderer_->Render(d, markers_, &rgb_);
+  writer_->Write(rgb_);
+  if (hashes_)
+    hashes_ << frame_ << " " << s.time << " " << std::hex << FrameHash(rgb_) << std::dec << "\n";
+  ++frame_;
+}
+
+void FrameMaker::Add(const LoggedState& s) {
+  if (!have_prev_) {
+    t0_ = s.time;
+  } else {
+    while (s.time > t0_ + frame_ / config_.video.fps + 1e-9) Emit(prev_);
+  }
+  prev_ = s;
+  have_prev_ = true;
+}
+
+long FrameMaker::Finish() {
+  if (have_prev_)
+    while (t0_ + frame_ / config_.video.fps <= prev_.time + 1e-9) Emit(prev_);
+  have_prev_ = false;
+  if (writer_ && !writer_->Close()) throw ConfigError("video: ffmpeg failed");
+  if (hashes_) hashes_.close();
+  return frame_;
+}
+
+VideoRecorder::VideoRecorder(const RunConfig& config, const std::string& header,
+                             const std::string& mp4, const std::string& hashes)
+    : thread_(&VideoRecorder::Loop, this, config, header, mp4, hashes) {}
+
+VideoRecorder::~VideoRecorder() { Finish(); }
+
+void VideoRecorder::Push(const std::string& line) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(line);
+  }
+  cv_.notify_one();
+}
+
+long VideoRecorder::Finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  cv_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  return frames_;
+}
+
+std::string VideoRecorder::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
+}
+
+void VideoRecorder::Loop(RunConfig config, std::string header, std::string mp4,
+                         std::string hashes) {
+  try {
+    FrameMaker maker(config, mp4, hashes);
+    const LogParser parser(header, maker.model()->nq);
+    LoggedState s;
+    for (;;) {
+      std::string line;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        cv_.wait(lock, [&] { return done_ || !queue_.empty(); });
+        if (queue_.empty()) break;
+        line = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      if (parser.Parse(line, &s)) maker.Add(s);
+    }
+    frames_ = maker.Finish();
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error_ = e.what();
+  }
+}
+
+long RenderRun(const std::string& run_dir, const std::string& mp4, const std::string& hashes,
+               const std::vector<std::string>& overrides) {
+  const std::string cfg = run_dir + "/config.yaml", log = run_dir + "/log.csv";
+  const RunConfig config = LoadRunConfig(cfg, overrides);
+  std::ifstream in(log);
+  if (!in) throw ConfigError("render: '" + log + "' not found");
+  std::string header, line;
+  std::getline(in, header);
+  FrameMaker maker(config, mp4, hashes);
+  const LogParser parser(header, maker.model()->nq);
+  LoggedState s;
+  while (std::getline(in, line))
+    if (parser.Parse(line, &s)) maker.Add(s);
+  return maker.Finish();
+}
+
+}  // namespace wbmppi
