@@ -59,6 +59,7 @@ add_library(wbmppi
   src/sim/realtime_runner.cc
   src/sim/sync_runner.cc
   src/sim/ode_world.cc
+  src/sim/live_session.cc
   src/safety/pd_command.cc
   src/safety/joint_limit_clamp.cc
   src/safety/torque_limit.cc
@@ -99,6 +100,9 @@ target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohman
 
 # Headless rendering: MuJoCo's renderer on an OSMesa context (Debian libosmesa6-dev), ffmpeg.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+# The interactive viewer: GLFW (Debian libglfw3-dev) with the system OpenGL.
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
 add_library(wbmppi_render
   src/render/offscreen_renderer.cc
   src/render/video_writer.cc
@@ -110,10 +114,11 @@ target_link_libraries(wbmppi_render PUBLIC wbmppi PRIVATE ${OSMESA_LIBRARY})
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
-               apps/child_process.cc apps/plot_command.cc)
+               apps/child_process.cc apps/plot_command.cc apps/view_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11)
+target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11 glfw
+                      OpenGL::GL nlohmann_json::nlohmann_json)
 target_compile_definitions(wbmppi_cli PRIVATE WBMPPI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(CTest)

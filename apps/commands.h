@@ -58,6 +58,18 @@ struct PlotOptions {
 };
 int PlotCommand(const PlotOptions& options);
 
+/// `wbmppi view`: interactive window over a live real-time session.
+struct ViewOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  int width = 1280, height = 720;
+  double duration = 0;     ///< close after this many seconds (0 = until closed)
+  std::string script;      ///< key events "TIME KEY [shift]" fed through the GUI's key handler
+  std::string screenshot;  ///< PPM of the window at the end
+  std::string status;      ///< JSON of the session's state at the end
+};
+int ViewCommand(const ViewOptions& options);
+
 /// `wbmppi control` and `wbmppi sim-robot`.
 struct NodeOptions {
   std::string config;

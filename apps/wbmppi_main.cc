@@ -89,6 +89,18 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("csv", plot.csvs, "results.csv files, one panel each")->required();
   plot_cmd->add_option("--out", plot.out, "PNG to write")->required();
 
+  ViewOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "interactive window: the task in real time, goal, phases and tuning live");
+  view_cmd->add_option("config", view.config, "task config (YAML)")->required();
+  view_cmd->add_option("--set", view.sets, "override a field: key.path=value (repeatable)");
+  view_cmd->add_option("--width", view.width, "window width [px]");
+  view_cmd->add_option("--height", view.height, "window height [px]");
+  view_cmd->add_option("--duration", view.duration, "close after this many seconds");
+  view_cmd->add_option("--script", view.script, "key events: lines 'TIME KEY [shift]'");
+  view_cmd->add_option("--screenshot", view.screenshot, "PPM of the window at the end");
+  view_cmd->add_option("--status", view.status, "JSON of the session state at the end");
+
   std::string send_what, send_url;
   CLI::App* send_cmd =
       app.add_subcommand("send", "operator command to the controller node: damp | stop | resume");
@@ -104,6 +116,7 @@ int main(int argc, char** argv) {
     if (control_cmd->parsed()) return ControlCommand(control);
     if (robot_cmd->parsed()) return SimRobotCommand(robot);
     if (sweep_cmd->parsed()) return SweepCommand(sweep);
+    if (view_cmd->parsed()) return ViewCommand(view);
     if (plot_cmd->parsed()) return PlotCommand(plot);
     if (send_cmd->parsed()) return SendCommand(send_what, send_url);
     if (bench_cmd->parsed()) {

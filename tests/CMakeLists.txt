@@ -42,3 +42,7 @@ add_dependencies(sweep_test wbmppi_cli)
 wbmppi_add_test(ode_world_test LABELS unit SOURCES ode_world_test.cc)
 wbmppi_add_test(render_test LABELS integration SOURCES render_test.cc LIBS wbmppi_render)
 add_dependencies(render_test wbmppi_cli)
+# Real time (wall-clock loops): run alone.
+wbmppi_add_test(live_session_test LABELS integration SOURCES live_session_test.cc
+                LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE)
+add_dependencies(live_session_test wbmppi_cli)

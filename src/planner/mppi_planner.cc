@@ -110,6 +110,24 @@ void MppiPlanner::ResetPlan(const double* u, double t) {
   plan_.set_start_time(t);
 }
 
+void MppiPlanner::set_lambda(double lambda) {
+  if (lambda > 0) config_.lambda = lambda;
+}
+
+void MppiPlanner::scale_sigma(double factor) {
+  if (!(factor > 0)) return;
+  for (double& s : sigma_) s *= factor;
+}
+
+void MppiPlanner::AdoptPlan(const Plan& other) {
+  const std::vector<double>& tau = basis_.times();
+  const double t = other.start_time();
+  for (int j = 0; j < knots_; ++j) other.Evaluate(t + tau[j], &shifted_[j * nu_]);
+  std::copy(shifted_.begin(), shifted_.end(), plan_.knot_values());
+  ClampKnots(plan_.knot_values());
+  plan_.set_start_time(t);
+}
+
 const double* MppiPlanner::sample_knots(int n) const {
   return &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
 }

@@ -1,5 +1,6 @@
 #include "wbmppi/task/goal_sequence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,19 @@ double GoalSequence::DoneDistance(const double* trunk, const double* box) const 
   }
   const auto g = Goal(box);
   return std::hypot(trunk[0] - g[0], trunk[1] - g[1]);
+}
+
+void GoalSequence::Jump(int index) {
+  index_ = std::clamp(index, 0, size() - 1);
+  reached_time_ = -1;
+  started_ = false;  // the next Update captures the hold position anew
+}
+
+void GoalSequence::SetPosition(int index, double x, double y) {
+  if (index < 0 || index >= size()) return;
+  phases_[index].position[0] = x;
+  phases_[index].position[1] = y;
+  if (index == index_) reached_time_ = -1;
 }
 
 void GoalSequence::Update(const double* trunk, const double* box, double t) {

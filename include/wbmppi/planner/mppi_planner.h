@@ -42,6 +42,16 @@ class MppiPlanner {
   /// The first call warm-starts from ResetPlan (or from the model's ctrl midpoint if never reset).
   const Plan& Iterate(const double* qpos, const double* qvel, double time);
 
+  /// Live tuning, between iterations only (the caller's planning thread; never during Iterate):
+  /// temperature lambda (> 0) and the noise scale of every actuator (sigma_i *= factor > 0).
+  /// Allocation-free. Samples, horizon and interpolation need a new planner (see AdoptPlan).
+  void set_lambda(double lambda);
+  void scale_sigma(double factor);
+  const std::vector<double>& sigma() const { return sigma_; }
+  /// Takes over another plan, re-sampled at this planner's knot times from its start time (e.g.
+  /// after rebuilding the planner with another N or T): no jump in the commanded controls.
+  void AdoptPlan(const Plan& other);
+
   const Plan& plan() const { return plan_; }
   const MppiConfig& config() const { return config_; }
   const mjModel* model() const { return model_; }

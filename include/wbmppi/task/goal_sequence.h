@@ -108,6 +108,11 @@ class GoalSequence {
   const std::vector<double>& final_position() const { return phases_.back().position; }
   int size() const { return static_cast<int>(phases_.size()); }
   const std::vector<GoalPhase>& phases() const { return phases_; }
+  /// Live edits (the planning thread, between iterations): make phase `index` current (clamped),
+  /// not yet reached; move phase `index`'s position in x, y [m] (its reach is re-checked).
+  void Jump(int index);
+  void SetPosition(int index, double x, double y);
+
   /// True if any phase needs the box (box target or box completion).
   bool uses_box() const;
 

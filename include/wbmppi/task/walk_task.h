@@ -131,6 +131,13 @@ class WalkTask : public Task {
   double CommandedSpeed(double distance) const;
 
   const GoalSequence& goals() const { return goals_; }
+  /// Live edits of phases and cost weights: only between iterations, on the planning thread.
+  GoalSequence& mutable_goals() { return goals_; }
+  void set_cost_weight(int term, double weight) {
+    if (term >= 0 && term < static_cast<int>(config_.costs.size()) && weight >= 0)
+      config_.costs[term].weight = weight;
+  }
+  const WalkTaskConfig& config() const { return config_; }
   const TrotGait& gait() const { return gait_; }
   /// Orientation reference (w, x, y, z) used in the last iteration.
   const std::array<double, 4>& attitude_reference() const { return quat_ref_; }

@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// The real-time loop behind `wbmppi view`, with live commands: goal moves, phase jumps, pause and
+/// step, cost weights, lambda, sigma, samples and horizon. Knows no GUI: a viewer (or a test)
+/// calls the commands and reads snapshots; the planner knows nothing of either.
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/triple_buffer.h"
+#include "wbmppi/task/walk_task.h"
+
+namespace wbmppi {
+
+/// What the viewer draws and prints, copied under a mutex (never by the planner's hot path).
+struct LiveSnapshot {
+  double time = 0;                 ///< plant time [s]
+  std::vector<double> qpos, qvel;  ///< plant state
+  std::array<double, 3> goal{};
+  int phase = 0, phases = 0;
+  bool paused = false;
+  double lambda = 0, sigma0 = 0;  ///< current temperature and first actuator's sigma
+  int samples = 0, horizon = 0;
+  std::vector<double> weights;     ///< cost term weights
+  std::vector<std::string> terms;  ///< cost term residual names
+  double planning_hz = 0;          ///< iterations per second over the last second
+  double cost_nominal = 0;
+  long commands_applied = 0;
+};
+
+class LiveSession {
+ public:
+  static constexpr int kMaxHorizon = 200;  ///< horizon limit for live changes [steps]
+
+  /// Builds plant, task and planner (estimator not supported). Throws ConfigError.
+  explicit LiveSession(const RunConfig& config);
+  ~LiveSession();  ///< Stop()s
+
+  /// Starts the plant thread (wall clock) and the planner thread.
+  void Start();
+  void Stop();
+
+  // Commands: thread-safe, queued, applied by the planner thread before its next iteration.
+  void MoveGoal(double dx, double dy);  ///< the current phase's goal, by dx, dy [m]
+  void SetGoal(double x, double y);     ///< the current phase's goal at x, y [m]
+  void JumpPhase(int delta);            ///< to phase index + delta (clamped)
+  void ScaleWeight(int term, double factor);
+  void ScaleLambda(double factor);
+  void ScaleSigma(double factor);
+  void SetSamples(int samples);  ///< rebuilds the planner (plan carried over)
+  void SetHorizon(int steps);    ///< rebuilds the planner, 1 .. kMaxHorizon
+  void TogglePause();            ///< the plant stops (the planner keeps planning)
+  void StepOnce();               ///< while paused: advance one planner period
+
+  LiveSnapshot Snapshot() const;
+  /// Blocks until every command queued before the call has been applied (for tests and scripts).
+  void WaitApplied();
+
+ private:
+  void Queue(std::function<void()> command);
+  void PlannerLoop();
+  void PlantLoop();
+  void Rebuild(MppiConfig config);
+
+  struct PlanSample {
+    Plan plan;
+    int phase = 0;
+    std::array<double, 3> goal{};
+  };
+  struct StateSample {
+    double time = 0;
+    std::vector<double> qpos, qvel;
+  };
+
+  RunConfig config_;
+  MujocoPlant plant_;
+  ModelPtr model_;
+  std::unique_ptr<WalkTask> task_;
+  std::unique_ptr<MppiPlanner> planner_;
+  std::unique_ptr<TripleBuffer<StateSample>> states_;
+  std::unique_ptr<TripleBuffer<PlanSample>> plans_;
+
+  mutable std::mutex mutex_;  // commands, snapshot, pause
+  std::condition_variable applied_cv_;
+  std::vector<std::function<void()>> commands_;
+  long queued_ = 0, applied_ = 0;
+  LiveSnapshot snapshot_;
+  bool paused_ = false;
+  int steps_to_run_ = 0;  // while paused
+  std::atomic<bool> done_{false};
+  std::thread plant_thread_, planner_thread_;
+};
+
+}  // namespace wbmppi

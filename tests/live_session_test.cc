@@ -1,0 +1,123 @@
+// Live tuning: commands reach planner and task between iterations and change what the robot does;
+// pause and step. And `wbmppi view` under Xvfb, driven through the GUI's key handler.
+#include "wbmppi/sim/live_session.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace wbmppi {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+void Sleep(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+TEST(LiveSessionTest, CommandsChangeThePlannerAndTheTaskLive) {
+  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
+  session.Start();
+  session.ScaleLambda(0.5);
+  session.ScaleWeight(0, 2.0);
+  session.ScaleSigma(2.0);
+  session.SetSamples(20);
+  session.SetHorizon(30);
+  session.WaitApplied();
+  LiveSnapshot s = session.Snapshot();
+  EXPECT_DOUBLE_EQ(s.lambda, 0.05);
+  EXPECT_DOUBLE_EQ(s.weights[0], 2.0);
+  EXPECT_DOUBLE_EQ(s.sigma0, 0.12);
+  EXPECT_EQ(s.samples, 20);
+  EXPECT_EQ(s.horizon, 30);
+  EXPECT_EQ(s.commands_applied, 5);
+  Sleep(0.5);  // the rebuilt planner keeps planning
+  EXPECT_GT(session.Snapshot().planning_hz, 5);
+  session.Stop();
+}
+
+TEST(LiveSessionTest, AMovedGoalChangesWhereTheRobotWalks) {
+  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
+  session.Start();
+  // Phase 0 stands for 0.3 s; phase 1 walks to (1, 0). Move that goal to (0, 1).
+  for (int i = 0; i < 300 && session.Snapshot().phase < 1; ++i) Sleep(0.01);
+  ASSERT_EQ(session.Snapshot().phase, 1);
+  session.SetGoal(0.0, 1.0);
+  session.WaitApplied();
+  Sleep(0.3);
+  EXPECT_DOUBLE_EQ(session.Snapshot().goal[1], 1.0);
+  // The robot turns to the new goal: after 4 s it has gone along +y, not along +x.
+  Sleep(4.0);
+  const LiveSnapshot s = session.Snapshot();
+  EXPECT_GT(s.qpos[1], 0.15) << "trunk at (" << s.qpos[0] << ", " << s.qpos[1] << ")";
+  EXPECT_GT(s.qpos[1], std::abs(s.qpos[0]));
+  EXPECT_GT(s.qpos[2], 0.15);  // standing
+  session.Stop();
+}
+
+TEST(LiveSessionTest, PauseFreezesThePlantAndStepAdvancesOnePeriod) {
+  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=1"}));
+  session.Start();
+  Sleep(0.3);
+  session.TogglePause();
+  Sleep(0.1);
+  const double t = session.Snapshot().time;
+  Sleep(0.3);
+  EXPECT_EQ(session.Snapshot().time, t);
+  EXPECT_TRUE(session.Snapshot().paused);
+  session.StepOnce();  // 1 / 100 Hz = 5 plant steps of 0.002 s
+  Sleep(0.2);
+  EXPECT_NEAR(session.Snapshot().time, t + 0.01, 1e-9);
+  session.TogglePause();
+  Sleep(0.3);
+  EXPECT_GT(session.Snapshot().time, t + 0.1);
+  session.Stop();
+}
+
+TEST(ViewerTest, WindowUnderXvfbTakesKeysThroughTheGuiHandler) {
+  if (std::system("command -v xvfb-run > /dev/null") != 0)
+    GTEST_SKIP() << "xvfb-run missing (scripts/setup.sh installs xvfb)";
+  const fs::path d = fs::path("/tmp") / ("wbmppi_view_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "keys.txt") << "# time key [shift]\n0.3 left\n0.4 left\n0.5 left\n"
+                                   "0.6 l shift\n0.7 =\n0.8 a\n0.9 tab\n1.0 -\n";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(WBMPPI_CLI) +
+                          " view " + kWalk + " --width 640 --height 480 --duration 2.5 --script " +
+                          (d / "keys.txt").string() + " --screenshot " + (d / "shot.ppm").string() +
+                          " --status " + (d / "status.json").string() + " > " +
+                          (d / "view.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (d / "view.log");
+  std::ifstream js(d / "status.json");
+  const nlohmann::json s = nlohmann::json::parse(js);
+  EXPECT_NEAR(s["goal"][1].get<double>(), 0.3, 1e-9);  // three 0.1 m steps to the left
+  EXPECT_NEAR(s["lambda"].get<double>(), 0.1 / 1.25, 1e-12);
+  EXPECT_NEAR(s["weights"][0].get<double>(), 1.25, 1e-12);       // '=' on term 0
+  EXPECT_NEAR(s["weights"][1].get<double>(), 2e5 / 1.25, 1e-6);  // tab, then '-' on term 1
+  EXPECT_EQ(s["samples"], 35);
+  EXPECT_EQ(s["commands_applied"], 7);  // tab only changes the viewer's selection
+  // The screenshot: a 640 x 480 PPM with an actual picture in it.
+  std::ifstream ppm(d / "shot.ppm", std::ios::binary);
+  std::string magic;
+  int w = 0, h = 0, max = 0;
+  ppm >> magic >> w >> h >> max;
+  ppm.get();
+  EXPECT_EQ(magic, "P6");
+  EXPECT_EQ(w, 640);
+  EXPECT_EQ(h, 480);
+  std::vector<unsigned char> px(static_cast<std::size_t>(w) * h * 3);
+  ppm.read(reinterpret_cast<char*>(px.data()), px.size());
+  double mean = 0, var = 0;
+  for (unsigned char v : px) mean += v;
+  mean /= px.size();
+  for (unsigned char v : px) var += (v - mean) * (v - mean);
+  EXPECT_GT(std::sqrt(var / px.size()), 10.0);
+}
+
+}  // namespace
+}  // namespace wbmppi
