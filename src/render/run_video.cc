@@ -1,5 +1,9 @@
 #include "wbmppi/render/run_video.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -128,6 +132,9 @@ std::string VideoRecorder::error() const {
 
 void VideoRecorder::Loop(RunConfig config, std::string header, std::string mp4,
                          std::string hashes) {
+  // Lowest CPU priority for this thread and the renderer's worker threads it starts (Linux nice
+  // is per thread and inherited): frames wait, the planner and the plant do not.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
   try {
     FrameMaker maker(config, mp4, hashes);
     const LogParser parser(header, maker.model()->nq);
