@@ -46,3 +46,4 @@ add_dependencies(render_test wbmppi_cli)
 wbmppi_add_test(live_session_test LABELS integration SOURCES live_session_test.cc
                 LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE)
 add_dependencies(live_session_test wbmppi_cli)
+wbmppi_add_test(mujoco_plant_test LABELS unit SOURCES mujoco_plant_test.cc)

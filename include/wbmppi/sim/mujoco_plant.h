@@ -29,7 +29,8 @@ class MujocoPlant {
   /// kd_j (integrated implicitly, like the model's own damping), and kd_j qd_des_j + tau_ff_j is
   /// applied as a joint force. Requires the 12 position actuators of the robot model.
   void StepPd(const PdCommand& command);
-  /// Joint torque estimate [N m] of actuator i: actuator force plus the joint's damping force.
+  /// Joint torque [N m] of actuator i in the last step (forces are computed at the step's start
+  /// state): actuator force plus the joint's passive (damping) and applied forces.
   double JointTorque(int i) const;
 
   const mjModel* model() const { return model_.get(); }

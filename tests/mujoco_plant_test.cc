@@ -1,0 +1,47 @@
+// The plant's PD path used by the robot bridge: same physics as the plan path for the same gains.
+#include "wbmppi/sim/mujoco_plant.h"
+
+#include <gtest/gtest.h>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/planner/interpolation.h"
+
+namespace wbmppi {
+namespace {
+
+const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+TEST(MujocoPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
+  const RunConfig config = LoadRunConfig(kWalk);
+  MujocoPlant a(config), b(config);
+  const SplineBasis basis(Interpolation::kZero, {0.0, 0.13, 0.26, 0.39});
+  Plan plan(basis, 12);
+  std::vector<double> u(a.data()->ctrl, a.data()->ctrl + 12);
+  u[1] += 0.2;  // a thigh target away from the pose: the servo works
+  for (int j = 0; j < 4; ++j) std::copy(u.begin(), u.end(), plan.knot_values() + 12 * j);
+  PdCommand c;
+  std::copy(u.begin(), u.end(), c.q_des.begin());
+  c.kp.fill(55);  // go1.xml: position servos kp 55, joint damping 3
+  c.kd.fill(3);
+  for (int k = 0; k < 200; ++k) {
+    a.Step(plan);
+    b.StepPd(c);
+  }
+  for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+}
+
+TEST(MujocoPlantTest, DampingCommandAppliesNoServoTorque) {
+  const RunConfig config = LoadRunConfig(kWalk);
+  MujocoPlant p(config);
+  p.StepPd(DampingCommand(3.0));  // the legs start to fold: joint velocities
+  const int dof = p.model()->jnt_dofadr[p.model()->actuator_trnid[2 * 2]];
+  const double qd = p.data()->qvel[dof];
+  ASSERT_NE(qd, 0.0);
+  p.StepPd(DampingCommand(3.0));
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(p.data()->actuator_force[i], 0.0) << i;
+  // The torque of that step (forces are computed at its start state) is only the damping.
+  EXPECT_NEAR(p.JointTorque(2), -3.0 * qd, 1e-9);
+}
+
+}  // namespace
+}  // namespace wbmppi
