@@ -91,6 +91,49 @@ TEST(MppiPlannerTest, UpdateIsTheWeightedAverageOfSampleKnots) {  // eq. 2
   }
 }
 
+TEST(MppiPlannerTest, LiveSigmaScalesTheSampleNoiseExactly) {
+  // Same seed and iteration: sample knots' deviations from the nominal scale with sigma.
+  ModelPtr m = testing::SliderModel();
+  SliderTask task(0.5);
+  MppiPlanner a(m.get(), SliderConfig(), task), b(m.get(), SliderConfig(), task);
+  b.scale_sigma(2.0);
+  b.set_lambda(0.25);
+  EXPECT_DOUBLE_EQ(b.config().lambda, 0.25);
+  b.set_lambda(-1);  // ignored: lambda must stay positive
+  EXPECT_DOUBLE_EQ(b.config().lambda, 0.25);
+  const double q = 0, v = 0;
+  a.Iterate(&q, &v, 0.0);
+  b.Iterate(&q, &v, 0.0);
+  for (int n = 1; n < a.config().samples; ++n) {
+    const double da = a.sample_knots(n)[1] - a.sample_knots(0)[1];
+    const double db = b.sample_knots(n)[1] - b.sample_knots(0)[1];
+    if (std::abs(a.sample_knots(n)[1]) < 0.45) {  // not clamped at the control limits
+      EXPECT_NEAR(db, 2 * da, 1e-12) << n;
+    }
+  }
+}
+
+TEST(MppiPlannerTest, AdoptPlanCarriesAPlanOverToOtherKnots) {
+  ModelPtr m = testing::SliderModel();
+  SliderTask task(0.5);
+  MppiConfig c = SliderConfig();
+  MppiPlanner a(m.get(), c, task);
+  const double q = 0, v = 0;
+  a.Iterate(&q, &v, 0.0);
+  c.horizon = 2 * c.horizon;  // other knot times
+  MppiPlanner b(m.get(), c, task);
+  b.AdoptPlan(a.plan());
+  EXPECT_EQ(b.plan().start_time(), a.plan().start_time());
+  // Inside a's horizon both plans give the same controls at b's knot times.
+  for (double t : b.plan().basis().times()) {
+    if (t > a.plan().basis().times().back()) break;
+    double ua = 0, ub = 0;
+    a.plan().Evaluate(t, &ua);
+    b.plan().Evaluate(t, &ub);
+    EXPECT_NEAR(ua, ub, 1e-12) << t;
+  }
+}
+
 TEST(MppiPlannerTest, SampleZeroIsTheNoiseFreeNominal) {
   ModelPtr m = testing::SliderModel();
   SliderTask task(0.5);
