@@ -17,6 +17,7 @@
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
+#include "wbmppi/sim/pacer.h"
 #include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/triple_buffer.h"
 
@@ -270,14 +271,14 @@ struct ControllerNode::Impl {
   void PlannerLoop() {
     const double period = 1.0 / config.planner.rate_hz;
     long planned_epoch = 0;
-    Clock::time_point next = Clock::now();
+    Pacer pacer(period);
     double running_s = 0;
     while (!done.load(std::memory_order_acquire)) {
       states->Fetch();
       const PlannerInput& x = states->front();
       if (x.epoch == 0) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        next = Clock::now();
+        pacer.Reset();
         continue;
       }
       const Clock::time_point a = Clock::now();
@@ -296,14 +297,7 @@ struct ControllerNode::Impl {
       phase = out.phase;
       completed = out.completed;
       ++iterations;
-      next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
-      const Clock::time_point now = Clock::now();
-      if (now > next) {
-        ++overruns;
-        next = now;
-      } else {
-        std::this_thread::sleep_until(next);
-      }
+      if (pacer.Wait()) ++overruns;
       running_s += std::chrono::duration<double>(Clock::now() - a).count();
       rate_hz = running_s > 0 ? iterations.load() / running_s : 0;
     }

@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/sim/pacer.h"
 #include "wbmppi/sim/scene.h"
 
 namespace wbmppi {
@@ -147,8 +148,7 @@ LiveSnapshot LiveSession::Snapshot() const {
 }
 
 void LiveSession::PlannerLoop() {
-  const double period = 1.0 / config_.planner.rate_hz;
-  Clock::time_point next = Clock::now();
+  Pacer pacer(1.0 / config_.planner.rate_hz);
   std::deque<Clock::time_point> recent;
   std::vector<std::function<void()>> batch;
   while (!done_) {
@@ -187,11 +187,7 @@ void LiveSession::PlannerLoop() {
       snapshot_.commands_applied = applied_;
     }
     if (n) applied_cv_.notify_all();
-    next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
-    if (Clock::now() > next)
-      next = Clock::now();
-    else
-      std::this_thread::sleep_until(next);
+    pacer.Wait();
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/sim/pacer.h"
 #include "wbmppi/sim/run_monitor.h"
 #include "wbmppi/sim/triple_buffer.h"
 
@@ -70,7 +71,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   iteration_ms.reserve(1 << 16);
   long overruns = 0, iterations = 0;
   std::thread planner_thread([&] {
-    Clock::time_point next = Clock::now();
+    Pacer pacer(period);
     while (!done.load(std::memory_order_acquire)) {
       states.Fetch();
       const StateSample& x = states.front();
@@ -92,14 +93,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       iteration_ms.push_back(out.planning_ms);
       // Latency: the state's time to the plan being available, both on the plant clock.
       latency_ms.push_back((sim0 + Seconds(Clock::now() - wall0) - x.time) * 1e3);
-      next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
-      const Clock::time_point now = Clock::now();
-      if (now > next) {
-        ++overruns;
-        next = now;
-      } else {
-        std::this_thread::sleep_until(next);
-      }
+      if (pacer.Wait()) ++overruns;
     }
   });
 
