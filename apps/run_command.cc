@@ -67,8 +67,9 @@ int RunCommand(const RunOptions& o) {
 
   std::unique_ptr<wbmppi::VideoRecorder> video;
   if (!o.video.empty()) {
-    video = std::make_unique<wbmppi::VideoRecorder>(config, log.header(), o.video,
-                                                    (out / "frames.txt").string());
+    video = std::make_unique<wbmppi::VideoRecorder>(
+        config, log.header(), o.video, (out / "frames.txt").string(),
+        config.run.realtime && config.video.defer_in_realtime);
     log.set_observer([&video](const std::string& line) { video->Push(line); });
   }
   std::signal(SIGINT, OnSignal);

@@ -77,11 +77,11 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-TEST(RenderTest, RerenderingARunFromItsLogGivesTheSameFrames) {
-  const fs::path dir = fs::path("/tmp") / ("wbmppi_render_" + std::to_string(getpid()));
+void RunAndRerender(const std::string& name, const std::string& extra) {
+  const fs::path dir = fs::path("/tmp") / ("wbmppi_render_" + name + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string cli = WBMPPI_CLI, walk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
-  const std::string sets = " --set video.width=200 --set video.height=150";
+  const std::string sets = " --set video.width=200 --set video.height=150" + extra;
   ASSERT_EQ(std::system((cli + " run " + walk + " --duration 0.5 --quiet" + sets + " --out " +
                          (dir / "run").string() + " --video " + (dir / "run.mp4").string() +
                          " > /dev/null")
@@ -99,6 +99,12 @@ TEST(RenderTest, RerenderingARunFromItsLogGivesTheSameFrames) {
   EXPECT_GT(fs::file_size(dir / "run.mp4"), 1000u);
   EXPECT_GT(fs::file_size(dir / "again.mp4"), 1000u);
 }
+
+TEST(RenderTest, RerenderingARunFromItsLogGivesTheSameFrames) { RunAndRerender("sync", ""); }
+
+// Real time: rows are queued during the run and rendered after it (video.defer_in_realtime), so
+// the planner gets every core; the frames are again those of the log.
+TEST(RenderTest, RealTimeVideoIsRenderedFromTheSameRows) { RunAndRerender("rt", " --realtime"); }
 
 }  // namespace
 }  // namespace wbmppi

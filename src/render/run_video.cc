@@ -102,8 +102,8 @@ long FrameMaker::Finish() {
 }
 
 VideoRecorder::VideoRecorder(const RunConfig& config, const std::string& header,
-                             const std::string& mp4, const std::string& hashes)
-    : thread_(&VideoRecorder::Loop, this, config, header, mp4, hashes) {}
+                             const std::string& mp4, const std::string& hashes, bool defer)
+    : defer_(defer), thread_(&VideoRecorder::Loop, this, config, header, mp4, hashes) {}
 
 VideoRecorder::~VideoRecorder() { Finish(); }
 
@@ -135,6 +135,10 @@ void VideoRecorder::Loop(RunConfig config, std::string header, std::string mp4,
   // Lowest CPU priority for this thread and the renderer's worker threads it starts (Linux nice
   // is per thread and inherited): frames wait, the planner and the plant do not.
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
+  if (defer_) {  // not even the renderer's set-up before the run is over
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [&] { return done_; });
+  }
   try {
     FrameMaker maker(config, mp4, hashes);
     const LogParser parser(header, maker.model()->nq);

@@ -74,8 +74,9 @@ class FrameMaker {
 /// queues row text. Never blocks the caller beyond a queue push.
 class VideoRecorder {
  public:
+  /// @param defer render only once Finish() is called (rows are queued until then).
   VideoRecorder(const RunConfig& config, const std::string& header, const std::string& mp4,
-                const std::string& hashes);
+                const std::string& hashes, bool defer = false);
   ~VideoRecorder();  ///< Finish()es
   void Push(const std::string& line);
   /// Waits for the queued rows to be rendered and closes the video; returns the frame count.
@@ -89,6 +90,7 @@ class VideoRecorder {
   std::condition_variable cv_;
   std::deque<std::string> queue_;
   bool done_ = false;
+  bool defer_ = false;
   long frames_ = 0;
   std::string error_;
   std::thread thread_;

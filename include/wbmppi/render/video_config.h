@@ -15,6 +15,9 @@ struct VideoConfig {
   double elevation = -20;  ///< [deg]
   bool draw_goals = true;  ///< current goal (green) and the other waypoints (grey) as markers
   int crf = 23;            ///< x264 quality (lower = better)
+  /// Real-time runs: queue the logged rows and render them after the run, so rendering takes no
+  /// CPU from the planner (same frames either way). false: render concurrently at nice 19.
+  bool defer_in_realtime = true;
 };
 
 template <class V>
@@ -27,6 +30,7 @@ void Visit(V& v, VideoConfig& c) {
   v.Double("elevation", c.elevation, -90.0, 90.0);
   v.Bool("draw_goals", c.draw_goals);
   v.Int("crf", c.crf, 0, 51);
+  v.Bool("defer_in_realtime", c.defer_in_realtime);
 }
 
 }  // namespace wbmppi
