@@ -11,7 +11,7 @@ PACKAGES=(
   python3 python3-matplotlib      # wbmppi plot
   libode-dev                      # the second plant engine (plant.engine: ode)
   libosmesa6-dev ffmpeg           # headless video (wbmppi run --video, wbmppi render)
-  libglfw3-dev libgl-dev xvfb     # wbmppi view (and its test under Xvfb)
+  libglfw3-dev libgl-dev xvfb xauth  # wbmppi view (and its test under xvfb-run, which needs xauth)
 )
 
 missing=()
