@@ -27,7 +27,7 @@ task:
     terrain_lookahead: 0.3  # probe 0.3 m ahead so a leg approaching the box already reaches up
   costs:
     - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
-    - {residual: orientation, norm: quadratic, weight: 2.0e+5}
+    - {residual: orientation, norm: quadratic, weight: 5.0e+4}  # a quarter of the walk's: the trunk may pitch while the legs step up
     - {residual: joint_position, norm: quadratic, weight: 300}  # looser gait tracking: legs must fold onto the box
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: forward_velocity, norm: quadratic, weight: 1}
@@ -40,6 +40,6 @@ task:
     - {position: [2.3, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.1}           # off the far side
     - {position: [2.3, 0, 0.27], gait: stand, threshold: 0.2}
 run:
-  duration_s: 14.0
+  duration_s: 18.0
   success: final_goal
   require_height: 0.45   # trunk above 0.45 m at some time: it stood on the 0.24 m box
