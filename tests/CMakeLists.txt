@@ -5,7 +5,7 @@ set(WBMPPI_TEST_DEFS
   WBMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WBMPPI_CLI="$<TARGET_FILE:wbmppi_cli>")
 
-# wbmppi_add_test(name LABELS... SOURCES... [LIBS...] [PROPS ctest properties...])
+# wbmppi_add_test: a GoogleTest executable with its LABELS, SOURCES, extra LIBS and ctest PROPS.
 function(wbmppi_add_test name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS;PROPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})

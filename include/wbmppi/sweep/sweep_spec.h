@@ -9,13 +9,10 @@
 
 namespace wbmppi {
 
-/// A sweep file (YAML):
-///   configs: {walk: ../configs/walk.yaml}   # task name -> base config, relative to this file
-///   seeds: 10                               # seeds seed0 .. seed0 + seeds - 1
-///   seed0: 1
-///   set: [run.duration_s=3]                 # overrides of every run
-///   plants: [mujoco, ode]                   # plant engines (plant.engine)
-///   grid: {planner.rate_hz: [10, 50, 100]}  # config key path -> values (the product is swept)
+/// A sweep file (YAML; examples in sweeps/): `configs` maps task names to base configs (relative to
+/// the sweep file), `seeds` and `seed0` give the seeds seed0 .. seed0 + seeds - 1, `set` lists
+/// overrides applied to every run, `plants` the plant engines (plant.engine), and `grid` maps
+/// config key paths to value lists whose product is swept.
 struct SweepSpec {
   std::string path;                                          ///< the sweep file
   std::vector<std::pair<std::string, std::string>> configs;  ///< (task, absolute config path)
