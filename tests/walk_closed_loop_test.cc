@@ -9,10 +9,10 @@ namespace {
 
 // SPEC S12: goal (1, 0) within 0.1 m in <= 4 s of simulated time, never falling (trunk above 0.15 m
 // and upright). 4.5 s of simulated time also checks that the robot is still at the goal afterwards.
-TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
-  RunConfig config = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
-                                   {"run.duration_s=4.5", "planner.threads=2"});
-  SyncRunner runner(config);
+void ExpectWalksOneMetre(const std::vector<std::string>& sets) {
+  std::vector<std::string> all = {"run.duration_s=4.5", "planner.threads=2"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  SyncRunner runner(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml", all));
   const RunSummary s = runner.Run();
   EXPECT_FALSE(s.fell);
   ASSERT_TRUE(s.time_to_goal_s.has_value());
@@ -21,20 +21,17 @@ TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
   EXPECT_GT(s.min_trunk_height_m, 0.15);
   EXPECT_TRUE(s.success);
   EXPECT_EQ(s.phases_reached, 3);  // standing phase at the goal
+  ASSERT_TRUE(s.closed_loop_cost.has_value());
+  EXPECT_GT(*s.closed_loop_cost, 0);
+}
+
+TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {
+  ExpectWalksOneMetre({});
 }
 
 // Sim-to-sim transfer: planning in MuJoCo, the plant in ODE (paper SS IV-F with Gazebo's engine).
 TEST(WalkClosedLoopTest, WalksToTheGoalWithTheOdePlant) {
-  RunConfig config = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
-                                   {"run.duration_s=4.5", "plant.engine=ode"});
-  SyncRunner runner(config);
-  const RunSummary s = runner.Run();
-  EXPECT_FALSE(s.fell);
-  ASSERT_TRUE(s.time_to_goal_s.has_value());
-  EXPECT_LE(*s.time_to_goal_s, 4.0);
-  EXPECT_LE(s.final_position_error_m, 0.1);
-  ASSERT_TRUE(s.closed_loop_cost.has_value());
-  EXPECT_GT(*s.closed_loop_cost, 0);
+  ExpectWalksOneMetre({"plant.engine=ode"});
 }
 
 }  // namespace
