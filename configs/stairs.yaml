@@ -19,13 +19,18 @@ planner:
   seed: 42
 task:
   gait:
-    cycle_s: 0.5
+    cycle_s: 0.74           # the slower trot with a high swing, as for the box climb
     duty: 0.7
-    swing_height: 0.10
+    swing_height: 0.20
+    terrain_aware: true     # stance depth follows the step under (and 0.2 m ahead of) each leg
+    terrain_lookahead: 0.2  # one tread
+    level_feet: true        # legs along gravity, not along the pitched trunk
+  pitch_reference: terrain  # trunk pitch follows the slope under the legs (0.64 rad on these stairs)
+  max_pitch: 0.7
   costs:
-    - {residual: base_position, norm: l1, weight: 1, scale: [300, 300, 500]}
+    - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
     - {residual: orientation, norm: quadratic, weight: 2.0e+5}
-    - {residual: joint_position, norm: quadratic, weight: 750}
+    - {residual: joint_position, norm: quadratic, weight: 300}  # looser gait tracking: legs fold onto the treads
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: forward_velocity, norm: quadratic, weight: 1}
     - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}

@@ -56,11 +56,17 @@ std::array<double, 2> TrotGait::Foot(int leg, double t, double v, double depth_o
   return {half_stride * (2 * s - 1), depth - lift};
 }
 
-JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets) const {
+JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
+                              double pitch) const {
+  // A level foot vector w = (x, 0, -z) seen from a trunk rotated by `pitch` about y: R^T w.
+  const double c = config_.level_feet ? std::cos(pitch) : 1.0;
+  const double s = config_.level_feet ? std::sin(pitch) : 0.0;
   JointTargets q{};
   for (int leg = 0; leg < kLegs; ++leg) {
-    const auto foot = Foot(leg, t, v, depth_offsets ? depth_offsets[leg] : 0.0);
-    const auto angles = LegIk(foot[0], foot[1], config_.thigh_length, config_.calf_length);
+    const auto level = Foot(leg, t, v, depth_offsets ? depth_offsets[leg] : 0.0);
+    const double x = c * level[0] + s * level[1];
+    const double z = c * level[1] - s * level[0];
+    const auto angles = LegIk(x, z, config_.thigh_length, config_.calf_length);
     q[3 * leg] = 0;
     q[3 * leg + 1] = angles[0];
     q[3 * leg + 2] = angles[1];

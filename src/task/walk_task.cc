@@ -103,8 +103,9 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
 }
 
 JointTargets WalkTask::Reference(double t, double v) const {
-  return goals_.current().gait == GaitKind::kTrot ? gait_.Targets(t, v, depth_offsets_.data())
-                                                  : gait_.Stand();
+  return goals_.current().gait == GaitKind::kTrot
+             ? gait_.Targets(t, v, depth_offsets_.data(), trunk_pitch_)
+             : gait_.Stand();
 }
 
 void WalkTask::UpdateDepthOffsets(const mjModel* m, const mjData* d) {
@@ -128,7 +129,17 @@ void WalkTask::UpdateDepthOffsets(const mjModel* m, const mjData* d) {
     }
     mean += ground[leg] / kLegs;
   }
-  for (int leg = 0; leg < kLegs; ++leg) depth_offsets_[leg] = mean - ground[leg];
+  // Legs FR, FL (front) and RR, RL (rear): slope from the pair means over the hips' spacing along
+  // the heading.
+  const double front = 0.5 * (ground[0] + ground[1]), rear = 0.5 * (ground[2] + ground[3]);
+  const double* f0 = d->xpos + 3 * thigh_body_[0];
+  const double* r0 = d->xpos + 3 * thigh_body_[2];
+  const double spacing =
+      std::max(((f0[0] - r0[0]) * heading[0] + (f0[1] - r0[1]) * heading[1]) / hn, 1e-3);
+  terrain_pitch_ = -std::atan2(front - rear, spacing);
+  const bool level_pairs = config_.pitch_reference == PitchReference::kTerrain;
+  for (int leg = 0; leg < kLegs; ++leg)
+    depth_offsets_[leg] = (level_pairs ? (leg < 2 ? front : rear) : mean) - ground[leg];
 }
 
 double WalkTask::CommandedSpeed(double distance) const {
@@ -147,6 +158,10 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   const double dy = goal_[1] - p[1];
   const double dxy = std::hypot(dx, dy);
   speed_ = CommandedSpeed(dxy);
+  {
+    const double* q = p + 3;  // ZYX Euler pitch, positive = nose down
+    trunk_pitch_ = std::asin(std::clamp(2 * (q[0] * q[2] - q[3] * q[1]), -1.0, 1.0));
+  }
   UpdateDepthOffsets(model, start);
   const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
   for (int k = 0; k <= steps; ++k) uref_[k] = Reference(t0 + k * dt, speed_);
@@ -161,8 +176,10 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
     yaw_ref_ = std::atan2(config_.box_target[1] - box[1], config_.box_target[0] - box[0]);
   } else if (dxy > config_.face_goal_distance) {
     yaw_ref_ = std::atan2(dy, dx);
-    pitch = std::clamp(-std::atan2(goal_[2] - p[2], dxy), -config_.max_pitch, config_.max_pitch);
+    pitch = -std::atan2(goal_[2] - p[2], dxy);
   }
+  if (config_.pitch_reference == PitchReference::kTerrain) pitch = terrain_pitch_;
+  pitch = std::clamp(pitch, -config_.max_pitch, config_.max_pitch);
   // q_ref = yaw about z, then pitch about the new y (ZY Euler).
   const double cy = std::cos(0.5 * yaw_ref_), sy = std::sin(0.5 * yaw_ref_);
   const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);

@@ -29,6 +29,11 @@ struct GaitConfig {
   /// rough ground.
   bool terrain_aware = false;
   double terrain_lookahead = 0.15;  ///< ground is also probed this far ahead of each thigh [m]
+  /// Foot references along gravity instead of along the trunk's z axis: the (x ahead, z down)
+  /// foot positions are rotated into the trunk frame by the trunk's measured pitch, so a pitched
+  /// trunk (stairs, a box) still stands on legs under its hips and lifts its swing feet straight
+  /// up. Off (the paper's reference) the legs tilt with the trunk.
+  bool level_feet = false;
 };
 
 template <class V>
@@ -42,6 +47,7 @@ void Visit(V& v, GaitConfig& c) {
   v.Doubles("home", c.home, 3, 3, -5.0, 5.0);
   v.Bool("terrain_aware", c.terrain_aware);
   v.Double("terrain_lookahead", c.terrain_lookahead, 0.0, 1.0);
+  v.Bool("level_feet", c.level_feet);
 }
 
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
@@ -71,8 +77,11 @@ class TrotGait {
   std::array<double, 2> Foot(int leg, double t, double v, double depth_offset = 0) const;
 
   /// Joint targets at time t for forward speed v [m/s] (hip targets 0), with optional per-leg
-  /// stance depth offsets [m] (4 values, or nullptr).
-  JointTargets Targets(double t, double v, const double* depth_offsets = nullptr) const;
+  /// stance depth offsets [m] (4 values, or nullptr). With `level_feet` the feet are placed in the
+  /// gravity-aligned frame of a trunk pitched by `pitch` [rad] (about its y axis, positive = nose
+  /// down); otherwise `pitch` is ignored.
+  JointTargets Targets(double t, double v, const double* depth_offsets = nullptr,
+                       double pitch = 0) const;
 
   /// The standing pose (every leg at `home`).
   JointTargets Stand() const;

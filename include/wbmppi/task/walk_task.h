@@ -50,6 +50,19 @@ int ResidualSize(WalkResidual r);
 
 using WalkCostTerm = CostTermConfig<WalkResidual>;
 
+/// Where the orientation residual's pitch reference comes from.
+enum class PitchReference {
+  kGoal,     ///< minus the elevation angle from the trunk to the goal (paper code)
+  kTerrain,  ///< the ground's slope under the legs: front vs rear ground heights over the hip
+             ///< spacing (needs gait.terrain_aware); stance depths then level each leg pair
+};
+
+inline const EnumNames<PitchReference>& PitchReferenceNames() {
+  static const EnumNames<PitchReference> names = {{"goal", PitchReference::kGoal},
+                                                  {"terrain", PitchReference::kTerrain}};
+  return names;
+}
+
 template <class V>
 void Visit(V& v, WalkCostTerm& c) {
   v.Enum("residual", c.residual, WalkResidualNames());
@@ -70,6 +83,7 @@ struct WalkTaskConfig {
   double face_goal_distance =
       0.1;                 ///< face the goal while farther than this [m]; else hold the yaw
   double max_pitch = 0.5;  ///< |pitch reference| limit [rad]
+  PitchReference pitch_reference = PitchReference::kGoal;
   /// Commanded speed ramps down linearly inside this distance to the goal [m] (0 = constant speed),
   /// so the Raibert stride shrinks to trotting in place at the goal.
   double slowdown_distance = 0.3;
@@ -88,6 +102,9 @@ void Visit(V& v, WalkTaskConfig& c) {
   v.List("goals", c.goals, 1);
   v.Double("face_goal_distance", c.face_goal_distance, 0.0, 100.0);
   v.Double("max_pitch", c.max_pitch, 0.0, 1.5);
+  v.Enum("pitch_reference", c.pitch_reference, PitchReferenceNames());
+  if (c.pitch_reference == PitchReference::kTerrain && !c.gait.terrain_aware)
+    v.Fail("pitch_reference", "is 'terrain', which needs gait.terrain_aware: true");
   v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
   v.String("trunk_body", c.trunk_body);
   v.String("box_body", c.box_body);
@@ -125,6 +142,9 @@ class WalkTask : public Task {
 
   /// Per-leg stance depth offsets [m] of the last iteration (0 unless gait.terrain_aware).
   const std::array<double, kLegs>& depth_offsets() const { return depth_offsets_; }
+  /// Ground slope pitch [rad] under the legs in the last iteration (positive = nose down, as a
+  /// rotation about the trunk's y axis; 0 unless gait.terrain_aware).
+  double terrain_pitch() const { return terrain_pitch_; }
 
   /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
   /// its goal.
@@ -154,6 +174,8 @@ class WalkTask : public Task {
 
   std::array<int, kLegs> thigh_body_{};
   std::array<double, kLegs> depth_offsets_{};
+  double terrain_pitch_ = 0;  // ground slope under the legs [rad], nose down positive
+  double trunk_pitch_ = 0;    // measured trunk pitch at the iteration start [rad]
   int box_qpos_ = -1;  // qpos address of the box's free joint, -1 if the task does not use a box
   double box_weight_ = 1;
   std::array<int, kLegJoints> joint_qpos_{};
