@@ -147,6 +147,9 @@ TEST(ConfigTest, BadSceneAndGoalValuesAreRejected) {
   ExpectError(kPush, {"scene.box.position=[1]"}, {"scene.box.position", "allowed 2"});
   ExpectError(kPush, {"scene.terrain.roughness=1.0"}, {"scene.terrain.roughness", "[0, 0.3]"});
   ExpectError(kPush, {"scene.stairs.rise=0.5"}, {"scene.stairs.rise", "[0, 0.4]"});
+  ExpectError(kPush, {"task.pitch_reference=terrain"},
+              {"task.pitch_reference", "gait.terrain_aware: true"});
+  ExpectError(kPush, {"task.pitch_reference=slope"}, {"task.pitch_reference", "goal, terrain"});
   ExpectError(kPush, {"task.box_target=[1, 2, 3]"}, {"task.box_target", "allowed 2"});
   ExpectError(kPush, {"task.goals[1].target=table"}, {"task.goals[1].target", "fixed, box, hold"});
   ExpectError(kPush, {"task.goals[1].done_when=never"}, {"task.goals[1].done_when", "robot, box"});

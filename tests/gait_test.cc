@@ -92,5 +92,26 @@ TEST(TrotGaitTest, TargetsAreTheIkOfTheFeetAndStandIsHome) {
   EXPECT_NEAR(gait.Foot(FR, 0.1, 0.0)[0], 0.0, 1e-15);
 }
 
+TEST(TrotGaitTest, LevelFeetRotateTheFootReferenceIntoThePitchedTrunk) {
+  GaitConfig c;
+  c.level_feet = true;
+  TrotGait level(c);
+  TrotGait plain{GaitConfig{}};
+  const double pitch = -0.5;  // nose up
+  const auto q = level.Targets(0.123, 0.3, nullptr, pitch);
+  const auto q_plain = plain.Targets(0.123, 0.3, nullptr, pitch);  // pitch ignored when off
+  EXPECT_EQ(q_plain, plain.Targets(0.123, 0.3));
+  for (int leg = 0; leg < kLegs; ++leg) {
+    // The trunk-frame foot (xb ahead, zb down) rotated back by the pitch is the level foot:
+    // x = cos(p) xb - sin(p) zb, z = sin(p) xb + cos(p) zb.
+    const auto b = LegFk(q[3 * leg + 1], q[3 * leg + 2], 0.213, 0.213);
+    const auto foot = level.Foot(leg, 0.123, 0.3);
+    EXPECT_NEAR(std::cos(pitch) * b[0] - std::sin(pitch) * b[1], foot[0], 1e-12);
+    EXPECT_NEAR(std::sin(pitch) * b[0] + std::cos(pitch) * b[1], foot[1], 1e-12);
+  }
+  // With zero pitch level feet change nothing.
+  EXPECT_EQ(level.Targets(0.123, 0.3, nullptr, 0.0), plain.Targets(0.123, 0.3));
+}
+
 }  // namespace
 }  // namespace wbmppi

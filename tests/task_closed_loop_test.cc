@@ -50,6 +50,15 @@ TEST(TaskClosedLoopTest, RoughTerrainWalkMakesProgress) {
   EXPECT_LT(s.final_position_error_m, 3.0 - 1.2);
 }
 
+TEST(TaskClosedLoopTest, StairsClimbAtLeastTwoSteps) {
+  // Standing trunk height is 0.27 m; a trunk above 0.57 m stands over the second 0.15 m step or
+  // higher: with the rear feet still on the floor (hips at most 0.42 m up) the trunk centre gets
+  // there only past the 60 degree fall tilt.
+  const RunSummary s = RunFor("stairs.yaml", {"run.duration_s=4"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.max_height_m, 0.57);
+}
+
 TEST(TaskClosedLoopTest, OctagonReachesItsFirstWaypoints) {
   // Stand, then (1, 0) and (2, 1) at 0.2 m/s: three phases complete within 10 s.
   const RunSummary s = RunFor("walk_octagon.yaml", {"run.duration_s=10"});

@@ -266,5 +266,90 @@ TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
   EXPECT_NEAR(rear[1] - front[1], 0.24, 1e-9);
 }
 
+TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
+  // Trunk pitched 0.4 rad nose up, trotting in place (speed 0): a stance foot's reference is
+  // straight below its thigh joint in the world with level feet, and along the trunk's z axis
+  // without: stance_height * sin(0.4) ahead of it, which on stairs puts the feet
+  // ahead of the centre of mass.
+  ModelPtr m = Go1();
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  const double pitch = -0.4;  // rotation about y; negative = nose up
+  d->qpos[2] = 0.6;
+  d->qpos[3] = std::cos(0.5 * pitch);
+  d->qpos[5] = std::sin(0.5 * pitch);
+  const int thigh = mj_name2id(m.get(), mjOBJ_BODY, "FR_thigh");
+  const int foot = mj_name2id(m.get(), mjOBJ_GEOM, "FR_foot");
+  for (bool level : {true, false}) {
+    WalkTaskConfig c;
+    c.gait.level_feet = level;
+    GoalPhase g;
+    g.gait = GaitKind::kTrot;
+    g.speed = 0.0;
+    g.position = {0.0, 0.0, 0.6};
+    c.goals = {g};
+    WalkTask task(m.get(), c, 40);
+    task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+    const auto ref = task.Reference(0.1, 0.0);  // FR in stance
+    ASSERT_TRUE(task.gait().InStance(0, 0.1));
+    for (int i = 0; i < 12; ++i) d->qpos[7 + i] = ref[i];
+    mj_forward(m.get(), d.get());
+    const double dx = d->geom_xpos[3 * foot] - d->xpos[3 * thigh];
+    const double dz = d->xpos[3 * thigh + 2] - d->geom_xpos[3 * foot + 2];
+    if (level) {
+      EXPECT_NEAR(dx, 0.0, 1e-9);
+      EXPECT_NEAR(dz, c.gait.stance_height, 1e-9);
+    } else {
+      EXPECT_NEAR(dx, c.gait.stance_height * std::sin(0.4), 1e-9);
+    }
+  }
+}
+
+TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
+  // Trunk at x = 1.2 over the default stairs (steps 0.15 m high and 0.2 m deep from x = 0.8):
+  // the front thighs (x = 1.388) are over the third step (0.45 m), the rear ones (x = 1.012) over
+  // the second (0.30 m). No look-ahead.
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/stairs_planner.xml", "planner");
+  SceneConfig scene;
+  scene.stairs = StairsConfig{};
+  ApplyScene(m.get(), scene);
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  d->qpos[0] = 1.2;
+  d->qpos[2] = 0.9;
+  mj_forward(m.get(), d.get());
+  WalkTaskConfig c;
+  c.gait.terrain_aware = true;
+  c.gait.terrain_lookahead = 0.0;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.3;
+  g.position = {2.1, 0.0, 0.87};
+  c.goals = {g};
+  const double slope = std::atan2(0.45 - 0.30, 2 * 0.1881);
+  {
+    WalkTask task(m.get(), c, 40);  // pitch toward the goal; offsets about the mean of all four
+    task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+    EXPECT_NEAR(task.terrain_pitch(), -slope, 1e-9);
+    EXPECT_NEAR(task.depth_offsets()[0], -0.075, 1e-9);
+    EXPECT_NEAR(task.depth_offsets()[3], 0.075, 1e-9);
+  }
+  c.pitch_reference = PitchReference::kTerrain;
+  c.max_pitch = 0.7;
+  WalkTask task(m.get(), c, 40);
+  task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+  for (int leg = 0; leg < kLegs; ++leg) EXPECT_NEAR(task.depth_offsets()[leg], 0.0, 1e-9);
+  // q_ref = yaw 0, pitch -slope: (cos(p/2), 0, sin(p/2), 0).
+  const auto& q = task.attitude_reference();
+  EXPECT_NEAR(q[0], std::cos(-0.5 * slope), 1e-9);
+  EXPECT_NEAR(q[2], std::sin(-0.5 * slope), 1e-9);
+  // The clamp still applies.
+  c.max_pitch = 0.1;
+  WalkTask clamped(m.get(), c, 40);
+  clamped.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+  EXPECT_NEAR(clamped.attitude_reference()[2], std::sin(-0.05), 1e-9);
+}
+
 }  // namespace
 }  // namespace wbmppi

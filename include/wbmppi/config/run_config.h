@@ -99,7 +99,7 @@ struct RunSettings {
   bool stop_on_success = false;  ///< end the run once a box or all-phases success is achieved
   double box_radius = 0.3;       ///< box success radius [m] (paper: 0.3)
   double require_height = 0;  ///< if > 0, success also needs the trunk to have reached this height
-                              ///< [m]   ///< end the run at a fall
+                              ///< [m]
   PushConfig push;
 };
 
