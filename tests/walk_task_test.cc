@@ -264,6 +264,14 @@ TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
   const auto front = task.gait().Foot(0, 0.0, 0.3, off[0]);
   const auto rear = task.gait().Foot(3, 0.0, 0.3, off[3]);
   EXPECT_NEAR(rear[1] - front[1], 0.24, 1e-9);
+  // Following the terrain's pitch changes nothing yet: the ground under all four thighs is the
+  // floor (only the look-ahead sees the box), so the slope is 0 and the trunk stays level.
+  c.pitch_reference = PitchReference::kTerrain;
+  WalkTask terrain(m.get(), c, 40);
+  terrain.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
+  EXPECT_EQ(terrain.terrain_pitch(), 0.0);
+  EXPECT_EQ(terrain.attitude_reference()[2], 0.0);
+  for (int leg = 0; leg < kLegs; ++leg) EXPECT_NEAR(terrain.depth_offsets()[leg], off[leg], 1e-12);
 }
 
 TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
@@ -308,7 +316,8 @@ TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
 TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
   // Trunk at x = 1.2 over the default stairs (steps 0.15 m high and 0.2 m deep from x = 0.8):
   // the front thighs (x = 1.388) are over the third step (0.45 m), the rear ones (x = 1.012) over
-  // the second (0.30 m). No look-ahead.
+  // the second (0.30 m). No look-ahead. Pitched with the slope, the front thighs are 0.075 m above
+  // and the rear ones 0.075 m below the trunk centre, so every leg keeps the stance depth.
   ModelPtr m =
       LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/stairs_planner.xml", "planner");
   SceneConfig scene;

@@ -114,7 +114,8 @@ void WalkTask::UpdateDepthOffsets(const mjModel* m, const mjData* d) {
   const double* xmat = d->xmat + 9 * m->body_rootid[thigh_body_[0]];
   const double heading[2] = {xmat[0], xmat[3]};  // trunk x axis, horizontal part
   const double hn = std::max(std::hypot(heading[0], heading[1]), 1e-9);
-  double ground[kLegs];
+  double ground[kLegs];  // the higher of the ground under the thigh and `terrain_lookahead` ahead
+  double under[kLegs];   // the ground under the thigh
   double mean = 0;
   for (int leg = 0; leg < kLegs; ++leg) {
     const double* hip = d->xpos + 3 * thigh_body_[leg];
@@ -125,21 +126,28 @@ void WalkTask::UpdateDepthOffsets(const mjModel* m, const mjData* d) {
       const double down[3] = {0, 0, -1};
       int geom = -1;
       const double dist = mj_ray(m, d, from, down, kWorldGroup, 1, -1, &geom);
-      ground[leg] = std::max(ground[leg], dist >= 0 ? from[2] - dist : 0.0);
+      const double z = dist >= 0 ? from[2] - dist : 0.0;
+      if (ahead == 0.0) under[leg] = z;
+      ground[leg] = std::max(ground[leg], z);
     }
     mean += ground[leg] / kLegs;
   }
-  // Legs FR, FL (front) and RR, RL (rear): slope from the pair means over the hips' spacing along
-  // the heading.
-  const double front = 0.5 * (ground[0] + ground[1]), rear = 0.5 * (ground[2] + ground[3]);
+  // Slope of the ground under the legs: front (FR, FL) vs rear (RR, RL) pair, over the thighs'
+  // spacing along the heading. Not the look-ahead heights: those would pitch the trunk up while
+  // the rear legs are still far from a step.
+  const double front = 0.5 * (under[0] + under[1]), rear = 0.5 * (under[2] + under[3]);
   const double* f0 = d->xpos + 3 * thigh_body_[0];
   const double* r0 = d->xpos + 3 * thigh_body_[2];
   const double spacing =
       std::max(((f0[0] - r0[0]) * heading[0] + (f0[1] - r0[1]) * heading[1]) / hn, 1e-3);
   terrain_pitch_ = -std::atan2(front - rear, spacing);
-  const bool level_pairs = config_.pitch_reference == PitchReference::kTerrain;
+  // Each thigh's reference height above the mean ground: the trunk at stance height over `mean`,
+  // pitched with the slope when the pitch reference follows the terrain (front thighs half the
+  // front-rear rise higher, rear ones lower), level otherwise.
+  const double half_rise =
+      config_.pitch_reference == PitchReference::kTerrain ? 0.5 * (front - rear) : 0.0;
   for (int leg = 0; leg < kLegs; ++leg)
-    depth_offsets_[leg] = (level_pairs ? (leg < 2 ? front : rear) : mean) - ground[leg];
+    depth_offsets_[leg] = mean + (leg < 2 ? half_rise : -half_rise) - ground[leg];
 }
 
 double WalkTask::CommandedSpeed(double distance) const {

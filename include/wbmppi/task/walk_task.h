@@ -53,8 +53,9 @@ using WalkCostTerm = CostTermConfig<WalkResidual>;
 /// Where the orientation residual's pitch reference comes from.
 enum class PitchReference {
   kGoal,     ///< minus the elevation angle from the trunk to the goal (paper code)
-  kTerrain,  ///< the ground's slope under the legs: front vs rear ground heights over the hip
-             ///< spacing (needs gait.terrain_aware); stance depths then level each leg pair
+  kTerrain,  ///< the ground's slope under the legs: front vs rear ground heights under the thighs
+             ///< over their spacing (needs gait.terrain_aware); the stance depths then place each
+             ///< thigh where the pitched trunk puts it
 };
 
 inline const EnumNames<PitchReference>& PitchReferenceNames() {
