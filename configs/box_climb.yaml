@@ -25,6 +25,7 @@ task:
     swing_height: 0.20
     terrain_aware: true     # stance depth follows the ground under each leg (box top vs floor)
     terrain_lookahead: 0.3  # probe 0.3 m ahead so a leg approaching the box already reaches up
+    level_feet: true        # legs along gravity while the trunk pitches up onto the box
   costs:
     - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
     - {residual: orientation, norm: quadratic, weight: 5.0e+4}  # a quarter of the walk's: the trunk may pitch while the legs step up

@@ -26,7 +26,8 @@ task:
     terrain_lookahead: 0.2  # one tread
     level_feet: true        # legs along gravity, not along the pitched trunk
   pitch_reference: terrain  # trunk pitch follows the slope under the legs (0.64 rad on these stairs)
-  max_pitch: 0.7
+  max_pitch: 0.6            # just under the stairs' mean slope (0.64 rad): the slope under the thighs
+                            # reaches 0.67 rad just after the front pair steps up
   costs:
     - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
     - {residual: orientation, norm: quadratic, weight: 2.0e+5}
