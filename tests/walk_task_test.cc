@@ -349,7 +349,7 @@ TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
   WalkTask task(m.get(), c, 40);
   task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
   for (int leg = 0; leg < kLegs; ++leg) EXPECT_NEAR(task.depth_offsets()[leg], 0.0, 1e-9);
-  // q_ref = yaw 0, pitch -slope: (cos(p/2), 0, sin(p/2), 0).
+  // The attitude reference is a pure pitch of minus the slope (nose up) about y.
   const auto& q = task.attitude_reference();
   EXPECT_NEAR(q[0], std::cos(-0.5 * slope), 1e-9);
   EXPECT_NEAR(q[2], std::sin(-0.5 * slope), 1e-9);

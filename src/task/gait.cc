@@ -58,7 +58,7 @@ std::array<double, 2> TrotGait::Foot(int leg, double t, double v, double depth_o
 
 JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
                                double pitch) const {
-  // A level foot vector w = (x, 0, -z) seen from a trunk rotated by `pitch` about y: R^T w.
+  // The level foot vector expressed in a trunk frame rotated by `pitch` about y (inverse rotation).
   const double c = config_.level_feet ? std::cos(pitch) : 1.0;
   const double s = config_.level_feet ? std::sin(pitch) : 0.0;
   JointTargets q{};
