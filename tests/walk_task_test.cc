@@ -26,6 +26,19 @@ WalkCostTerm Term(WalkResidual r, Norm n, double w, std::vector<double> s = {}) 
   return t;
 }
 
+// A terrain-aware walk task config with one trot phase toward `goal` at `speed` [m/s].
+WalkTaskConfig TerrainTrot(std::array<double, 3> goal, double speed, double lookahead) {
+  WalkTaskConfig c;
+  c.gait.terrain_aware = true;
+  c.gait.terrain_lookahead = lookahead;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = speed;
+  g.position = {goal[0], goal[1], goal[2]};
+  c.goals = {g};
+  return c;
+}
+
 TEST(NormTest, HandValues) {
   const double r[2] = {3.0, -4.0};
   const double s[2] = {2.0, 0.5};
@@ -240,14 +253,7 @@ TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
   mj_resetDataKeyframe(m.get(), d.get(), 0);
   d->qpos[0] = 0.35;
   mj_forward(m.get(), d.get());
-  WalkTaskConfig c;
-  c.gait.terrain_aware = true;
-  c.gait.terrain_lookahead = 0.3;
-  GoalPhase g;
-  g.gait = GaitKind::kTrot;
-  g.speed = 0.3;
-  g.position = {1.1, 0.0, 0.51};
-  c.goals = {g};
+  WalkTaskConfig c = TerrainTrot({1.1, 0.0, 0.51}, 0.3, 0.3);
   WalkTask task(m.get(), c, 40);
   task.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);  // warm-up
   {
@@ -328,14 +334,7 @@ TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
   d->qpos[0] = 1.2;
   d->qpos[2] = 0.9;
   mj_forward(m.get(), d.get());
-  WalkTaskConfig c;
-  c.gait.terrain_aware = true;
-  c.gait.terrain_lookahead = 0.0;
-  GoalPhase g;
-  g.gait = GaitKind::kTrot;
-  g.speed = 0.3;
-  g.position = {2.1, 0.0, 0.87};
-  c.goals = {g};
+  WalkTaskConfig c = TerrainTrot({2.1, 0.0, 0.87}, 0.3, 0.0);
   const double slope = std::atan2(0.45 - 0.30, 2 * 0.1881);
   {
     WalkTask task(m.get(), c, 40);  // pitch toward the goal; offsets about the mean of all four

@@ -45,7 +45,7 @@ class LiveSession {
 
   /// Builds plant, task and planner (estimator not supported). Throws ConfigError.
   explicit LiveSession(const RunConfig& config);
-  ~LiveSession();  ///< Stop()s
+  ~LiveSession();  ///< stops both threads first
 
   /// Starts the plant thread (wall clock) and the planner thread.
   void Start();
