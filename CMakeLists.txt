@@ -40,6 +40,7 @@ add_library(wbmppi
   src/planner/noise.cc
   src/planner/plan.cc
   src/planner/thread_pool.cc
+  src/planner/rollout_engine.cc
   src/planner/mppi_planner.cc
   src/task/cost_term.cc
   src/task/gait.cc
@@ -48,6 +49,9 @@ add_library(wbmppi
   src/estimation/robot_layout.cc
   src/estimation/sensors.cc
   src/estimation/state_estimator.cc
+  src/loop/control_step.cc
+  src/loop/planner_thread.cc
+  src/sim/estimation_loop.cc
   src/sim/mujoco_model.cc
   src/sim/mujoco_plant.cc
   src/sim/planning_stack.cc

@@ -96,10 +96,11 @@ TEST(MppiPlannerTest, LiveSigmaScalesTheSampleNoiseExactly) {
   ModelPtr m = testing::SliderModel();
   SliderTask task(0.5);
   MppiPlanner a(m.get(), SliderConfig(), task), b(m.get(), SliderConfig(), task);
-  b.scale_sigma(2.0);
-  b.set_lambda(0.25);
+  EXPECT_TRUE(b.ScaleNoise(2.0));
+  EXPECT_TRUE(b.SetTemperature(0.25));
   EXPECT_DOUBLE_EQ(b.config().lambda, 0.25);
-  b.set_lambda(-1);  // ignored: lambda must stay positive
+  EXPECT_FALSE(b.SetTemperature(-1));  // rejected: lambda must stay positive
+  EXPECT_FALSE(b.ScaleNoise(0.0));
   EXPECT_DOUBLE_EQ(b.config().lambda, 0.25);
   const double q = 0, v = 0;
   a.Iterate(&q, &v, 0.0);

@@ -13,34 +13,18 @@
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/estimation/state_estimator.h"
+#include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
-#include "wbmppi/sim/pacer.h"
 #include "wbmppi/sim/planning_stack.h"
-#include "wbmppi/sim/triple_buffer.h"
 
 namespace wbmppi {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The estimate handed to the planner thread. epoch 0: not running (the planner idles); a new
-// epoch makes the planner restart its plan from q_init.
-struct PlannerInput {
-  long epoch = 0;
-  double time = 0;
-  std::vector<double> qpos, qvel;
-  std::array<double, 12> q_init{};
-};
-
-struct PlannerOutput {
-  Plan plan;
-  long epoch = 0;
-  int phase = 0, completed = 0;
-};
 
 }  // namespace
 
@@ -93,6 +77,7 @@ struct ControllerNode::Impl {
     const mjModel* m = stack.model.get();
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
+    q_init.assign(m->nu, 0.0);
     lcm.subscribe(channel::kLegData, &Impl::OnLeg, this);
     lcm.subscribe(channel::kStateEstimator, &Impl::OnImu, this);
     lcm.subscribe(channel::kMocap, &Impl::OnMocap, this);
@@ -141,7 +126,6 @@ struct ControllerNode::Impl {
       return;
     }
     FromMessage(*msg, &sample);
-    for (int i = 0; i < 4; ++i) imu_quat[i] = msg->quat[i];
     have_imu = true;
     ++report.imu_received;
   }
@@ -181,12 +165,12 @@ struct ControllerNode::Impl {
   // Hands the newest estimate to the planner (epoch 0 outside running).
   void PublishEstimate() {
     if (!have_estimate) return;
-    PlannerInput& x = states->back();
+    StateSample& x = planner->states().back();
     estimator.State(x.qpos.data(), x.qvel.data());
     x.time = sample.time;
     x.epoch = supervisor.mode() == SafetyMode::kRunning ? epoch : 0;
-    x.q_init = q_init;
-    states->Publish();
+    std::copy(q_init.begin(), q_init.end(), x.q_init.begin());
+    planner->states().Publish();
   }
 
   void PublishTargets(const PdCommand& c) {
@@ -206,11 +190,11 @@ struct ControllerNode::Impl {
     s.mode = static_cast<std::int8_t>(supervisor.mode());
     s.reason = supervisor.transitions().empty() ? "" : supervisor.transitions().back().reason;
     s.planning_rate_hz = report.planning_rate_hz;
-    s.iterations = iterations.load();
-    s.overruns = overruns.load();
+    s.iterations = planner ? planner->iterations() : 0;
+    s.overruns = planner ? planner->overruns() : 0;
     s.rejected = report.rejected();
-    s.phase = phase.load();
-    s.phases_completed = completed.load();
+    s.phase = phase;
+    s.phases_completed = completed;
     s.last_error = report.last_error;
     lcm.publish(channel::kStatus, &s);
   }
@@ -234,7 +218,7 @@ struct ControllerNode::Impl {
       if (mode == SafetyMode::kRunning) {
         if (before != SafetyMode::kWaiting) ResetEstimator();  // resume: re-anchor to mocap
         ++epoch;
-        q_init = sample.q;
+        std::copy(sample.q.begin(), sample.q.end(), q_init.begin());
       }
       PublishEstimate();
       PublishStatus(now);
@@ -243,13 +227,15 @@ struct ControllerNode::Impl {
       case SafetyMode::kWaiting:
         return;
       case SafetyMode::kRunning: {
-        plans->Fetch();
-        const PlannerOutput& p = plans->front();
+        planner->plans().Fetch();
+        const PlanSample& p = planner->plans().front();
+        phase = p.phase;
+        completed = p.completed;
         PdCommand c;
         if (p.epoch == epoch)
           p.plan.Evaluate(sample.time + (now - last_state_wall), c.q_des.data());
         else
-          c.q_des = q_init;
+          std::copy(q_init.begin(), q_init.end(), c.q_des.begin());
         c.kp.fill(bc.controller.kp);
         c.kd.fill(bc.controller.kd);
         report.joints_clamped += clamp.Apply(&c);
@@ -268,41 +254,6 @@ struct ControllerNode::Impl {
     }
   }
 
-  void PlannerLoop() {
-    const double period = 1.0 / config.planner.rate_hz;
-    long planned_epoch = 0;
-    Pacer pacer(period);
-    double running_s = 0;
-    while (!done.load(std::memory_order_acquire)) {
-      states->Fetch();
-      const PlannerInput& x = states->front();
-      if (x.epoch == 0) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        pacer.Reset();
-        continue;
-      }
-      const Clock::time_point a = Clock::now();
-      if (x.epoch != planned_epoch) {
-        stack.planner->ResetPlan(x.q_init.data(), x.time);
-        planned_epoch = x.epoch;
-      }
-      stack.task->Observe(x.qpos.data(), x.time);
-      const Plan& plan = stack.planner->Iterate(x.qpos.data(), x.qvel.data(), x.time);
-      PlannerOutput& out = plans->back();
-      out.plan.CopyFrom(plan);
-      out.epoch = planned_epoch;
-      out.phase = stack.task->goals().index();
-      out.completed = stack.task->goals().completed();
-      plans->Publish();
-      phase = out.phase;
-      completed = out.completed;
-      ++iterations;
-      if (pacer.Wait()) ++overruns;
-      running_s += std::chrono::duration<double>(Clock::now() - a).count();
-      rate_hz = running_s > 0 ? iterations.load() / running_s : 0;
-    }
-  }
-
   ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv) {
     if (!transitions_csv.empty()) {
       log.open(transitions_csv);
@@ -310,15 +261,15 @@ struct ControllerNode::Impl {
       log << "time_s,from,to,reason\n";
       log.flush();
     }
-    const mjModel* m = stack.model.get();
-    PlannerInput init;
+    StateSample init;
     init.qpos = qpos;
     init.qvel = qvel;
-    states = std::make_unique<TripleBuffer<PlannerInput>>(init);
-    plans = std::make_unique<TripleBuffer<PlannerOutput>>(PlannerOutput{stack.planner->plan()});
-    (void)m;
+    init.epoch = 0;
+    init.q_init = q_init;
+    planner =
+        std::make_unique<PlannerThread>(*stack.planner, *stack.task, config.planner.rate_hz, init);
     wall0 = Clock::now();
-    std::thread planner([this] { PlannerLoop(); });
+    planner->Start();
 
     const double period = 1.0 / bc.controller.control_rate_hz;
     const double status_period = 1.0 / bc.controller.status_rate_hz;
@@ -336,7 +287,8 @@ struct ControllerNode::Impl {
       if (now >= next_tick) {
         ControlStep(now);
         next_tick = std::max(next_tick + period, now - period);
-        report.planning_rate_hz = rate_hz.load();
+        report.planning_rate_hz = planner->rate_hz();
+        if (planner->failed()) supervisor.RequestStop(now);  // Stop() below rethrows the error
       }
       if (now >= next_status) {
         PublishStatus(now);
@@ -353,13 +305,12 @@ struct ControllerNode::Impl {
       if (ppoll(&pfd, 1, &ts, nullptr) > 0 && (pfd.revents & POLLIN)) lcm.handle();
     }
     PublishStatus(Now());
-    done.store(true, std::memory_order_release);
-    planner.join();
+    planner->Stop();
     report.final_mode = supervisor.mode();
     report.transitions = supervisor.transitions();
-    report.iterations = iterations.load();
-    report.overruns = overruns.load();
-    report.planning_rate_hz = rate_hz.load();
+    report.iterations = planner->iterations();
+    report.overruns = planner->overruns();
+    report.planning_rate_hz = planner->rate_hz();
     report.wall_s = Now();
     return report;
   }
@@ -378,23 +329,18 @@ struct ControllerNode::Impl {
   Clock::time_point wall0 = Clock::now();
 
   SensorSample sample, mocap;
-  double imu_quat[4] = {1, 0, 0, 0};
   bool have_imu = false, have_mocap = false, have_estimate = false;
   double last_state_wall = 0;
   std::vector<double> qpos, qvel;
-  std::array<double, 12> q_init{};
+  std::vector<double> q_init;  // joint targets at the start of the running epoch (nu)
   PdCommand last_command;
   long epoch = 0;
   pd_tau_targets_lcmt targets_msg{};
   std::ofstream log;
   ControllerReport report;
 
-  std::unique_ptr<TripleBuffer<PlannerInput>> states;
-  std::unique_ptr<TripleBuffer<PlannerOutput>> plans;
-  std::atomic<bool> done{false};
-  std::atomic<long> iterations{0}, overruns{0};
-  std::atomic<int> phase{0}, completed{0};
-  std::atomic<double> rate_hz{0};
+  std::unique_ptr<PlannerThread> planner;
+  int phase = 0, completed = 0;  // of the newest plan
 };
 
 ControllerNode::ControllerNode(const RunConfig& config) : impl_(std::make_unique<Impl>(config)) {}

@@ -15,6 +15,7 @@
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
 #include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/run_monitor.h"
 
 namespace wbmppi {
@@ -167,7 +168,7 @@ struct SimRobotNode::Impl {
                  RobotReport* out) {
     report = out;
     const RunSettings& rs = config.run;
-    RunMonitor monitor(config, plant);
+    RunMonitor monitor(config.run, TaskScoring(config), config.planner.seed, plant);
     RunSummary& s = monitor.summary();
     const mjData* d = plant.data();
     const double dt = plant.timestep();

@@ -1,7 +1,6 @@
 #include "wbmppi/planner/plan.h"
 
 #include <algorithm>
-#include <cassert>
 
 namespace wbmppi {
 
@@ -23,9 +22,13 @@ void Plan::Evaluate(double t, double* u) const {
 }
 
 void Plan::CopyFrom(const Plan& other) {
-  assert(other.values_.size() == values_.size());
+  // Vector assignment reuses the storage when the sizes agree: no allocation for a plan of the
+  // same shape, a correct copy (knot times included) for any other.
+  basis_ = other.basis_;
+  nu_ = other.nu_;
   start_time_ = other.start_time_;
-  std::copy(other.values_.begin(), other.values_.end(), values_.begin());
+  values_ = other.values_;
+  weights_.resize(other.weights_.size());
 }
 
 }  // namespace wbmppi

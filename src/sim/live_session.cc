@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <string>
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/sim/pacer.h"
@@ -14,29 +15,29 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-LiveSession::LiveSession(const RunConfig& config) : config_(config), plant_(config) {
+LiveSession::LiveSession(const RunConfig& config)
+    : config_(config),
+      planner_config_(config.planner),
+      plant_(config),
+      stack_(BuildPlanningStack(config, plant_, kMaxHorizon)) {
   if (config.estimator.enabled)
     throw ConfigError("field 'estimator.enabled': the viewer plans from the plant's state");
-  model_ = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(model_.get(), config.model.planner_solver);
-  CheckCompatible(model_.get(), plant_.model());
-  task_ = std::make_unique<WalkTask>(model_.get(), config.task, kMaxHorizon);
-  planner_ = std::make_unique<MppiPlanner>(model_.get(), config.planner, *task_);
-  planner_->ResetPlan(plant_.data()->ctrl, plant_.time());
   const mjData* d = plant_.data();
   const mjModel* m = plant_.model();
-  states_ = std::make_unique<TripleBuffer<StateSample>>(
-      StateSample{d->time, std::vector<double>(d->qpos, d->qpos + m->nq),
-                  std::vector<double>(d->qvel, d->qvel + m->nv)});
-  plans_ = std::make_unique<TripleBuffer<PlanSample>>(PlanSample{planner_->plan()});
-  snapshot_.qpos.assign(d->qpos, d->qpos + m->nq);
-  snapshot_.qvel.assign(d->qvel, d->qvel + m->nv);
-  snapshot_.phases = task_->goals().size();
-  for (const WalkCostTerm& t : config.task.costs) {
-    snapshot_.weights.push_back(t.weight);
-    for (const auto& [name, kind] : WalkResidualNames())
-      if (kind == t.residual) snapshot_.terms.push_back(name);
-  }
+  planner_config_.sigma = stack_.planner->noise_scale();
+  StateSample initial;
+  initial.time = d->time;
+  initial.qpos.assign(d->qpos, d->qpos + m->nq);
+  initial.qvel.assign(d->qvel, d->qvel + m->nv);
+  planner_thread_ = std::make_unique<PlannerThread>(*stack_.planner, *stack_.task,
+                                                    config.planner.rate_hz, initial);
+  planner_thread_->set_between_iterations([this] { BetweenIterations(); });
+  snapshot_.qpos = initial.qpos;
+  snapshot_.qvel = initial.qvel;
+  snapshot_.phases = stack_.task->goals().size();
+  snapshot_.terms = stack_.task->cost_term_names();
+  for (std::size_t i = 0; i < snapshot_.terms.size(); ++i)
+    snapshot_.weights.push_back(stack_.task->cost_weight(static_cast<int>(i)));
 }
 
 LiveSession::~LiveSession() { Stop(); }
@@ -44,17 +45,34 @@ LiveSession::~LiveSession() { Stop(); }
 void LiveSession::Start() {
   if (plant_thread_.joinable()) return;
   done_ = false;
-  planner_thread_ = std::thread([this] { PlannerLoop(); });
+  planner_thread_->Start();
   plant_thread_ = std::thread([this] { PlantLoop(); });
 }
 
 void LiveSession::Stop() {
   done_ = true;
   if (plant_thread_.joinable()) plant_thread_.join();
-  if (planner_thread_.joinable()) planner_thread_.join();
+  try {
+    planner_thread_->Stop();
+  } catch (const std::exception& e) {
+    Reject(std::string("planner thread stopped: ") + e.what());
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   applied_ = queued_;
   applied_cv_.notify_all();
+}
+
+void LiveSession::Check() {
+  if (!planner_thread_->failed()) return;
+  done_ = true;
+  if (plant_thread_.joinable()) plant_thread_.join();
+  planner_thread_->Stop();  // rethrows
+}
+
+void LiveSession::Reject(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  snapshot_.message = why;
+  ++snapshot_.rejected;
 }
 
 void LiveSession::Queue(std::function<void()> command) {
@@ -66,65 +84,91 @@ void LiveSession::Queue(std::function<void()> command) {
 void LiveSession::WaitApplied() {
   std::unique_lock<std::mutex> lock(mutex_);
   const long target = queued_;
-  applied_cv_.wait(lock, [&] { return applied_ >= target || done_; });
+  applied_cv_.wait(lock, [&] { return applied_ >= target || done_ || planner_thread_->failed(); });
 }
 
 void LiveSession::MoveGoal(double dx, double dy) {
   Queue([this, dx, dy] {
-    GoalSequence& g = task_->mutable_goals();
+    GoalSequence& g = stack_.task->mutable_goals();
     const auto& p = g.current().position;
     g.SetPosition(g.index(), p[0] + dx, p[1] + dy);
   });
 }
 
 void LiveSession::SetGoal(double x, double y) {
-  Queue([this, x, y] { task_->mutable_goals().SetPosition(task_->goals().index(), x, y); });
+  Queue([this, x, y] {
+    GoalSequence& g = stack_.task->mutable_goals();
+    g.SetPosition(g.index(), x, y);
+  });
 }
 
 void LiveSession::JumpPhase(int delta) {
-  Queue([this, delta] { task_->mutable_goals().Jump(task_->goals().index() + delta); });
+  Queue([this, delta] {
+    GoalSequence& g = stack_.task->mutable_goals();
+    g.Jump(g.index() + delta);
+  });
 }
 
 void LiveSession::ScaleWeight(int term, double factor) {
   Queue([this, term, factor] {
-    const auto& costs = task_->config().costs;
-    if (term < 0 || term >= static_cast<int>(costs.size())) return;
-    task_->set_cost_weight(term, costs[term].weight * factor);
+    const int terms = static_cast<int>(snapshot_.terms.size());
+    if (term < 0 || term >= terms) return Reject("no cost term " + std::to_string(term));
+    if (!stack_.task->SetCostWeight(term, stack_.task->cost_weight(term) * factor))
+      Reject("cost weight factor " + std::to_string(factor) + " rejected: must be >= 0");
   });
 }
 
 void LiveSession::ScaleLambda(double factor) {
-  Queue([this, factor] { planner_->set_lambda(planner_->config().lambda * factor); });
+  Queue([this, factor] {
+    if (!stack_.planner->SetTemperature(stack_.planner->temperature() * factor))
+      Reject("lambda factor " + std::to_string(factor) + " rejected: lambda must stay > 0");
+  });
 }
 
 void LiveSession::ScaleSigma(double factor) {
-  Queue([this, factor] { planner_->scale_sigma(factor); });
+  Queue([this, factor] {
+    if (!stack_.planner->ScaleNoise(factor))
+      Reject("sigma factor " + std::to_string(factor) + " rejected: must be > 0");
+  });
 }
 
 void LiveSession::SetSamples(int samples) {
   Queue([this, samples] {
-    MppiConfig c = planner_->config();
-    c.samples = std::clamp(samples, 2, 2000);
+    if (samples < 1 || samples > 100000)
+      return Reject("samples " + std::to_string(samples) + " outside [1, 100000]");
+    MppiConfig c = planner_config_;
+    c.samples = samples;
     Rebuild(c);
   });
 }
 
 void LiveSession::SetHorizon(int steps) {
   Queue([this, steps] {
-    MppiConfig c = planner_->config();
-    c.horizon = std::clamp(steps, 1, kMaxHorizon);
+    if (steps < 2 || steps > kMaxHorizon)
+      return Reject("horizon " + std::to_string(steps) + " outside [2, " +
+                    std::to_string(kMaxHorizon) + "]");
+    MppiConfig c = planner_config_;
+    c.horizon = steps;
     c.knots = std::min(c.knots, c.horizon);
-    if (c.interpolation == Interpolation::kDirect) c.knots = c.horizon;
     Rebuild(c);
   });
 }
 
 void LiveSession::Rebuild(MppiConfig c) {
-  // The current sigma (maybe scaled live) carries over, per actuator.
-  c.sigma = planner_->sigma();
-  auto next = std::make_unique<MppiPlanner>(model_.get(), c, *task_);
-  next->AdoptPlan(planner_->plan());
-  planner_ = std::move(next);
+  // The current sigma and lambda (maybe changed live) carry over. A planner that cannot be built
+  // from the new settings leaves the running one untouched.
+  c.sigma = stack_.planner->noise_scale();
+  if (stack_.planner->temperature() > 0) c.lambda = stack_.planner->temperature();
+  std::unique_ptr<Planner> next;
+  try {
+    next = MakePlanner(stack_.model.get(), c, stack_.task->cost());
+  } catch (const ConfigError& e) {
+    return Reject(e.what());
+  }
+  next->AdoptPlan(stack_.planner->plan());
+  planner_thread_->set_planner(*next);
+  stack_.planner = std::move(next);
+  planner_config_ = c;
 }
 
 void LiveSession::TogglePause() {
@@ -147,48 +191,34 @@ LiveSnapshot LiveSession::Snapshot() const {
   return snapshot_;
 }
 
-void LiveSession::PlannerLoop() {
-  Pacer pacer(1.0 / config_.planner.rate_hz);
-  std::deque<Clock::time_point> recent;
-  std::vector<std::function<void()>> batch;
-  while (!done_) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      batch.swap(commands_);
-    }
-    for (auto& c : batch) c();  // between iterations: the only place planner and task change
-    const long n = static_cast<long>(batch.size());
-    batch.clear();
-    states_->Fetch();
-    const StateSample& x = states_->front();
-    task_->Observe(x.qpos.data(), x.time);
-    const Plan& plan = planner_->Iterate(x.qpos.data(), x.qvel.data(), x.time);
-    PlanSample& out = plans_->back();
-    out.plan.CopyFrom(plan);
-    out.phase = task_->goals().index();
-    out.goal = task_->Goal(x.qpos.data());
-    plans_->Publish();
-    const Clock::time_point now = Clock::now();
-    recent.push_back(now);
-    while (!recent.empty() && now - recent.front() > std::chrono::seconds(1)) recent.pop_front();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      snapshot_.goal = out.goal;
-      snapshot_.phase = out.phase;
-      snapshot_.lambda = planner_->config().lambda;
-      snapshot_.sigma0 = planner_->sigma().empty() ? 0 : planner_->sigma()[0];
-      snapshot_.samples = planner_->config().samples;
-      snapshot_.horizon = planner_->config().horizon;
-      for (std::size_t i = 0; i < snapshot_.weights.size(); ++i)
-        snapshot_.weights[i] = task_->config().costs[i].weight;
-      snapshot_.planning_hz = static_cast<double>(recent.size());
-      snapshot_.cost_nominal = planner_->nominal_cost();
-      applied_ += n;
-      snapshot_.commands_applied = applied_;
-    }
-    if (n) applied_cv_.notify_all();
-    pacer.Wait();
+void LiveSession::BetweenIterations() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    batch_.swap(commands_);
   }
+  for (auto& c : batch_) c();  // between iterations: the only place planner and task change
+  const long n = static_cast<long>(batch_.size());
+  batch_.clear();
+  const Clock::time_point now = Clock::now();
+  recent_.push_back(now);
+  while (!recent_.empty() && now - recent_.front() > std::chrono::seconds(1)) recent_.pop_front();
+  const Planner& planner = *stack_.planner;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    snapshot_.goal = stack_.task->Goal(planner_thread_->states().front().qpos.data());
+    snapshot_.phase = stack_.task->goals().index();
+    snapshot_.lambda = planner.temperature();
+    snapshot_.sigma0 = planner.noise_scale().empty() ? 0 : planner.noise_scale()[0];
+    snapshot_.samples = planner_config_.samples;
+    snapshot_.horizon = planner_config_.horizon;
+    for (std::size_t i = 0; i < snapshot_.weights.size(); ++i)
+      snapshot_.weights[i] = stack_.task->cost_weight(static_cast<int>(i));
+    snapshot_.planning_hz = static_cast<double>(recent_.size());
+    snapshot_.cost_nominal = planner.iteration() > 0 ? planner.nominal_cost() : 0;
+    applied_ += n;
+    snapshot_.commands_applied = applied_;
+  }
+  if (n) applied_cv_.notify_all();
 }
 
 void LiveSession::PlantLoop() {
@@ -208,13 +238,15 @@ void LiveSession::PlantLoop() {
       snapshot_.paused = paused_;
     }
     if (run) {
-      plans_->Fetch();
-      plant_.Step(plans_->front().plan);
-      StateSample& x = states_->back();
+      TripleBuffer<PlanSample>& plans = planner_thread_->plans();
+      plans.Fetch();
+      plant_.Step(plans.front().plan);
+      TripleBuffer<StateSample>& states = planner_thread_->states();
+      StateSample& x = states.back();
       x.time = d->time;
       std::copy(d->qpos, d->qpos + m->nq, x.qpos.begin());
       std::copy(d->qvel, d->qvel + m->nv, x.qvel.begin());
-      states_->Publish();
+      states.Publish();
       if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
         std::lock_guard<std::mutex> lock(mutex_);
         snapshot_.time = d->time;

@@ -1,20 +1,37 @@
 #include "wbmppi/sim/planning_stack.h"
 
+#include <algorithm>
+
 #include "wbmppi/sim/scene.h"
+#include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {
 
-PlanningStack BuildPlanningStack(const RunConfig& config) {
-  PlanningStack s;
-  s.model = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(s.model.get(), config.model.planner_solver);
-  s.task = std::make_unique<WalkTask>(s.model.get(), config.task, config.planner.horizon);
-  s.planner = std::make_unique<MppiPlanner>(s.model.get(), config.planner, *s.task);
+std::unique_ptr<TaskProgram> MakeTaskProgram(const mjModel* model, const RunConfig& config,
+                                             int max_horizon) {
+  return std::make_unique<WalkTask>(model, config.task, max_horizon);
+}
+
+ScoringTargets TaskScoring(const RunConfig& config) {
+  ScoringTargets s;
+  s.final_goal = {config.task.goals.back().position[0], config.task.goals.back().position[1]};
+  s.box_target = {config.task.box_target[0], config.task.box_target[1]};
+  s.phases = static_cast<int>(config.task.goals.size());
   return s;
 }
 
-PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant) {
-  PlanningStack s = BuildPlanningStack(config);
+PlanningStack BuildPlanningStack(const RunConfig& config, int max_horizon) {
+  PlanningStack s;
+  s.model = LoadScene(config.model.planner, "planner", config.scene);
+  ApplySolver(s.model.get(), config.model.planner_solver);
+  s.task = MakeTaskProgram(s.model.get(), config, std::max(max_horizon, config.planner.horizon));
+  s.planner = MakePlanner(s.model.get(), config.planner, s.task->cost());
+  return s;
+}
+
+PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
+                                 int max_horizon) {
+  PlanningStack s = BuildPlanningStack(config, max_horizon);
   CheckCompatible(s.model.get(), plant.model());
   s.planner->ResetPlan(plant.data()->ctrl, plant.time());
   return s;

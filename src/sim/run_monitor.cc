@@ -13,16 +13,17 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-RunMonitor::RunMonitor(const RunConfig& config, const MujocoPlant& plant)
-    : settings_(config.run),
-      goal_(config.task.goals.back().position),
-      box_target_{config.task.box_target[0], config.task.box_target[1]},
+RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& targets,
+                       std::uint64_t seed, const MujocoPlant& plant)
+    : settings_(settings),
+      goal_(targets.final_goal),
+      box_target_(targets.box_target),
       start_time_(plant.time()) {
-  summary_.phases_total = static_cast<int>(config.task.goals.size());
+  summary_.phases_total = targets.phases;
   summary_.waypoints_total = summary_.phases_total;
   summary_.min_trunk_height_m = plant.trunk_height();
   summary_.max_height_m = plant.trunk_height();
-  summary_.seed = config.planner.seed;
+  summary_.seed = seed;
   if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
 }

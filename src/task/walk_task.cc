@@ -102,6 +102,29 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
   uref_.assign(max_horizon + 1, gait_.Stand());
 }
 
+std::vector<std::string> WalkTask::cost_term_names() const {
+  std::vector<std::string> names;
+  for (const WalkCostTerm& t : config_.costs)
+    for (const auto& [name, kind] : WalkResidualNames())
+      if (kind == t.residual) names.push_back(name);
+  return names;
+}
+
+bool WalkTask::SetCostWeight(int term, double weight) {
+  if (term < 0 || term >= static_cast<int>(config_.costs.size())) return false;
+  if (!(weight >= 0) || !std::isfinite(weight)) return false;
+  config_.costs[term].weight = weight;
+  return true;
+}
+
+ScoringTargets WalkTask::scoring() const {
+  ScoringTargets s;
+  s.final_goal = {goals_.final_position()[0], goals_.final_position()[1]};
+  s.box_target = {config_.box_target[0], config_.box_target[1]};
+  s.phases = goals_.size();
+  return s;
+}
+
 JointTargets WalkTask::Reference(double t, double v) const {
   return goals_.current().gait == GaitKind::kTrot
              ? gait_.Targets(t, v, depth_offsets_.data(), trunk_pitch_)

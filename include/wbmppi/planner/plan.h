@@ -11,8 +11,8 @@ namespace wbmppi {
 /// The planner's output. Knot j lies at absolute time start_time() + basis.times()[j]; between
 /// knots the controls follow the basis' interpolation; before the first and after the last knot the
 /// end values are held. Evaluate() can be called for any time, which is what a controller running
-/// while plant time moves on needs. Copyable; copying allocates (do it outside hot paths, or into a
-/// Plan of the same shape with CopyFrom()).
+/// while plant time moves on needs. Copyable; copying allocates (do it outside hot paths, or with
+/// CopyFrom(), which allocates only when the other plan has more knots or controls).
 class Plan {
  public:
   /// @param basis knot layout relative to the start time. @param nu controls per knot.
@@ -32,7 +32,8 @@ class Plan {
   /// Writes the nu controls at absolute time t [s] to u. Allocation-free.
   void Evaluate(double t, double* u) const;
 
-  /// Copies start time and knots from a plan of the same shape, without allocating.
+  /// Copies another plan, its knot layout (basis) included; allocation-free when `other` has no
+  /// more knots and controls than this plan had.
   void CopyFrom(const Plan& other);
 
  private:

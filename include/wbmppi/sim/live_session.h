@@ -6,7 +6,9 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -15,11 +17,9 @@
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/planner/mppi_planner.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/triple_buffer.h"
-#include "wbmppi/task/walk_task.h"
+#include "wbmppi/sim/planning_stack.h"
 
 namespace wbmppi {
 
@@ -37,13 +37,18 @@ struct LiveSnapshot {
   double planning_hz = 0;          ///< iterations per second over the last second
   double cost_nominal = 0;
   long commands_applied = 0;
+  std::string message;  ///< why the last rejected live change was rejected ("" if none)
+  long rejected = 0;    ///< live changes rejected so far
 };
 
 class LiveSession {
  public:
   static constexpr int kMaxHorizon = 200;  ///< horizon limit for live changes [steps]
 
-  /// Builds plant, task and planner (estimator not supported). Throws ConfigError.
+  /// Builds plant, task and planner (estimator not supported). Throws ConfigError. Every live
+  /// change is validated before it is applied: an invalid one (a horizon or sample count out of
+  /// range, knots the interpolation cannot use, a non-positive factor) changes nothing and sets
+  /// LiveSnapshot::message.
   explicit LiveSession(const RunConfig& config);
   ~LiveSession();  ///< stops both threads first
 
@@ -58,38 +63,30 @@ class LiveSession {
   void ScaleWeight(int term, double factor);
   void ScaleLambda(double factor);
   void ScaleSigma(double factor);
-  void SetSamples(int samples);  ///< rebuilds the planner (plan carried over)
-  void SetHorizon(int steps);    ///< rebuilds the planner, 1 .. kMaxHorizon
+  void SetSamples(int samples);  ///< rebuilds the planner (plan carried over), 1 .. 100000
+  void SetHorizon(int steps);    ///< rebuilds the planner, 2 .. kMaxHorizon
   void TogglePause();            ///< the plant stops (the planner keeps planning)
   void StepOnce();               ///< while paused: advance one planner period
 
   LiveSnapshot Snapshot() const;
   /// Blocks until every command queued before the call has been applied (for tests and scripts).
   void WaitApplied();
+  /// Stops the session's threads and rethrows an error raised on the planner thread, if any.
+  void Check();
 
  private:
   void Queue(std::function<void()> command);
   void PlannerLoop();
   void PlantLoop();
   void Rebuild(MppiConfig config);
-
-  struct PlanSample {
-    Plan plan;
-    int phase = 0;
-    std::array<double, 3> goal{};
-  };
-  struct StateSample {
-    double time = 0;
-    std::vector<double> qpos, qvel;
-  };
+  void BetweenIterations();
+  void Reject(const std::string& why);
 
   RunConfig config_;
+  MppiConfig planner_config_;  // the live planner's settings (sigma per actuator)
   MujocoPlant plant_;
-  ModelPtr model_;
-  std::unique_ptr<WalkTask> task_;
-  std::unique_ptr<MppiPlanner> planner_;
-  std::unique_ptr<TripleBuffer<StateSample>> states_;
-  std::unique_ptr<TripleBuffer<PlanSample>> plans_;
+  PlanningStack stack_;
+  std::unique_ptr<PlannerThread> planner_thread_;
 
   mutable std::mutex mutex_;  // commands, snapshot, pause
   std::condition_variable applied_cv_;
@@ -99,7 +96,9 @@ class LiveSession {
   bool paused_ = false;
   int steps_to_run_ = 0;  // while paused
   std::atomic<bool> done_{false};
-  std::thread plant_thread_, planner_thread_;
+  std::thread plant_thread_;
+  std::vector<std::function<void()>> batch_;                  // planner thread only
+  std::deque<std::chrono::steady_clock::time_point> recent_;  // planner thread only
 };
 
 }  // namespace wbmppi

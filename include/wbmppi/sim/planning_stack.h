@@ -1,29 +1,41 @@
 #pragma once
 /// @file
-/// The planner side of a closed loop: planner model, task and MPPI planner, built from a RunConfig.
+/// The planner side of a closed loop: planner model, task program and planner, built from a
+/// RunConfig. The one place that builds them, for every front end.
 
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/planner/planner.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/task/walk_task.h"
+#include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
 
 struct PlanningStack {
   ModelPtr model;  ///< planner model: scene applied, solver overrides applied
-  std::unique_ptr<WalkTask> task;
-  std::unique_ptr<MppiPlanner> planner;  ///< plan reset to the plant's initial controls
+  std::unique_ptr<TaskProgram> task;
+  std::unique_ptr<Planner> planner;  ///< plan reset to the plant's initial controls
 };
+
+/// The task program a config selects, over the planner model. @param max_horizon the longest
+/// horizon the planner will use (live changes included). Throws ConfigError.
+std::unique_ptr<TaskProgram> MakeTaskProgram(const mjModel* model, const RunConfig& config,
+                                             int max_horizon);
+
+/// What a run of this config is scored against, without building the task (for a plant whose
+/// planner is elsewhere, e.g. the simulated robot node).
+ScoringTargets TaskScoring(const RunConfig& config);
 
 /// Loads the planner model, checks it against the plant's, builds task and planner. Throws
 /// ConfigError.
-PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant);
+PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
+                                 int max_horizon = 0);
 
 /// The planner side alone, for a controller whose plant is elsewhere: call
-/// planner->ResetPlan(measured joint angles, time) at the first state. Throws ConfigError.
-PlanningStack BuildPlanningStack(const RunConfig& config);
+/// planner->ResetPlan(measured joint angles, time) at the first state. @param max_horizon 0: the
+/// config's horizon. Throws ConfigError.
+PlanningStack BuildPlanningStack(const RunConfig& config, int max_horizon = 0);
 
 }  // namespace wbmppi

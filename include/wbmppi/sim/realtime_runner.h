@@ -7,13 +7,12 @@
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/sim/estimation_loop.h"
 #include "wbmppi/sim/mujoco_plant.h"
 #include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/run_log.h"
 #include "wbmppi/sim/run_summary.h"
 #include "wbmppi/sim/sync_runner.h"
-#include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {
 
@@ -26,7 +25,9 @@ namespace wbmppi {
 ///   publishes the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once
 ///   if it overran).
 /// Plans and states cross between the threads through TripleBuffers: lock-free, never blocking the
-/// plant. Results depend on the machine's speed: use SyncRunner for reproducible runs.
+/// plant. With estimator.enabled the plant thread runs sensors and EKF after every plant step and
+/// the planner plans from the estimate. Results depend on the machine's speed: use SyncRunner for
+/// reproducible runs.
 class RealtimeRunner {
  public:
   explicit RealtimeRunner(const RunConfig& config);
@@ -43,6 +44,7 @@ class RealtimeRunner {
   RunConfig config_;
   MujocoPlant plant_;
   PlanningStack stack_;
+  std::unique_ptr<EstimationLoop> estimation_;  // estimator.enabled
 };
 
 }  // namespace wbmppi

@@ -3,11 +3,13 @@
 /// Success and failure checks of a run, updated once per control step.
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/sim/mujoco_plant.h"
 #include "wbmppi/sim/run_summary.h"
+#include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
 
@@ -15,8 +17,10 @@ namespace wbmppi {
 /// height, falls, planning times.
 class RunMonitor {
  public:
-  /// @param config the run's config (run settings, final goal, box target, phase count).
-  RunMonitor(const RunConfig& config, const MujocoPlant& plant);
+  /// @param settings success and fall rules. @param targets the task's goal, box target and phase
+  /// count. @param seed the planner seed (reported). @param plant its initial state.
+  RunMonitor(const RunSettings& settings, const ScoringTargets& targets, std::uint64_t seed,
+             const MujocoPlant& plant);
 
   /// Records the plant's state after a control step; returns true if the robot has fallen.
   /// @param phases_completed phases whose completion condition has been met so far.
@@ -32,7 +36,7 @@ class RunMonitor {
 
  private:
   RunSettings settings_;
-  std::vector<double> goal_;
+  std::array<double, 2> goal_{};
   std::array<double, 2> box_target_{};
   double start_time_ = 0;
   std::vector<double> planning_ms_;

@@ -7,15 +7,14 @@
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/estimation/sensors.h"
-#include "wbmppi/estimation/state_estimator.h"
-#include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/planner/planner.h"
+#include "wbmppi/sim/estimation_loop.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/mujoco_plant.h"
 #include "wbmppi/sim/planning_stack.h"
 #include "wbmppi/sim/run_log.h"
 #include "wbmppi/sim/run_summary.h"
-#include "wbmppi/task/walk_task.h"
+#include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
 
@@ -29,12 +28,12 @@ struct Progress {
 };
 using ProgressFn = std::function<void(const Progress&)>;
 
-/// With `estimator.enabled`, the planner and the goal logic see the StateEstimator's estimate built
-/// from SimulatedSensors at every plant step; the plant's truth is used only for scoring. Builds
-/// plant, planner and task from a RunConfig and runs them in lock step: every iteration plans from
-/// the plant's true state at time t, then advances the plant to t + 1/rate_hz, applying the
-/// time-indexed plan at each plant step. Deterministic for a given config and seed, whatever the
-/// thread count or machine speed.
+/// Builds plant, planner and task from a RunConfig and runs them in lock step: every iteration
+/// plans from the state at time t, then advances the plant to t + 1/rate_hz, applying the
+/// time-indexed plan at each plant step. With `estimator.enabled` the planner and the goal logic
+/// see the StateEstimator's estimate built from SimulatedSensors at every plant step; the plant's
+/// truth is used only for scoring. Deterministic for a given config and seed, whatever the thread
+/// count or machine speed.
 class SyncRunner {
  public:
   /// Loads both models and builds everything; throws ConfigError on any inconsistency.
@@ -47,15 +46,14 @@ class SyncRunner {
 
   const mjModel* plant_model() const { return plant_.model(); }
   const mjData* plant_data() const { return plant_.data(); }
-  const MppiPlanner& planner() const { return *stack_.planner; }
-  const WalkTask& task() const { return *stack_.task; }
+  const Planner& planner() const { return *stack_.planner; }
+  const TaskProgram& task() const { return *stack_.task; }
 
  private:
   RunConfig config_;
   MujocoPlant plant_;
   PlanningStack stack_;
-  std::unique_ptr<SimulatedSensors> sensors_;
-  std::unique_ptr<StateEstimator> estimator_;
+  std::unique_ptr<EstimationLoop> estimation_;
   DataPtr cost_data_;  // planner-model copy of the plant state, for the closed-loop cost
 };
 

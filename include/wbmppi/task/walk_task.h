@@ -12,6 +12,7 @@
 #include "wbmppi/task/gait.h"
 #include "wbmppi/task/goal_sequence.h"
 #include "wbmppi/task/task.h"
+#include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
 
@@ -114,25 +115,27 @@ void Visit(V& v, WalkTaskConfig& c) {
 
 /// Walk task over a model whose trunk has a free joint and whose actuators are the 12 leg joint
 /// servos.
-class WalkTask : public Task {
+class WalkTask : public Task, public TaskProgram {
  public:
   /// @param model the planner model (names and joint addresses are looked up once).
   /// @param max_horizon the longest horizon BeginIteration will be asked for.
   /// Throws ConfigError if the model lacks the trunk body, its free joint, or 12 joint actuators.
   WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon);
 
-  /// Advances the goal phases from an observed state (qpos of the planner model's layout) at time t
-  /// [s].
-  void Observe(const double* qpos, double t) {
+  // TaskProgram: the loop's side.
+  Task& cost() override { return *this; }
+  void Observe(const double* qpos, double t) override {
     goals_.Update(qpos + root_qpos_, box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr, t);
   }
-  /// The current goal position for a state (qpos of the planner model's layout).
-  std::array<double, 3> Goal(const double* qpos) const {
+  std::array<double, 3> Goal(const double* qpos) const override {
     return goals_.Goal(box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr);
   }
-  bool has_box() const { return box_qpos_ >= 0; }
-  /// qpos address of the box's free joint, -1 if the task uses no box.
-  int box_qpos() const { return box_qpos_; }
+  const GoalSequence& goals() const override { return goals_; }
+  GoalSequence& mutable_goals() override { return goals_; }
+  std::vector<std::string> cost_term_names() const override;
+  double cost_weight(int term) const override { return config_.costs.at(term).weight; }
+  bool SetCostWeight(int term, double weight) override;
+  ScoringTargets scoring() const override;
 
   void BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                       double dt) override;
@@ -151,13 +154,6 @@ class WalkTask : public Task {
   /// its goal.
   double CommandedSpeed(double distance) const;
 
-  const GoalSequence& goals() const { return goals_; }
-  /// Live edits of phases and cost weights: only between iterations, on the planning thread.
-  GoalSequence& mutable_goals() { return goals_; }
-  void set_cost_weight(int term, double weight) {
-    if (term >= 0 && term < static_cast<int>(config_.costs.size()) && weight >= 0)
-      config_.costs[term].weight = weight;
-  }
   const WalkTaskConfig& config() const { return config_; }
   const TrotGait& gait() const { return gait_; }
   /// Orientation reference (w, x, y, z) used in the last iteration.

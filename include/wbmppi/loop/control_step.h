@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// The planner side of one control step, and what crosses between the planner and the plant: the
+/// one place where Observe -> Iterate -> publish and a log row are written.
+
+#include <array>
+#include <vector>
+
+#include "wbmppi/planner/plan.h"
+#include "wbmppi/planner/planner.h"
+#include "wbmppi/sim/run_log.h"
+#include "wbmppi/task/task_program.h"
+
+namespace wbmppi {
+
+/// A state handed to the planner (planner-model layout). `epoch` 0 means "not running": a planner
+/// thread idles; a new epoch restarts the plan from `q_init` (nu joint targets; empty: keep the
+/// plan) at `time`.
+struct StateSample {
+  double time = 0;  ///< [s]
+  std::vector<double> qpos, qvel;
+  long epoch = 1;
+  std::vector<double> q_init;
+};
+
+/// A plan handed to the plant, with what the plant side logs and scores.
+struct PlanSample {
+  explicit PlanSample(const Plan& p) : plan(p) {}
+  Plan plan;
+  long epoch = 0;       ///< the epoch of the state it was planned from
+  long iteration = -1;  ///< planner iteration index (-1: the initial plan)
+  double state_time = 0;  ///< time of the state it was planned from [s]
+  int phase = 0;        ///< active goal phase
+  int completed = 0;    ///< goal phases completed
+  std::array<double, 3> goal{};
+  double cost_nominal = 0, cost_best = 0;
+  double planning_ms = 0;  ///< duration of Iterate() [ms] (wall clock)
+};
+
+/// Observes the state, runs one planner iteration from it and writes the plan and its data to
+/// `out` (planning_ms left to the caller). Allocation-free (the plan's shape never changes).
+void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const double* qvel,
+              double time, PlanSample* out);
+
+/// A log row of the plant state `d` at its time under plan sample `p`; `u` (nu) receives the plan
+/// evaluated at that time, `estimate` (10 values or nullptr) the estimator's trunk state.
+LogRow MakeLogRow(const mjData* d, const PlanSample& p, double* u, const double* estimate);
+
+}  // namespace wbmppi

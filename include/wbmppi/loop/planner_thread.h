@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// The planner thread every wall-clock loop composes: newest state in, newest plan out, paced.
+
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "wbmppi/loop/control_step.h"
+#include "wbmppi/planner/planner.h"
+#include "wbmppi/sim/triple_buffer.h"
+#include "wbmppi/task/task_program.h"
+
+namespace wbmppi {
+
+/// Owns the thread that runs planner and task program (both owned by the caller, used only by this
+/// thread while it runs). Each cycle:
+///   1. the between-iterations hook, if set (live commands: the only place planner and task change)
+///   2. fetch the newest StateSample; epoch 0: idle 1 ms and restart the pacing
+///   3. a new epoch: planner.ResetPlan(q_init, time)
+///   4. PlanStep (Observe, Iterate), publish the PlanSample
+///   5. sleep to the next multiple of 1/rate_hz (an overrun starts the next cycle at once)
+/// States come in through states() (one writer: the plant side), plans go out through plans() (one
+/// reader). An exception on the thread stops it; Stop() then rethrows it on the caller's thread.
+class PlannerThread {
+ public:
+  /// @param initial the first state (its shape fixes the buffers'). @param plant_clock if set,
+  /// returns the plant's current time [s] and each iteration records its latency (state time ->
+  /// plan published, on that clock).
+  PlannerThread(Planner& planner, TaskProgram& task, double rate_hz, const StateSample& initial,
+                std::function<double()> plant_clock = nullptr);
+  ~PlannerThread();  ///< stops the thread (an exception it raised is dropped; call Stop() first)
+  PlannerThread(const PlannerThread&) = delete;
+  PlannerThread& operator=(const PlannerThread&) = delete;
+
+  /// Runs `hook` on the planner thread before every iteration. Set before Start().
+  void set_between_iterations(std::function<void()> hook) { hook_ = std::move(hook); }
+  /// Replaces the planner (from the hook only: e.g. a rebuilt planner with another horizon).
+  void set_planner(Planner& planner) { planner_ = &planner; }
+
+  void Start();
+  /// Stops and joins the thread; rethrows an exception raised on it.
+  void Stop();
+  /// True once the thread has stopped on an exception (Stop() rethrows it).
+  bool failed() const { return failed_.load(std::memory_order_acquire); }
+
+  TripleBuffer<StateSample>& states() { return states_; }
+  TripleBuffer<PlanSample>& plans() { return plans_; }
+
+  /// Counters, safe to read while running.
+  long iterations() const { return iterations_.load(std::memory_order_relaxed); }
+  long overruns() const { return overruns_.load(std::memory_order_relaxed); }
+  /// Iterations per second of running (not idle) time.
+  double rate_hz() const { return rate_hz_.load(std::memory_order_relaxed); }
+  /// Per-iteration records; read after Stop() only.
+  const std::vector<double>& iteration_ms() const { return iteration_ms_; }
+  const std::vector<double>& latency_ms() const { return latency_ms_; }
+
+ private:
+  void Loop();
+
+  Planner* planner_;
+  TaskProgram& task_;
+  double period_s_;
+  std::function<double()> plant_clock_;
+  std::function<void()> hook_;
+  TripleBuffer<StateSample> states_;
+  TripleBuffer<PlanSample> plans_;
+  std::thread thread_;
+  std::atomic<bool> done_{false};
+  std::atomic<bool> failed_{false};
+  std::exception_ptr error_;
+  std::atomic<long> iterations_{0}, overruns_{0};
+  std::atomic<double> rate_hz_{0};
+  std::vector<double> iteration_ms_, latency_ms_;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// What every planner offers the loop: plan from a state at a time, publish a time-indexed Plan.
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/planner/plan.h"
+#include "wbmppi/task/task.h"
+
+namespace wbmppi {
+
+/// A receding-horizon planner over spline knots of the actuators' controls. The closed loop (a
+/// planner thread or the synchronous runner) calls Iterate() once per control step from the newest
+/// state and applies plan() at the plant's time until the next one. Iterate() is not reentrant; a
+/// planner is owned by one thread. After construction Iterate() does not touch the heap, take
+/// locks other than its rollout pool's, throw or do I/O.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  /// Sets every knot of the plan to u (nu values, clamped to the control ranges) and anchors it at
+  /// time t [s].
+  virtual void ResetPlan(const double* u, double t) = 0;
+
+  /// Runs one iteration from the state (qpos: nq, qvel: nv of the planner model) at time t [s];
+  /// returns the new plan (valid until the next call).
+  virtual const Plan& Iterate(const double* qpos, const double* qvel, double time) = 0;
+
+  /// Takes over another plan (any knot layout), re-sampled at this planner's knot times from the
+  /// other plan's start time: no jump in the commanded controls.
+  virtual void AdoptPlan(const Plan& other) = 0;
+
+  /// The newest plan.
+  virtual const Plan& plan() const = 0;
+
+  /// Diagnostics of the last iteration: cost of the nominal (sample 0, the plan before the
+  /// update) and of the best sample.
+  virtual double nominal_cost() const = 0;
+  virtual double best_cost() const = 0;
+
+  /// Live tuning between iterations (the planning thread): the temperature (planners without one
+  /// return false) and a factor on every actuator's noise scale. Both return false and change
+  /// nothing for a value that is not positive and finite. Allocation-free.
+  virtual bool SetTemperature(double lambda) = 0;
+  virtual bool ScaleNoise(double factor) = 0;
+  /// The current temperature (0 for planners without one) and noise std per actuator.
+  virtual double temperature() const = 0;
+  virtual const std::vector<double>& noise_scale() const = 0;
+
+  /// Rollouts simulated per Iterate() call (for comparisons at an equal compute budget).
+  virtual int rollouts_per_iteration() const = 0;
+  /// Rollout threads, the caller included.
+  virtual int threads() const = 0;
+  /// Iterations run so far.
+  virtual std::uint64_t iteration() const = 0;
+};
+
+/// The planner a sampling config selects, over `model` (copied) scoring with `task` (must outlive
+/// it). Throws ConfigError.
+std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task);
+
+}  // namespace wbmppi

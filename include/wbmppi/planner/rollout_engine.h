@@ -1,0 +1,103 @@
+#pragma once
+/// @file
+/// What every sampling planner needs: noisy knot samples, knots -> controls, parallel rollouts,
+/// divergence handling and per-sample costs. A planner is an update rule on top of it.
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "wbmppi/planner/interpolation.h"
+#include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/planner/plan.h"
+#include "wbmppi/planner/thread_pool.h"
+#include "wbmppi/task/task.h"
+
+namespace wbmppi {
+
+/// The knot times (relative to a plan's start, [s]) of a sampling config: K knots evenly spaced
+/// over steps 0 .. T-1, or one knot per step for direct interpolation.
+std::vector<double> KnotTimes(const MppiConfig& config);
+
+/// Expands `planner.sigma` to one noise std per actuator: nu values as given, or a pattern whose
+/// length divides nu repeated in actuator order (e.g. one value per joint of a leg, repeated per
+/// leg). Throws ConfigError naming the field and the allowed sizes.
+std::vector<double> ExpandSigma(const std::vector<double>& sigma, int nu);
+
+/// Owns the planner model (a copy, timestep set to config.dt), one mjData per worker, the spline
+/// basis and every per-sample buffer. One iteration of a planner is:
+///   Begin(state, nominal plan)   once, on the planning thread: start state, task references
+///   Rollouts(nominal knots, i)   sample n = nominal + sigma * NoiseStream(seed, i, n) (n = 0: no
+///                                noise), clamped, interpolated, rolled out and scored in parallel
+///   read sample_costs / sample_knots / sample_diverged and update the plan.
+/// A rollout that diverges (MuJoCo's bad-qacc/qpos/qvel warning counters, or a non-finite state or
+/// cost) gets config.divergence_cost and is flagged. Everything is allocated in the constructor;
+/// Begin() and Rollouts() are allocation-free and give the same result for any thread count.
+class RolloutEngine {
+ public:
+  /// @param model the planner model (copied). Must have nu > 0 and limited controls.
+  /// @param task scores rollouts; must outlive the engine. Throws ConfigError.
+  RolloutEngine(const mjModel* model, const MppiConfig& config, Task& task);
+  ~RolloutEngine();
+  RolloutEngine(const RolloutEngine&) = delete;
+  RolloutEngine& operator=(const RolloutEngine&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const SplineBasis& basis() const { return basis_; }
+  int nu() const { return nu_; }
+  int knots() const { return knots_; }
+  int samples() const { return config_.samples; }
+  int horizon() const { return config_.horizon; }
+  double dt() const { return config_.dt; }
+  int threads() const { return pool_.size(); }
+
+  /// Noise std per actuator [control units]; live scaling between iterations only.
+  const std::vector<double>& sigma() const { return sigma_; }
+  void scale_sigma(double factor);
+
+  /// Clamps knot values (K x nu, knot-major) to the actuators' control ranges.
+  void ClampKnots(double* knots) const;
+  /// Warm start: knot j of `plan` <- the plan evaluated at time + tau_j; anchors it at `time`.
+  void ShiftPlan(Plan* plan, double time);
+  /// Writes `other` re-sampled at this engine's knot times from other's start time into `plan`.
+  void Resample(const Plan& other, Plan* plan);
+
+  /// Sets the start state (qpos: nq, qvel: nv) at `time` [s] with the plan's controls at that
+  /// time, runs mj_forward and lets the task prepare its references for the horizon.
+  void Begin(const double* qpos, const double* qvel, double time, const Plan& plan);
+  /// Samples around `nominal` (K x nu) with the noise of `iteration`, rolls every sample out from
+  /// the start state and scores it.
+  void Rollouts(const double* nominal, std::uint64_t iteration);
+
+  /// Per-sample data of the last Rollouts() (size N): total cost and divergence flag.
+  const std::vector<double>& sample_costs() const { return costs_; }
+  const std::vector<char>& sample_diverged() const { return diverged_; }
+  /// Knots of sample n (K x nu, knot-major) and its clamped controls (T x nu, step-major).
+  const double* sample_knots(int n) const;
+  const double* sample_controls(int n) const;
+  /// The start state of the last Begin() (after mj_forward).
+  const mjData* start_state() const { return start_; }
+
+ private:
+  void RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration);
+
+  MppiConfig config_;
+  Task& task_;
+  mjModel* model_ = nullptr;
+  int nu_ = 0;
+  int knots_ = 0;
+  SplineBasis basis_;
+  std::vector<double> step_weights_;  // T x K interpolation matrix for rollout steps
+  std::vector<double> sigma_;         // nu
+  ThreadPool pool_;
+  mjData* start_ = nullptr;
+  std::vector<mjData*> worker_data_;
+  std::vector<double> shifted_;       // K x nu, warm-start scratch
+  std::vector<double> sample_knots_;  // N x K x nu
+  std::vector<double> sample_ctrl_;   // N x T x nu
+  std::vector<double> costs_;
+  std::vector<char> diverged_;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// The estimator in a simulated loop: sensors read off the plant after every plant step, the EKF
+/// updated, its estimate for the planner, and the estimation errors against the plant's truth.
+
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+#include "wbmppi/estimation/robot_layout.h"
+#include "wbmppi/estimation/sensors.h"
+#include "wbmppi/estimation/state_estimator.h"
+#include "wbmppi/sim/run_summary.h"
+
+namespace wbmppi {
+
+/// Used by the plant side of the synchronous and the real-time loop (one thread). Allocation-free
+/// after construction.
+class EstimationLoop {
+ public:
+  /// @param plant the plant model (sensors). @param planner the planner model (estimate layout).
+  /// @param initial the plant's initial state, which the estimator starts from. Throws ConfigError.
+  EstimationLoop(const mjModel* plant, const mjModel* planner, const EstimatorConfig& config,
+                 const mjData* initial);
+
+  /// After a plant step: sample the sensors, update the EKF, accumulate the errors against `truth`.
+  void AfterStep(const mjModel* plant, const mjData* truth);
+
+  /// The newest estimate (planner-model layout: nq and nv values).
+  const double* qpos() const { return qpos_.data(); }
+  const double* qvel() const { return qvel_.data(); }
+  /// The estimate's trunk x y z, qw qx qy qz, vx vy vz (the log's est_* columns).
+  void TrunkState(double* out10) const;
+
+  EstimationStats Stats() const;
+
+ private:
+  void AddErrors(const mjData* truth);
+
+  SimulatedSensors sensors_;
+  StateEstimator estimator_;
+  RobotLayout layout_;
+  SensorSample sample_;
+  std::vector<double> qpos_, qvel_;
+  double sum_p_ = 0, sum_v_ = 0, sum_w_ = 0, sum_a_ = 0, sum_q_ = 0, max_p_ = 0;
+  long n_ = 0;
+};
+
+}  // namespace wbmppi

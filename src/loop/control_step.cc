@@ -1,0 +1,35 @@
+#include "wbmppi/loop/control_step.h"
+
+namespace wbmppi {
+
+void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const double* qvel,
+              double time, PlanSample* out) {
+  task.Observe(qpos, time);
+  const Plan& plan = planner.Iterate(qpos, qvel, time);
+  out->plan.CopyFrom(plan);
+  out->iteration = static_cast<long>(planner.iteration()) - 1;
+  out->state_time = time;
+  out->phase = task.goals().index();
+  out->completed = task.goals().completed();
+  out->goal = task.Goal(qpos);
+  out->cost_nominal = planner.nominal_cost();
+  out->cost_best = planner.best_cost();
+}
+
+LogRow MakeLogRow(const mjData* d, const PlanSample& p, double* u, const double* estimate) {
+  p.plan.Evaluate(d->time, u);
+  LogRow row;
+  row.time = d->time;
+  row.phase = p.phase;
+  row.goal = p.goal.data();
+  row.qpos = d->qpos;
+  row.qvel = d->qvel;
+  row.ctrl = u;
+  row.cost_nominal = p.cost_nominal;
+  row.cost_best = p.cost_best;
+  row.planning_ms = p.planning_ms;
+  row.estimate = estimate;
+  return row;
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,88 @@
+#include "wbmppi/loop/planner_thread.h"
+
+#include <chrono>
+
+#include "wbmppi/sim/pacer.h"
+
+namespace wbmppi {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr std::size_t kRecordCapacity = 1 << 16;  // iterations recorded without reallocating
+}  // namespace
+
+PlannerThread::PlannerThread(Planner& planner, TaskProgram& task, double rate_hz,
+                             const StateSample& initial, std::function<double()> plant_clock)
+    : planner_(&planner),
+      task_(task),
+      period_s_(1.0 / rate_hz),
+      plant_clock_(std::move(plant_clock)),
+      states_(initial),
+      plans_(PlanSample(planner.plan())) {
+  iteration_ms_.reserve(kRecordCapacity);
+  if (plant_clock_) latency_ms_.reserve(kRecordCapacity);
+}
+
+PlannerThread::~PlannerThread() {
+  done_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+}
+
+void PlannerThread::Start() {
+  if (thread_.joinable()) return;
+  done_.store(false, std::memory_order_release);
+  thread_ = std::thread([this] {
+    try {
+      Loop();
+    } catch (...) {
+      error_ = std::current_exception();
+      failed_.store(true, std::memory_order_release);
+    }
+  });
+}
+
+void PlannerThread::Stop() {
+  done_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+  if (error_) {
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    std::rethrow_exception(e);
+  }
+}
+
+void PlannerThread::Loop() {
+  Pacer pacer(period_s_);
+  long planned_epoch = 0;
+  double running_s = 0;
+  while (!done_.load(std::memory_order_acquire)) {
+    if (hook_) hook_();
+    states_.Fetch();
+    const StateSample& x = states_.front();
+    if (x.epoch == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      pacer.Reset();
+      continue;
+    }
+    const Clock::time_point a = Clock::now();
+    if (x.epoch != planned_epoch) {
+      if (!x.q_init.empty()) planner_->ResetPlan(x.q_init.data(), x.time);
+      planned_epoch = x.epoch;
+    }
+    PlanSample& out = plans_.back();
+    PlanStep(task_, *planner_, x.qpos.data(), x.qvel.data(), x.time, &out);
+    const Clock::time_point b = Clock::now();
+    out.epoch = planned_epoch;
+    out.planning_ms = std::chrono::duration<double, std::milli>(b - a).count();
+    plans_.Publish();
+    iterations_.fetch_add(1, std::memory_order_relaxed);
+    if (iteration_ms_.size() < iteration_ms_.capacity()) iteration_ms_.push_back(out.planning_ms);
+    if (plant_clock_ && latency_ms_.size() < latency_ms_.capacity())
+      latency_ms_.push_back((plant_clock_() - x.time) * 1e3);
+    if (pacer.Wait()) overruns_.fetch_add(1, std::memory_order_relaxed);
+    running_s += std::chrono::duration<double>(Clock::now() - a).count();
+    rate_hz_.store(running_s > 0 ? iterations_.load() / running_s : 0, std::memory_order_relaxed);
+  }
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,200 @@
+#include "wbmppi/planner/rollout_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/planner/noise.h"
+
+namespace wbmppi {
+
+namespace {
+
+void SilentWarning(const char*) {}
+
+// Copies the dynamic state needed to reproduce a step exactly (warm start included).
+void CopyState(const mjModel* m, const mjData* src, mjData* dst) {
+  dst->time = src->time;
+  mju_copy(dst->qpos, src->qpos, m->nq);
+  mju_copy(dst->qvel, src->qvel, m->nv);
+  mju_copy(dst->act, src->act, m->na);
+  mju_copy(dst->qacc_warmstart, src->qacc_warmstart, m->nv);
+  mju_copy(dst->mocap_pos, src->mocap_pos, 3 * m->nmocap);
+  mju_copy(dst->mocap_quat, src->mocap_quat, 4 * m->nmocap);
+  mju_zero(dst->qfrc_applied, m->nv);
+  mju_zero(dst->xfrc_applied, 6 * m->nbody);
+  for (int i = 0; i < mjNWARNING; ++i) dst->warning[i].number = 0;
+}
+
+bool Diverged(const mjModel* m, const mjData* d) {
+  if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
+      d->warning[mjWARN_BADQVEL].number > 0)
+    return true;
+  for (int i = 0; i < m->nq; ++i)
+    if (!std::isfinite(d->qpos[i])) return true;
+  for (int i = 0; i < m->nv; ++i)
+    if (!std::isfinite(d->qvel[i])) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<double> KnotTimes(const MppiConfig& c) {
+  const bool direct = c.interpolation == Interpolation::kDirect;
+  const int k = direct ? c.horizon : c.knots;
+  std::vector<double> t(k, 0.0);
+  for (int j = 0; j < k; ++j)
+    t[j] = direct ? j * c.dt : (k == 1 ? 0.0 : j * (c.horizon - 1) * c.dt / (k - 1));
+  return t;
+}
+
+std::vector<double> ExpandSigma(const std::vector<double>& sigma, int nu) {
+  const int ns = static_cast<int>(sigma.size());
+  if (ns == 0 || ns > nu || nu % ns != 0)
+    throw ConfigError("planner: field 'planner.sigma' has " + std::to_string(ns) +
+                      " entries; allowed " + std::to_string(nu) +
+                      " (one per actuator) or a number that divides it (a pattern repeated in "
+                      "actuator order)");
+  std::vector<double> s(nu);
+  for (int i = 0; i < nu; ++i) s[i] = sigma[i % ns];
+  return s;
+}
+
+RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Task& task)
+    : config_(config),
+      task_(task),
+      basis_(config.interpolation, KnotTimes(config)),
+      pool_(config.threads) {
+  if (!model) throw ConfigError("planner: no model");
+  // Divergence is detected from mjData warning counters; the default handler would print and write
+  // MUJOCO_LOG.TXT from inside rollouts.
+  mju_user_warning = SilentWarning;
+  nu_ = model->nu;
+  knots_ = basis_.knots();
+  if (nu_ <= 0) throw ConfigError("planner: the model has no actuators");
+  for (int i = 0; i < nu_; ++i)
+    if (!model->actuator_ctrllimited[i])
+      throw ConfigError("planner: actuator " + std::to_string(i) + " has no ctrlrange");
+  sigma_ = ExpandSigma(config.sigma, nu_);
+  model_ = mj_copyModel(nullptr, model);
+  model_->opt.timestep = config.dt;
+  start_ = mj_makeData(model_);
+  for (int w = 0; w < pool_.size(); ++w) worker_data_.push_back(mj_makeData(model_));
+
+  const int t = config.horizon;
+  step_weights_.assign(static_cast<std::size_t>(t) * knots_, 0.0);
+  for (int k = 0; k < t; ++k) basis_.Weights(k * config.dt, &step_weights_[k * knots_]);
+  shifted_.assign(static_cast<std::size_t>(knots_) * nu_, 0.0);
+  sample_knots_.assign(static_cast<std::size_t>(config.samples) * knots_ * nu_, 0.0);
+  sample_ctrl_.assign(static_cast<std::size_t>(config.samples) * t * nu_, 0.0);
+  costs_.assign(config.samples, 0.0);
+  diverged_.assign(config.samples, 0);
+}
+
+RolloutEngine::~RolloutEngine() {
+  for (mjData* d : worker_data_) mj_deleteData(d);
+  mj_deleteData(start_);
+  mj_deleteModel(model_);
+}
+
+void RolloutEngine::scale_sigma(double factor) {
+  for (double& s : sigma_) s *= factor;
+}
+
+const double* RolloutEngine::sample_knots(int n) const {
+  return &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
+}
+
+const double* RolloutEngine::sample_controls(int n) const {
+  return &sample_ctrl_[static_cast<std::size_t>(n) * config_.horizon * nu_];
+}
+
+void RolloutEngine::ClampKnots(double* knots) const {
+  for (int j = 0; j < knots_; ++j)
+    for (int i = 0; i < nu_; ++i) {
+      double& u = knots[j * nu_ + i];
+      u = std::clamp(u, model_->actuator_ctrlrange[2 * i], model_->actuator_ctrlrange[2 * i + 1]);
+    }
+}
+
+void RolloutEngine::ShiftPlan(Plan* plan, double time) {
+  const std::vector<double>& tau = basis_.times();
+  for (int j = 0; j < knots_; ++j) plan->Evaluate(time + tau[j], &shifted_[j * nu_]);
+  std::copy(shifted_.begin(), shifted_.end(), plan->knot_values());
+  plan->set_start_time(time);
+}
+
+void RolloutEngine::Resample(const Plan& other, Plan* plan) {
+  const std::vector<double>& tau = basis_.times();
+  const double t = other.start_time();
+  for (int j = 0; j < knots_; ++j) other.Evaluate(t + tau[j], &shifted_[j * nu_]);
+  std::copy(shifted_.begin(), shifted_.end(), plan->knot_values());
+  ClampKnots(plan->knot_values());
+  plan->set_start_time(t);
+}
+
+void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, const Plan& plan) {
+  start_->time = time;
+  mju_copy(start_->qpos, qpos, model_->nq);
+  mju_copy(start_->qvel, qvel, model_->nv);
+  plan.Evaluate(time, start_->ctrl);
+  for (int i = 0; i < mjNWARNING; ++i) start_->warning[i].number = 0;
+  mj_forward(model_, start_);
+  // Every rollout warm-starts its solver from the start state's own acceleration: no hidden state
+  // carries over from earlier iterations.
+  mju_copy(start_->qacc_warmstart, start_->qacc, model_->nv);
+  task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
+}
+
+void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration) {
+  auto body = [this, nominal, iteration](int worker, int n) {
+    RolloutSample(worker, n, nominal, iteration);
+  };
+  pool_.ParallelFor(config_.samples, body);
+}
+
+void RolloutEngine::RolloutSample(int worker, int n, const double* nominal,
+                                  std::uint64_t iteration) {
+  const int t = config_.horizon;
+  double* knots = &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
+  NoiseStream noise(config_.seed, iteration, static_cast<std::uint64_t>(n));
+  for (int j = 0; j < knots_; ++j)
+    for (int i = 0; i < nu_; ++i)
+      knots[j * nu_ + i] = nominal[j * nu_ + i] + (n == 0 ? 0.0 : sigma_[i] * noise.Normal());
+  ClampKnots(knots);
+
+  double* ctrl = &sample_ctrl_[static_cast<std::size_t>(n) * t * nu_];
+  for (int k = 0; k < t; ++k) {
+    double* u = ctrl + k * nu_;
+    const double* w = &step_weights_[k * knots_];
+    std::fill(u, u + nu_, 0.0);
+    for (int j = 0; j < knots_; ++j)
+      if (w[j] != 0)
+        for (int i = 0; i < nu_; ++i) u[i] += w[j] * knots[j * nu_ + i];
+    for (int i = 0; i < nu_; ++i)
+      u[i] = std::clamp(u[i], model_->actuator_ctrlrange[2 * i],
+                        model_->actuator_ctrlrange[2 * i + 1]);
+  }
+
+  mjData* d = worker_data_[worker];
+  CopyState(model_, start_, d);
+  double cost = 0;
+  diverged_[n] = 0;
+  for (int k = 0; k < t; ++k) {
+    mju_copy(d->ctrl, ctrl + k * nu_, nu_);
+    mj_step(model_, d);
+    if (Diverged(model_, d)) {
+      diverged_[n] = 1;
+      break;
+    }
+    cost += task_.StageCost(model_, d, k + 1);
+  }
+  if (diverged_[n] || !std::isfinite(cost)) {
+    diverged_[n] = 1;
+    cost = config_.divergence_cost;
+  }
+  costs_[n] = cost;
+}
+
+}  // namespace wbmppi

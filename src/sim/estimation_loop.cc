@@ -1,0 +1,70 @@
+#include "wbmppi/sim/estimation_loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wbmppi {
+
+EstimationLoop::EstimationLoop(const mjModel* plant, const mjModel* planner,
+                               const EstimatorConfig& config, const mjData* initial)
+    : sensors_(plant, config.sensors),
+      estimator_(planner, config),
+      layout_(RobotLayout::Find(plant, "plant")),
+      qpos_(initial->qpos, initial->qpos + plant->nq),
+      qvel_(initial->qvel, initial->qvel + plant->nv) {
+  estimator_.Reset(initial->qpos);
+  estimator_.State(qpos_.data(), qvel_.data());
+}
+
+void EstimationLoop::AfterStep(const mjModel* plant, const mjData* truth) {
+  sensors_.Sample(plant, truth, &sample_);
+  estimator_.Update(sample_, plant->opt.timestep);
+  estimator_.State(qpos_.data(), qvel_.data());
+  AddErrors(truth);
+}
+
+void EstimationLoop::TrunkState(double* out) const {
+  for (int i = 0; i < 7; ++i) out[i] = qpos_[layout_.root_qpos + i];
+  for (int i = 0; i < 3; ++i) out[7 + i] = qvel_[layout_.root_dof + i];
+}
+
+void EstimationLoop::AddErrors(const mjData* truth) {
+  const double* ep = qpos_.data() + layout_.root_qpos;
+  const double* ev = qvel_.data() + layout_.root_dof;
+  const double* tp = truth->qpos + layout_.root_qpos;
+  const double* tv = truth->qvel + layout_.root_dof;
+  double dp = 0, dv = 0, dw = 0, dq = 0;
+  for (int i = 0; i < 3; ++i) {
+    dp += std::pow(ep[i] - tp[i], 2);
+    dv += std::pow(ev[i] - tv[i], 2);
+    dw += std::pow(ev[3 + i] - tv[3 + i], 2);
+  }
+  double qe[4], qt[4] = {tp[3], -tp[4], -tp[5], -tp[6]};
+  mju_mulQuat(qe, qt, ep + 3);
+  const double angle =
+      2 * std::atan2(std::sqrt(qe[1] * qe[1] + qe[2] * qe[2] + qe[3] * qe[3]), std::abs(qe[0]));
+  const double joints = static_cast<double>(layout_.joint_dof.size());
+  for (int dof : layout_.joint_dof) dq += std::pow(qvel_[dof] - truth->qvel[dof], 2) / joints;
+  sum_p_ += dp;
+  sum_v_ += dv;
+  sum_w_ += dw;
+  sum_a_ += angle * angle;
+  sum_q_ += dq;
+  max_p_ = std::max(max_p_, std::sqrt(dp));
+  ++n_;
+}
+
+EstimationStats EstimationLoop::Stats() const {
+  EstimationStats s;
+  const double n = std::max(1L, n_);
+  s.position_rms_m = std::sqrt(sum_p_ / n);
+  s.attitude_rms_deg = std::sqrt(sum_a_ / n) * 180 / M_PI;
+  s.linear_velocity_rms_mps = std::sqrt(sum_v_ / n);
+  s.angular_velocity_rms_radps = std::sqrt(sum_w_ / n);
+  s.joint_velocity_rms_radps = std::sqrt(sum_q_ / n);
+  s.position_max_m = max_p_;
+  s.rejected_measurements = estimator_.rejected();
+  return s;
+}
+
+}  // namespace wbmppi
