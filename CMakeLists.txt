@@ -46,7 +46,7 @@ add_library(wbmppi
   src/task/gait.cc
   src/task/goal_sequence.cc
   src/task/walk_task.cc
-  src/estimation/robot_layout.cc
+  src/robot/robot_description.cc
   src/estimation/sensors.cc
   src/estimation/state_estimator.cc
   src/loop/control_step.cc

@@ -14,6 +14,7 @@
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/bridge/sim_robot_node.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/config/run_config.h"
 
 namespace wbmppi::app {
@@ -36,7 +37,7 @@ std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunCo
                            : fs::path(o.out);
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (ec) throw ConfigError("cannot create output folder '" + out.string() + "': " + ec.message());
+  if (ec) throw IoError("cannot create output folder '" + out.string() + "': " + ec.message());
   std::ofstream(out / "config.yaml") << ToYaml(*config);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
@@ -46,7 +47,7 @@ std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunCo
 void Write(const std::filesystem::path& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
-  if (!f.good()) throw ConfigError("cannot write '" + path.string() + "'");
+  if (!f.good()) throw IoError("cannot write '" + path.string() + "'");
 }
 
 }  // namespace
@@ -113,7 +114,7 @@ int SendCommand(const std::string& what, const std::string& url) {
     throw ConfigError("command '" + what + "' is not one of: damp, stop, resume");
   const std::string address = url.empty() ? BridgeConfig{}.url : url;
   lcm::LCM bus(address);
-  if (!bus.good()) throw ConfigError("cannot open LCM URL '" + address + "'");
+  if (!bus.good()) throw IoError("cannot open LCM URL '" + address + "'");
   msg.timestamp_us = ToMicros(
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
   if (bus.publish(channel::kCommand, &msg) != 0) throw ConfigError("publish failed");

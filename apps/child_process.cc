@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 
 namespace wbmppi::app {
 
@@ -22,7 +23,7 @@ pid_t SpawnSelf(const std::vector<std::string>& args, const std::string& log) {
     execv(argv[0], argv.data());
     _exit(127);
   }
-  if (pid < 0) throw ConfigError("cannot start a child process");
+  if (pid < 0) throw IoError("cannot start a child process");
   return pid;
 }
 

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 
 namespace wbmppi::app {
 
@@ -16,10 +17,10 @@ int PlotCommand(const PlotOptions& o) {
   namespace fs = std::filesystem;
   const fs::path script = fs::path(WBMPPI_SOURCE_DIR) / "scripts" / "plot_sweep.py";
   const char* python = "/usr/bin/python3";  // Debian's, where python3-matplotlib lives
-  if (!fs::exists(script)) throw ConfigError("plot: '" + script.string() + "' not found");
-  if (!fs::exists(python)) throw ConfigError("plot: /usr/bin/python3 not found (scripts/setup.sh)");
+  if (!fs::exists(script)) throw IoError("plot: '" + script.string() + "' not found");
+  if (!fs::exists(python)) throw IoError("plot: /usr/bin/python3 not found (scripts/setup.sh)");
   for (const std::string& csv : o.csvs)
-    if (!fs::exists(csv)) throw ConfigError("plot: '" + csv + "' not found");
+    if (!fs::exists(csv)) throw IoError("plot: '" + csv + "' not found");
   std::vector<std::string> args = {python, script.string(), "--out", o.out};
   args.insert(args.end(), o.csvs.begin(), o.csvs.end());
   std::vector<char*> argv;

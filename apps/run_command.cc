@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/render/run_video.h"
 #include "wbmppi/sim/realtime_runner.h"
@@ -34,7 +35,7 @@ std::string DefaultOutDir(const std::string& config) {
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
-  if (!out.good()) throw wbmppi::ConfigError("cannot write '" + path.string() + "'");
+  if (!out.good()) throw wbmppi::IoError("cannot write '" + path.string() + "'");
 }
 
 }  // namespace
@@ -60,8 +61,7 @@ int RunCommand(const RunOptions& o) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec)
-    throw wbmppi::ConfigError("cannot create output folder '" + out.string() +
-                              "': " + ec.message());
+    throw wbmppi::IoError("cannot create output folder '" + out.string() + "': " + ec.message());
   WriteFile(out / "config.yaml", wbmppi::ToYaml(config));
   wbmppi::RunLog log((out / "log.csv").string(), plant_model, config.estimator.enabled);
 
@@ -93,7 +93,7 @@ int RunCommand(const RunOptions& o) {
   if (video) {
     log.set_observer(nullptr);
     const long frames = video->Finish();
-    if (!video->error().empty()) throw wbmppi::ConfigError("video: " + video->error());
+    if (!video->error().empty()) throw wbmppi::IoError("video: " + video->error());
     std::printf("video: %s (%ld frames)\n", o.video.c_str(), frames);
   }
   return summary.interrupted ? 130 : 0;

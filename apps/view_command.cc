@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/sim/live_session.h"
 #include "wbmppi/sim/scene.h"
@@ -215,7 +216,7 @@ int ViewCommand(const ViewOptions& o) {
   GLFWwindow* window = glfwCreateWindow(o.width, o.height, "wbmppi view", nullptr, nullptr);
   if (!window) {
     glfwTerminate();
-    throw ConfigError("view: cannot open a window");
+    throw IoError("view: cannot open a window");
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
@@ -233,7 +234,7 @@ int ViewCommand(const ViewOptions& o) {
   mjv_makeScene(gui.model, &gui.scene, 2000);
   mjr_makeContext(gui.model, &gui.context, mjFONTSCALE_100);
   gui.camera.type = mjCAMERA_TRACKING;
-  gui.camera.trackbodyid = mj_name2id(gui.model, mjOBJ_BODY, config.task.trunk_body.c_str());
+  gui.camera.trackbodyid = RobotDescription::FromModel(gui.model, config.robot, "view").root_body;
   gui.camera.distance = config.video.distance * 1.3;
   gui.camera.azimuth = config.video.azimuth;
   gui.camera.elevation = config.video.elevation;
@@ -290,7 +291,8 @@ int ViewCommand(const ViewOptions& o) {
   if (!o.status.empty()) {
     nlohmann::json j;
     j["time_s"] = s.time;
-    j["trunk"] = {s.qpos[0], s.qpos[1], s.qpos[2]};
+    const int root = RobotDescription::FromModel(gui.model, config.robot, "view").root_qpos;
+    j["trunk"] = {s.qpos[root], s.qpos[root + 1], s.qpos[root + 2]};
     j["goal"] = s.goal;
     j["phase"] = s.phase;
     j["paused"] = s.paused;

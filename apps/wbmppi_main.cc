@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 
 int main(int argc, char** argv) {
   using namespace wbmppi::app;
@@ -128,11 +129,14 @@ int main(int argc, char** argv) {
       if (bench.iterations < 1) throw wbmppi::ConfigError("--iterations must be at least 1");
       return BenchCommand(bench);
     }
-  } catch (const wbmppi::ConfigError& e) {
+  } catch (const wbmppi::ConfigError& e) {  // bad config or model input
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const wbmppi::IoError& e) {  // a file, folder, process or transport failed
     std::fprintf(stderr, "error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {  // an internal failure (a bug): report it, never abort
+    std::fprintf(stderr, "internal error: %s\n", e.what());
     return 1;
   }
   return 0;

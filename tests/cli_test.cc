@@ -55,6 +55,10 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
     EXPECT_NE(r.output.find("error: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
   }
+  // An output folder that cannot be created is an I/O error (exit 3) naming the path.
+  const Result io = RunCli("run " + kWalk + " --duration 0.1 --out /proc/wbmppi_no_such_dir/x");
+  EXPECT_EQ(io.code, 3) << io.output;
+  EXPECT_NE(io.output.find("/proc/wbmppi_no_such_dir/x"), std::string::npos) << io.output;
   EXPECT_NE(RunCli("").code, 0);
   EXPECT_NE(RunCli("run").code, 0);
   EXPECT_NE(RunCli("fly " + kWalk).code, 0);

@@ -1,9 +1,12 @@
 // Unit tests of each safety check (ros_control style: exact values and exact timing).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/pd_command.h"
 #include "wbmppi/safety/safety_supervisor.h"
@@ -14,9 +17,14 @@
 namespace wbmppi {
 namespace {
 
-std::array<double, 12> Filled(double x) {
-  std::array<double, 12> a{};
-  a.fill(x);
+constexpr int kJoints = 12;  // the Go1's
+
+// Per-joint limits (one per joint) and command entries (the joints set, the rest of the fixed
+// capacity 0).
+std::vector<double> Limits(double x) { return std::vector<double>(kJoints, x); }
+std::array<double, kMaxJoints> Filled(double x) {
+  std::array<double, kMaxJoints> a{};
+  std::fill(a.begin(), a.begin() + kJoints, x);
   return a;
 }
 
@@ -56,7 +64,7 @@ TEST(PdCommandTest, FiniteDetectsNanAndInfInEveryField) {
 }
 
 TEST(JointLimitClampTest, ClampsToLimitsLessMarginAndCounts) {
-  const JointLimitClamp clamp(Filled(-1.0), Filled(2.0), 0.1);
+  const JointLimitClamp clamp(Limits(-1.0), Limits(2.0), 0.1);
   PdCommand c;
   c.q_des = Filled(0.5);
   c.q_des[0] = -5.0;
@@ -70,12 +78,12 @@ TEST(JointLimitClampTest, ClampsToLimitsLessMarginAndCounts) {
 }
 
 TEST(JointLimitClampTest, RejectsAMarginThatLeavesNoRange) {
-  EXPECT_THROW(JointLimitClamp(Filled(-0.1), Filled(0.1), 0.1), std::invalid_argument);
-  EXPECT_THROW(JointLimitClamp(Filled(-1), Filled(1), -0.1), std::invalid_argument);
+  EXPECT_THROW(JointLimitClamp(Limits(-0.1), Limits(0.1), 0.1), ConfigError);
+  EXPECT_THROW(JointLimitClamp(Limits(-1), Limits(1), -0.1), ConfigError);
 }
 
 TEST(TorqueLimitTest, CommandsWithinTheLimitAreUntouched) {
-  const TorqueLimit limit(Filled(10.0), 0.0);
+  const TorqueLimit limit(Limits(10.0), 0.0);
   PdCommand c;
   c.kp = Filled(50);
   c.kd = Filled(2);
@@ -87,7 +95,7 @@ TEST(TorqueLimitTest, CommandsWithinTheLimitAreUntouched) {
 }
 
 TEST(TorqueLimitTest, MovesTheTargetSoTheTorqueEqualsTheLimit) {
-  const TorqueLimit limit(Filled(10.0), 0.0);
+  const TorqueLimit limit(Limits(10.0), 0.0);
   PdCommand c;
   c.kp = Filled(50);
   c.kd = Filled(2);
@@ -103,7 +111,7 @@ TEST(TorqueLimitTest, MovesTheTargetSoTheTorqueEqualsTheLimit) {
 }
 
 TEST(TorqueLimitTest, PowerLimitBoundsDeliveredPowerOnly) {
-  const TorqueLimit limit(Filled(30.0), 20.0);  // 20 W per joint
+  const TorqueLimit limit(Limits(30.0), 20.0);  // 20 W per joint
   std::array<double, 12> q{}, qd{};
   qd.fill(4.0);  // at 4 rad/s the power bound is 5 N m
   EXPECT_DOUBLE_EQ(limit.Bound(0, 8.0, 4.0), 5.0);
@@ -119,7 +127,7 @@ TEST(TorqueLimitTest, PowerLimitBoundsDeliveredPowerOnly) {
 }
 
 TEST(TorqueLimitTest, WithoutStiffnessTheFeedForwardIsLimited) {
-  const TorqueLimit limit(Filled(5.0), 0.0);
+  const TorqueLimit limit(Limits(5.0), 0.0);
   PdCommand c;
   c.tau_ff = Filled(8.0);
   const std::array<double, 12> q{}, qd{};
@@ -128,7 +136,7 @@ TEST(TorqueLimitTest, WithoutStiffnessTheFeedForwardIsLimited) {
 }
 
 TEST(TorqueLimitTest, RejectsNonPositiveLimits) {
-  EXPECT_THROW(TorqueLimit(Filled(0.0), 0.0), std::invalid_argument);
+  EXPECT_THROW(TorqueLimit(Limits(0.0), 0.0), ConfigError);
 }
 
 TEST(WatchdogTest, ExpiresStrictlyAfterTheTimeout) {
@@ -142,7 +150,7 @@ TEST(WatchdogTest, ExpiresStrictlyAfterTheTimeout) {
   EXPECT_FALSE(w.Expired(1.75));
   EXPECT_TRUE(w.Expired(1.76));
   EXPECT_DOUBLE_EQ(w.last(), 1.5);
-  EXPECT_THROW(Watchdog(0.0), std::invalid_argument);
+  EXPECT_THROW(Watchdog(0.0), ConfigError);
 }
 
 TEST(TiltCheckTest, RollAndPitchOfKnownRotations) {

@@ -87,7 +87,7 @@ TEST(StateEstimatorTest, CovarianceStaysSymmetricPositiveDefinite) {
     if (i % 100 != 0) continue;
     const auto& P = est.covariance();
     EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-12);
-    Eigen::SelfAdjointEigenSolver<StateEstimator::Mat12> eig(P);
+    Eigen::SelfAdjointEigenSolver<StateEstimator::ErrorMatrix> eig(P);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
   }
 }

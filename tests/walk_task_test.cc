@@ -173,8 +173,9 @@ TEST(WalkTaskTest, NoAllocationInBeginIterationOrStageCost) {
 TEST(WalkTaskTest, RejectsModelsWithoutTheTrunkOrTwelveServos) {
   Fixture f;
   WalkTaskConfig c;
-  c.trunk_body = "no_such_body";
-  EXPECT_THROW(WalkTask(f.m.get(), c, 40), ConfigError);
+  RobotConfig r;
+  r.root_body = "no_such_body";
+  EXPECT_THROW(WalkTask(f.m.get(), c, 40, r), ConfigError);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
@@ -65,15 +66,16 @@ struct ControllerNode::Impl {
         bc(c.bridge),
         stack(BuildPlanningStack(c)),
         lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
-        estimator(stack.model.get(), c.estimator),
+        estimator(stack.model.get(), c.estimator,
+                  RobotDescription::FromModel(stack.model.get(), c.robot, "estimator")),
         supervisor(c.bridge.safety),
         state_watchdog(c.bridge.safety.state_timeout_s),
         clamp(JointLimitClamp::FromModel(stack.model.get(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
         limits(MessageLimits::FromModel(stack.model.get())),
-        layout(RobotLayout::Find(stack.model.get(), "controller")) {
-    if (!lcm.good()) throw ConfigError("field 'bridge.url': cannot open LCM URL '" + bc.url + "'");
+        layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
+    if (!lcm.good()) throw IoError("field 'bridge.url': cannot open LCM URL '" + bc.url + "'");
     const mjModel* m = stack.model.get();
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
@@ -90,9 +92,9 @@ struct ControllerNode::Impl {
   void ResetEstimator() {
     for (int i = 0; i < 3; ++i) qpos[layout.root_qpos + i] = mocap.mocap_position[i];
     for (int i = 0; i < 4; ++i) qpos[layout.root_qpos + 3 + i] = mocap.mocap_quat[i];
-    for (int j = 0; j < 12; ++j) qpos[layout.joint_qpos[j]] = sample.q[j];
-    if (layout.box_qpos >= 0)
-      for (int i = 0; i < 3; ++i) qpos[layout.box_qpos + i] = mocap.box_position[i];
+    for (int j = 0; j < layout.joints(); ++j) qpos[layout.joint_qpos[j]] = sample.q[j];
+    if (layout.object_qpos >= 0)
+      for (int i = 0; i < 3; ++i) qpos[layout.object_qpos + i] = mocap.box_position[i];
     estimator.Reset(qpos.data());
     have_estimate = true;
   }
@@ -177,7 +179,7 @@ struct ControllerNode::Impl {
     ToMessage(c, ToMicros(sample.time), report.targets_published, &targets_msg);
     const int n = bc.controller.corrupt_every;
     if (n > 0 && (report.targets_published + 1) % n == 0) {
-      targets_msg.q_des[report.targets_published % 12] = std::nan("");
+      targets_msg.q_des[report.targets_published % kMessageJoints] = std::nan("");
       ++report.targets_corrupted;
     }
     lcm.publish(channel::kTargets, &targets_msg);
@@ -218,7 +220,7 @@ struct ControllerNode::Impl {
       if (mode == SafetyMode::kRunning) {
         if (before != SafetyMode::kWaiting) ResetEstimator();  // resume: re-anchor to mocap
         ++epoch;
-        std::copy(sample.q.begin(), sample.q.end(), q_init.begin());
+        std::copy(sample.q.begin(), sample.q.begin() + q_init.size(), q_init.begin());
       }
       PublishEstimate();
       PublishStatus(now);
@@ -257,7 +259,7 @@ struct ControllerNode::Impl {
   ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv) {
     if (!transitions_csv.empty()) {
       log.open(transitions_csv);
-      if (!log) throw ConfigError("cannot write '" + transitions_csv + "'");
+      if (!log) throw IoError("cannot write '" + transitions_csv + "'");
       log << "time_s,from,to,reason\n";
       log.flush();
     }
@@ -325,7 +327,7 @@ struct ControllerNode::Impl {
   JointLimitClamp clamp;
   TorqueLimit torque;
   MessageLimits limits;
-  RobotLayout layout;
+  RobotDescription layout;
   Clock::time_point wall0 = Clock::now();
 
   SensorSample sample, mocap;

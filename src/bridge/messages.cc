@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/safety/tilt_check.h"
@@ -19,7 +20,7 @@ bool AllWithin(const T* x, int n, double lo, double hi) {
 
 template <class T>
 bool Joints(const T* q, const MessageLimits& l) {
-  for (int j = 0; j < 12; ++j)
+  for (int j = 0; j < kMessageJoints; ++j)
     if (!(q[j] >= l.q_lo[j] && q[j] <= l.q_hi[j])) return false;
   return true;
 }
@@ -44,9 +45,11 @@ void CheckBridgeUrl(const std::string& url) {
 }
 
 MessageLimits MessageLimits::FromModel(const mjModel* m, double tolerance_rad) {
-  if (m->nu != 12) throw std::invalid_argument("message limits: 12 actuators expected");
+  if (m->nu != kMessageJoints)
+    throw ConfigError("bridge: the driver messages carry " + std::to_string(kMessageJoints) +
+                      " joints; the model has " + std::to_string(m->nu) + " actuators");
   MessageLimits l;
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < kMessageJoints; ++i) {
     const int jnt = m->actuator_trnid[2 * i];
     l.q_lo[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt] : -M_PI) - tolerance_rad;
     l.q_hi[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt + 1] : M_PI) + tolerance_rad;
@@ -56,23 +59,23 @@ MessageLimits MessageLimits::FromModel(const mjModel* m, double tolerance_rad) {
 
 const char* Check(const pd_tau_targets_lcmt& m, const MessageLimits& l) {
   // q_des must be finite, and inside the joint range wherever it acts (kp > 0).
-  if (!AllWithin(m.kp, 12, 0.0, l.kp_max)) return "kp";
-  for (int j = 0; j < 12; ++j) {
+  if (!AllWithin(m.kp, kMessageJoints, 0.0, l.kp_max)) return "kp";
+  for (int j = 0; j < kMessageJoints; ++j) {
     if (!std::isfinite(m.q_des[j])) return "q_des";
     if (m.kp[j] > 0 && !(m.q_des[j] >= l.q_lo[j] && m.q_des[j] <= l.q_hi[j])) return "q_des";
   }
-  if (!AllWithin(m.qd_des, 12, -l.qd_max, l.qd_max)) return "qd_des";
-  if (!AllWithin(m.tau_ff, 12, -l.tau_max, l.tau_max)) return "tau_ff";
-  if (!AllWithin(m.kd, 12, 0.0, l.kd_max)) return "kd";
-  if (!AllWithin(m.se_contactState, 4, -1.0, 1.0)) return "se_contactState";
+  if (!AllWithin(m.qd_des, kMessageJoints, -l.qd_max, l.qd_max)) return "qd_des";
+  if (!AllWithin(m.tau_ff, kMessageJoints, -l.tau_max, l.tau_max)) return "tau_ff";
+  if (!AllWithin(m.kd, kMessageJoints, 0.0, l.kd_max)) return "kd";
+  if (!AllWithin(m.se_contactState, kMessageFeet, -1.0, 1.0)) return "se_contactState";
   if (m.timestamp_us < 0) return "timestamp_us";
   return nullptr;
 }
 
 const char* Check(const leg_control_data_lcmt& m, const MessageLimits& l) {
   if (!Joints(m.q, l)) return "q";
-  if (!AllWithin(m.qd, 12, -l.qd_max, l.qd_max)) return "qd";
-  if (!AllWithin(m.tau_est, 12, -l.tau_max, l.tau_max)) return "tau_est";
+  if (!AllWithin(m.qd, kMessageJoints, -l.qd_max, l.qd_max)) return "qd";
+  if (!AllWithin(m.tau_est, kMessageJoints, -l.tau_max, l.tau_max)) return "tau_est";
   if (m.timestamp_us < 0) return "timestamp_us";
   return nullptr;
 }
@@ -81,7 +84,7 @@ const char* Check(const state_estimator_lcmt& m, const MessageLimits& l) {
   if (!UnitQuat(m.quat, l.quat_norm_tolerance)) return "quat";
   if (!AllWithin(m.omegaBody, 3, -l.omega_max, l.omega_max)) return "omegaBody";
   if (!AllWithin(m.aBody, 3, -l.accel_max, l.accel_max)) return "aBody";
-  if (!AllWithin(m.contact_estimate, 4, 0.0, 1.0)) return "contact_estimate";
+  if (!AllWithin(m.contact_estimate, kMessageFeet, 0.0, 1.0)) return "contact_estimate";
   if (m.timestamp_us < 0) return "timestamp_us";
   return nullptr;
 }
@@ -103,7 +106,7 @@ const char* Check(const controller_command_lcmt& m) {
 
 void ToMessage(const PdCommand& c, std::int64_t timestamp_us, std::int64_t id,
                pd_tau_targets_lcmt* out) {
-  for (int j = 0; j < 12; ++j) {
+  for (int j = 0; j < kMessageJoints; ++j) {
     out->q_des[j] = c.q_des[j];
     out->qd_des[j] = c.qd_des[j];
     out->tau_ff[j] = c.tau_ff[j];
@@ -118,7 +121,7 @@ void ToMessage(const PdCommand& c, std::int64_t timestamp_us, std::int64_t id,
 
 PdCommand FromMessage(const pd_tau_targets_lcmt& m) {
   PdCommand c;
-  for (int j = 0; j < 12; ++j) {
+  for (int j = 0; j < kMessageJoints; ++j) {
     c.q_des[j] = m.q_des[j];
     c.qd_des[j] = m.qd_des[j];
     c.tau_ff[j] = m.tau_ff[j];
@@ -133,7 +136,7 @@ void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_
                 mocap_pose_lcmt* mocap) {
   const std::int64_t t = ToMicros(s.time);
   *leg = leg_control_data_lcmt{};
-  for (int j = 0; j < 12; ++j) {
+  for (int j = 0; j < kMessageJoints; ++j) {
     leg->q[j] = static_cast<float>(s.q[j]);
     leg->qd[j] = static_cast<float>(s.qd[j]);
     leg->tau_est[j] = static_cast<float>(tau_est[j]);
@@ -152,7 +155,7 @@ void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_
     imu->omegaBody[i] = static_cast<float>(s.gyro[i]);
     imu->aBody[i] = static_cast<float>(s.accel[i]);
   }
-  for (int f = 0; f < 4; ++f) imu->contact_estimate[f] = s.contact[f] ? 1.0f : 0.0f;
+  for (int f = 0; f < kMessageFeet; ++f) imu->contact_estimate[f] = s.contact[f] ? 1.0f : 0.0f;
   imu->timestamp_us = t;
   imu->id = id;
   *mocap = mocap_pose_lcmt{};
@@ -165,7 +168,7 @@ void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_
 
 void FromMessage(const leg_control_data_lcmt& m, SensorSample* s) {
   s->time = m.timestamp_us * 1e-6;
-  for (int j = 0; j < 12; ++j) {
+  for (int j = 0; j < kMessageJoints; ++j) {
     s->q[j] = m.q[j];
     s->qd[j] = m.qd[j];
   }
@@ -176,7 +179,7 @@ void FromMessage(const state_estimator_lcmt& m, SensorSample* s) {
     s->gyro[i] = m.omegaBody[i];
     s->accel[i] = m.aBody[i];
   }
-  for (int f = 0; f < 4; ++f) s->contact[f] = m.contact_estimate[f] > 0.5f;
+  for (int f = 0; f < kMessageFeet; ++f) s->contact[f] = m.contact_estimate[f] > 0.5f;
 }
 
 void FromMessage(const mocap_pose_lcmt& m, SensorSample* s) {

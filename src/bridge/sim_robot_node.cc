@@ -9,6 +9,7 @@
 
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/planner/noise.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
@@ -54,7 +55,8 @@ struct SimRobotNode::Impl {
       : config(c),
         rc(c.bridge.robot),
         plant(c),
-        sensors(plant.model(), c.estimator.sensors),
+        sensors(plant.model(), c.estimator.sensors,
+                RobotDescription::FromModel(plant.model(), c.robot, "sensors")),
         lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
         watchdog(c.bridge.robot.command_timeout_s),
         clamp(JointLimitClamp::FromModel(plant.model(), c.bridge.safety.joint_margin_rad)),
@@ -62,14 +64,14 @@ struct SimRobotNode::Impl {
                                       c.bridge.safety.power_max_w)),
         limits(MessageLimits::FromModel(plant.model())),
         faults(c.bridge.robot.seed, 0, 0),
-        layout(RobotLayout::Find(plant.model(), "plant")) {
+        layout(RobotDescription::FromModel(plant.model(), c.robot, "plant")) {
     if (!lcm.good())
-      throw ConfigError("field 'bridge.url': cannot open LCM URL '" + c.bridge.url + "'");
+      throw IoError("field 'bridge.url': cannot open LCM URL '" + c.bridge.url + "'");
     lcm.subscribe(channel::kTargets, &Impl::OnTargets, this);
     lcm.subscribe(channel::kStatus, &Impl::OnStatus, this);
     // Until the first targets: hold the keyframe pose with the controller's gains.
     const mjData* d = plant.data();
-    for (int j = 0; j < 12; ++j) {
+    for (int j = 0; j < layout.joints(); ++j) {
       command.q_des[j] = d->qpos[layout.joint_qpos[j]];
       command.kp[j] = c.bridge.controller.kp;
       command.kd[j] = c.bridge.controller.kd;
@@ -118,13 +120,13 @@ struct SimRobotNode::Impl {
       sample.mocap_quat = last_mocap.mocap_quat;
       sample.box_position = last_mocap.box_position;
     }
-    double tau[12];
-    for (int j = 0; j < 12; ++j) tau[j] = plant.JointTorque(j);
+    double tau[kMaxJoints] = {};
+    for (int j = 0; j < layout.joints(); ++j) tau[j] = plant.JointTorque(j);
     leg_control_data_lcmt leg;
     state_estimator_lcmt imu;
     mocap_pose_lcmt mocap;
     ToMessages(sample, tau, d->qpos + layout.root_qpos + 3, report->steps, &leg, &imu, &mocap);
-    mocap.box_valid = layout.box_qpos >= 0 ? 1 : 0;
+    mocap.box_valid = layout.object_qpos >= 0 ? 1 : 0;
     const double t = d->time;
     if (rc.state_pause_start_s >= 0 && t >= rc.state_pause_start_s &&
         t < rc.state_pause_start_s + rc.state_pause_s) {
@@ -142,7 +144,7 @@ struct SimRobotNode::Impl {
       victim = 2;
     }
     if (victim == 0) {
-      leg.q[report->steps % 12] = std::nanf("");
+      leg.q[report->steps % kMessageJoints] = std::nanf("");
       ++report->corrupted_leg;
     } else if (victim == 1) {
       imu.quat[0] = 3.0f;  // not a unit quaternion
@@ -210,8 +212,8 @@ struct SimRobotNode::Impl {
       }
       PdCommand c = tripped ? DampingCommand(config.bridge.safety.damping_kd) : command;
       clamp.Apply(&c);
-      double q[12], qd[12];
-      for (int j = 0; j < 12; ++j) {
+      double q[kMaxJoints], qd[kMaxJoints];
+      for (int j = 0; j < layout.joints(); ++j) {
         q[j] = d->qpos[layout.joint_qpos[j]];
         qd[j] = d->qvel[layout.joint_dof[j]];
       }
@@ -256,7 +258,7 @@ struct SimRobotNode::Impl {
   TorqueLimit torque;
   MessageLimits limits;
   NoiseStream faults;
-  RobotLayout layout;
+  RobotDescription layout;
   Clock::time_point wall0 = Clock::now();
   SensorSample sample, last_mocap;
   PdCommand command;

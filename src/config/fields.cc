@@ -1,5 +1,6 @@
 #include "wbmppi/config/fields.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -112,6 +113,23 @@ void FieldReader::String(const char* key, std::string& value) {
   value = Scalar(n, key);
 }
 
+void FieldReader::Strings(const char* key, std::vector<std::string>& value, int min_size,
+                          int max_size) {
+  YAML::Node n = Take(key);
+  if (!n) return;
+  if (!n.IsSequence()) Fail(key, "must be a list of names");
+  const int size = static_cast<int>(n.size());
+  if (size < min_size || size > max_size)
+    Fail(key, "has " + std::to_string(size) + " entries; allowed " + std::to_string(min_size) +
+                  (max_size == min_size ? "" : ".." + std::to_string(max_size)));
+  std::vector<std::string> out;
+  for (int i = 0; i < size; ++i) {
+    if (!n[i].IsScalar()) Fail(key, "entry " + std::to_string(i) + " must be a name");
+    out.push_back(n[i].as<std::string>());
+  }
+  value = std::move(out);
+}
+
 void FieldReader::Doubles(const char* key, std::vector<double>& value, int min_size, int max_size,
                           double lo, double hi) {
   YAML::Node n = Take(key);
@@ -146,12 +164,26 @@ void FieldReader::Finish() const {
   }
 }
 
+std::string ShortestDouble(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), value);  // shortest round trip
+  return std::string(buf, r.ptr);
+}
+
 void FieldWriter::Double(const char* key, double& value, double, double) {
-  out_ << YAML::Key << key << YAML::Value << value;
+  out_ << YAML::Key << key << YAML::Value << ShortestDouble(value);
+}
+
+void FieldWriter::Strings(const char* key, std::vector<std::string>& value, int, int) {
+  out_ << YAML::Key << key << YAML::Value << YAML::Flow << value;
 }
 
 void FieldWriter::Doubles(const char* key, std::vector<double>& value, int, int, double, double) {
-  out_ << YAML::Key << key << YAML::Value << YAML::Flow << value;
+  out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double v : value) out_ << ShortestDouble(v);
+  out_ << YAML::EndSeq;
 }
 
 void FieldWriter::Fail(const char* key, const std::string& what) const {

@@ -5,7 +5,11 @@
 namespace wbmppi {
 
 SimulatedSensors::SimulatedSensors(const mjModel* m, const SensorConfig& config)
-    : config_(config), noise_(config.seed, 0, 0), layout_(RobotLayout::Find(m, "sensors")) {}
+    : SimulatedSensors(m, config, RobotDescription::FromModel(m, RobotConfig{}, "sensors")) {}
+
+SimulatedSensors::SimulatedSensors(const mjModel*, const SensorConfig& config,
+                                   const RobotDescription& robot)
+    : config_(config), noise_(config.seed, 0, 0), layout_(robot) {}
 
 void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* out) {
   const SensorConfig& c = config_;
@@ -16,7 +20,7 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
   auto& h = history_[steps_ % kHistory];
   for (int i = 0; i < 7; ++i) h[i] = p[i];
   for (int i = 0; i < 3; ++i)
-    h[7 + i] = layout_.box_qpos >= 0 ? d->qpos[layout_.box_qpos + i] : 0.0;
+    h[7 + i] = layout_.object_qpos >= 0 ? d->qpos[layout_.object_qpos + i] : 0.0;
   const long lag = std::min<long>(kHistory - 1, std::lround(c.mocap_latency_s / m->opt.timestep));
   const auto& old = history_[(steps_ - std::min(lag, steps_)) % kHistory];
   ++steps_;
@@ -57,17 +61,17 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
   mju_rotVecQuat(ab, a, qinv);
   for (int i = 0; i < 3; ++i)
     out->accel[i] = ab[i] + c.accel_bias[i] + c.accel_noise * noise_.Normal();
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < layout_.joints(); ++i) {
     double q = d->qpos[layout_.joint_qpos[i]] + c.encoder_noise * noise_.Normal();
     if (c.encoder_resolution > 0) q = c.encoder_resolution * std::round(q / c.encoder_resolution);
     out->q[i] = q;
     out->qd[i] = d->qvel[layout_.joint_dof[i]] + c.encoder_velocity_noise * noise_.Normal();
   }
-  out->contact = {false, false, false, false};
+  out->contact.fill(false);
   for (int k = 0; k < d->ncon; ++k)
-    for (int f = 0; f < 4; ++f)
-      if (d->contact[k].geom1 == layout_.foot_geom[f] ||
-          d->contact[k].geom2 == layout_.foot_geom[f])
+    for (int f = 0; f < layout_.feet(); ++f)
+      if (d->contact[k].geom1 == layout_.legs[f].foot_geom ||
+          d->contact[k].geom2 == layout_.legs[f].foot_geom)
         out->contact[f] = true;
 }
 

@@ -34,7 +34,11 @@ Vec3 Log(Eigen::Quaterniond q) {
 }  // namespace
 
 StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config)
-    : config_(config), layout_(RobotLayout::Find(m, "estimator")) {
+    : StateEstimator(m, config, RobotDescription::FromModel(m, RobotConfig{}, "estimator")) {}
+
+StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config,
+                               const RobotDescription& robot)
+    : config_(config), layout_(robot) {
   model_ = ModelPtr(mj_copyModel(nullptr, m));
   scratch_ = DataPtr(mj_makeData(model_.get()));
   jac_.assign(3 * m->nv, 0.0);
@@ -50,14 +54,15 @@ void StateEstimator::Reset(const double* qpos) {
   P_.setZero();
   P_.diagonal() << Vec3::Constant(1e-4), Vec3::Constant(1e-2), Vec3::Constant(1e-4),
       Vec3::Constant(1e-4);
-  for (int i = 0; i < 12; ++i) q_joint_[i] = qpos[layout_.joint_qpos[i]];
-  if (layout_.box_qpos >= 0)
-    box_p_ = Vec3(qpos[layout_.box_qpos], qpos[layout_.box_qpos + 1], qpos[layout_.box_qpos + 2]);
+  for (int i = 0; i < layout_.joints(); ++i) q_joint_[i] = qpos[layout_.joint_qpos[i]];
+  if (layout_.object_qpos >= 0)
+    box_p_ = Vec3(qpos[layout_.object_qpos], qpos[layout_.object_qpos + 1],
+                  qpos[layout_.object_qpos + 2]);
 }
 
 template <int M>
 bool StateEstimator::Correct(const Eigen::Matrix<double, M, 1>& innovation,
-                             const Eigen::Matrix<double, M, 12>& H, double noise_std) {
+                             const Eigen::Matrix<double, M, kErrorDim>& H, double noise_std) {
   if (!innovation.allFinite()) {
     ++rejected_;
     return false;
@@ -71,15 +76,15 @@ bool StateEstimator::Correct(const Eigen::Matrix<double, M, 1>& innovation,
     ++rejected_;
     return false;
   }
-  const Eigen::Matrix<double, 12, M> K = ldlt.solve(H * P_).transpose();
-  const Mat12 I_KH = Mat12::Identity() - K * H;
+  const Eigen::Matrix<double, kErrorDim, M> K = ldlt.solve(H * P_).transpose();
+  const ErrorMatrix I_KH = ErrorMatrix::Identity() - K * H;
   P_ = I_KH * P_ * I_KH.transpose() + K * R * K.transpose();  // Joseph form
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   Inject(K * innovation);
   return true;
 }
 
-void StateEstimator::Inject(const Eigen::Matrix<double, 12, 1>& dx) {
+void StateEstimator::Inject(const Eigen::Matrix<double, kErrorDim, 1>& dx) {
   p_ += dx.segment<3>(0);
   v_ += dx.segment<3>(3);
   q_ = (q_ * Exp(dx.segment<3>(6))).normalized();
@@ -93,19 +98,19 @@ bool StateEstimator::LegVelocity(const SensorSample& s, Vec3* v_body) {
   for (int i = 0; i < 3; ++i) d->qpos[layout_.root_qpos + i] = 0;
   d->qpos[layout_.root_qpos + 3] = 1;
   for (int i = 4; i < 7; ++i) d->qpos[layout_.root_qpos + i] = 0;
-  for (int i = 0; i < 12; ++i) d->qpos[layout_.joint_qpos[i]] = s.q[i];
+  for (int i = 0; i < layout_.joints(); ++i) d->qpos[layout_.joint_qpos[i]] = s.q[i];
   mj_kinematics(m, d);
   mj_comPos(m, d);
   Vec3 sum = Vec3::Zero();
   int n = 0;
-  for (int f = 0; f < 4; ++f) {
+  for (int f = 0; f < layout_.feet(); ++f) {
     if (!s.contact[f]) continue;
-    mj_jacGeom(m, d, jac_.data(), nullptr, layout_.foot_geom[f]);
+    mj_jacGeom(m, d, jac_.data(), nullptr, layout_.legs[f].foot_geom);
     Vec3 jqd = Vec3::Zero();
     for (int k = 0; k < 3; ++k)
       for (int j = 3 * f; j < 3 * f + 3; ++j)
         jqd[k] += jac_[k * m->nv + layout_.joint_dof[j]] * s.qd[j];
-    const double* x = d->geom_xpos + 3 * layout_.foot_geom[f];
+    const double* x = d->geom_xpos + 3 * layout_.legs[f].foot_geom;
     const Vec3 r(x[0], x[1], x[2]);
     sum += -(omega_.cross(r) + jqd);  // a stance foot does not move: v + w x r + J qd = 0
     ++n;
@@ -126,12 +131,12 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
     p_ += v_ * dt + 0.5 * a * dt * dt;
     v_ += a * dt;
     q_ = (q_ * Exp(omega_ * dt)).normalized();
-    Mat12 F = Mat12::Identity();
+    ErrorMatrix F = ErrorMatrix::Identity();
     F.block<3, 3>(0, 3) = Mat3::Identity() * dt;
     F.block<3, 3>(3, 6) = -R * Skew(f) * dt;
     F.block<3, 3>(6, 6) = Mat3::Identity() - Skew(omega_) * dt;
     F.block<3, 3>(6, 9) = -Mat3::Identity() * dt;
-    Mat12 Q = Mat12::Zero();
+    ErrorMatrix Q = ErrorMatrix::Zero();
     Q.diagonal().segment<3>(0).setConstant(1e-8 * dt);
     Q.diagonal().segment<3>(3).setConstant(config_.accel_noise * config_.accel_noise * dt);
     Q.diagonal().segment<3>(6).setConstant(config_.gyro_noise * config_.gyro_noise * dt);
@@ -140,7 +145,7 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
   } else {
     ++rejected_;
   }
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < layout_.joints(); ++i) {
     if (std::isfinite(s.q[i])) q_joint_[i] = s.q[i];
     if (std::isfinite(s.qd[i])) qd_joint_[i] = s.qd[i];
   }
@@ -148,7 +153,7 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
   Vec3 vb;
   if (LegVelocity(s, &vb)) {
     const Mat3 Rt = q_.toRotationMatrix().transpose();
-    Eigen::Matrix<double, 3, 12> H = Eigen::Matrix<double, 3, 12>::Zero();
+    Eigen::Matrix<double, 3, kErrorDim> H = Eigen::Matrix<double, 3, kErrorDim>::Zero();
     H.block<3, 3>(0, 3) = Rt;
     H.block<3, 3>(0, 6) = Skew(Rt * v_);
     const Vec3 innovation = vb - Rt * v_;
@@ -162,7 +167,7 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
     innovation.segment<3>(0) = pm - p_;
     innovation.segment<3>(3) =
         qm.coeffs().allFinite() ? Log(q_.conjugate() * qm.normalized()) : Vec3::Constant(NAN);
-    Eigen::Matrix<double, 6, 12> H = Eigen::Matrix<double, 6, 12>::Zero();
+    Eigen::Matrix<double, 6, kErrorDim> H = Eigen::Matrix<double, 6, kErrorDim>::Zero();
     H.block<3, 3>(0, 0).setIdentity();
     H.block<3, 3>(3, 6).setIdentity();
     const double sp = config_.mocap_position_noise, sa = config_.mocap_attitude_noise;
@@ -192,7 +197,7 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
         ++resets_;
       }
     }
-    if (layout_.box_qpos >= 0) {
+    if (layout_.object_qpos >= 0) {
       const Vec3 bp(s.box_position[0], s.box_position[1], s.box_position[2]);
       if (bp.allFinite()) {
         if (box_time_ >= 0 && s.time > box_time_)
@@ -216,19 +221,19 @@ void StateEstimator::State(double* qpos, double* qvel) const {
   r[6] = q_.z();
   for (int i = 0; i < 3; ++i) qvel[layout_.root_dof + i] = v_[i];
   for (int i = 0; i < 3; ++i) qvel[layout_.root_dof + 3 + i] = omega_[i];
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < layout_.joints(); ++i) {
     qpos[layout_.joint_qpos[i]] = q_joint_[i];
     qvel[layout_.joint_dof[i]] = qd_joint_[i];
   }
-  if (layout_.box_qpos >= 0) {
-    for (int i = 0; i < 3; ++i) qpos[layout_.box_qpos + i] = box_p_[i];
-    for (int i = 0; i < 3; ++i) qvel[layout_.box_dof + i] = box_v_[i];
+  if (layout_.object_qpos >= 0) {
+    for (int i = 0; i < 3; ++i) qpos[layout_.object_qpos + i] = box_p_[i];
+    for (int i = 0; i < 3; ++i) qvel[layout_.object_dof + i] = box_v_[i];
   }
 }
 
 template bool StateEstimator::Correct<3>(const Eigen::Matrix<double, 3, 1>&,
-                                         const Eigen::Matrix<double, 3, 12>&, double);
+                                         const Eigen::Matrix<double, 3, kErrorDim>&, double);
 template bool StateEstimator::Correct<6>(const Eigen::Matrix<double, 6, 1>&,
-                                         const Eigen::Matrix<double, 6, 12>&, double);
+                                         const Eigen::Matrix<double, 6, kErrorDim>&, double);
 
 }  // namespace wbmppi

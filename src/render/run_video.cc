@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/sim/scene.h"
 
 namespace wbmppi {
@@ -51,13 +52,13 @@ FrameMaker::FrameMaker(const RunConfig& config, const std::string& mp4, const st
     : config_(config) {
   model_ = LoadScene(config.model.plant, "plant", config.scene);
   data_ = DataPtr(mj_makeData(model_.get()));
-  const int trunk = mj_name2id(model_.get(), mjOBJ_BODY, config.task.trunk_body.c_str());
+  const int trunk = RobotDescription::FromModel(model_.get(), config.robot, "video").root_body;
   renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), config.video, trunk);
   writer_ = std::make_unique<VideoWriter>(mp4, config.video.width, config.video.height,
                                           config.video.fps, config.video.crf);
   if (!hashes.empty()) {
     hashes_.open(hashes);
-    if (!hashes_) throw ConfigError("cannot write '" + hashes + "'");
+    if (!hashes_) throw IoError("cannot write '" + hashes + "'");
   }
   // Waypoints: fixed-target goal positions, and the box target of box tasks.
   for (const GoalPhase& g : config.task.goals)
@@ -166,7 +167,7 @@ long RenderRun(const std::string& run_dir, const std::string& mp4, const std::st
   const std::string cfg = run_dir + "/config.yaml", log = run_dir + "/log.csv";
   const RunConfig config = LoadRunConfig(cfg, overrides);
   std::ifstream in(log);
-  if (!in) throw ConfigError("render: '" + log + "' not found");
+  if (!in) throw IoError("render: '" + log + "' not found or not readable");
   std::string header, line;
   std::getline(in, header);
   FrameMaker maker(config, mp4, hashes);

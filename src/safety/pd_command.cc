@@ -12,7 +12,7 @@ bool PdCommand::Finite() const {
 }
 
 bool PdCommand::IsDamping() const {
-  for (int j = 0; j < 12; ++j)
+  for (int j = 0; j < kMaxJoints; ++j)
     if (kp[j] != 0.0 || tau_ff[j] != 0.0) return false;
   return true;
 }

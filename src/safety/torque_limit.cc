@@ -5,22 +5,29 @@
 #include <stdexcept>
 #include <string>
 
+#include "wbmppi/config/config_error.h"
+
 namespace wbmppi {
 
-TorqueLimit::TorqueLimit(const std::array<double, 12>& tau_max, double power_max_w)
-    : tau_max_(tau_max), power_max_(power_max_w) {
-  for (int j = 0; j < 12; ++j)
+TorqueLimit::TorqueLimit(const std::vector<double>& tau_max, double power_max_w)
+    : joints_(static_cast<int>(tau_max.size())), power_max_(power_max_w) {
+  if (joints_ < 1 || joints_ > kMaxJoints)
+    throw ConfigError("torque limit: " + std::to_string(joints_) + " joints; allowed 1.." +
+                      std::to_string(kMaxJoints));
+  for (int j = 0; j < joints_; ++j) {
     if (!(tau_max[j] > 0))
-      throw std::invalid_argument("torque limit of joint " + std::to_string(j) + " must be > 0");
+      throw ConfigError("torque limit of joint " + std::to_string(j) + " must be > 0");
+    tau_max_[j] = tau_max[j];
+  }
 }
 
 TorqueLimit TorqueLimit::FromModel(const mjModel* m, double fraction, double power_max_w) {
-  if (m->nu != 12) throw std::invalid_argument("torque limit: 12 actuators expected");
-  std::array<double, 12> tau{};
-  for (int i = 0; i < 12; ++i) {
+  if (!(fraction > 0 && fraction <= 1))
+    throw ConfigError("field 'bridge.safety.torque_fraction' must be in (0, 1]");
+  std::vector<double> tau(m->nu);
+  for (int i = 0; i < m->nu; ++i) {
     if (!m->actuator_forcelimited[i])
-      throw std::invalid_argument("torque limit: actuator " + std::to_string(i) +
-                                  " has no force range");
+      throw ConfigError("torque limit: actuator " + std::to_string(i) + " has no force range");
     tau[i] = fraction * std::min(-m->actuator_forcerange[2 * i], m->actuator_forcerange[2 * i + 1]);
   }
   return TorqueLimit(tau, power_max_w);
@@ -34,7 +41,7 @@ double TorqueLimit::Bound(int j, double tau, double qd) const {
 
 int TorqueLimit::Apply(PdCommand* c, const double* q, const double* qd) const {
   int n = 0;
-  for (int j = 0; j < 12; ++j) {
+  for (int j = 0; j < joints_; ++j) {
     const double tau = c->Torque(j, q[j], qd[j]);
     const double bound = Bound(j, tau, qd[j]);
     if (std::abs(tau) <= bound) continue;

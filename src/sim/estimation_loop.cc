@@ -6,10 +6,11 @@
 namespace wbmppi {
 
 EstimationLoop::EstimationLoop(const mjModel* plant, const mjModel* planner,
-                               const EstimatorConfig& config, const mjData* initial)
-    : sensors_(plant, config.sensors),
-      estimator_(planner, config),
-      layout_(RobotLayout::Find(plant, "plant")),
+                               const EstimatorConfig& config, const RobotDescription& robot,
+                               const mjData* initial)
+    : sensors_(plant, config.sensors, robot),
+      estimator_(planner, config, robot),
+      layout_(robot),
       qpos_(initial->qpos, initial->qpos + plant->nq),
       qvel_(initial->qvel, initial->qvel + plant->nv) {
   estimator_.Reset(initial->qpos);

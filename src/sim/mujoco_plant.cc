@@ -1,6 +1,7 @@
 #include "wbmppi/sim/mujoco_plant.h"
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/sim/scene.h"
 
 namespace wbmppi {
 
@@ -10,19 +11,16 @@ MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
   data_ = DataPtr(mj_makeData(model_.get()));
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
   mj_forward(model_.get(), data_.get());
-  trunk_body_ = mj_name2id(model_.get(), mjOBJ_BODY, config.task.trunk_body.c_str());
-  if (trunk_body_ < 0 || model_->body_jntadr[trunk_body_] < 0)
-    throw ConfigError("field 'task.trunk_body': plant model has no free body '" +
-                      config.task.trunk_body + "'");
-  trunk_qpos_ = model_->jnt_qposadr[model_->body_jntadr[trunk_body_]];
-  const int box = mj_name2id(model_.get(), mjOBJ_BODY, config.task.box_body.c_str());
-  if (box >= 0 && model_->body_jntadr[box] >= 0 &&
-      model_->jnt_type[model_->body_jntadr[box]] == mjJNT_FREE)
-    box_qpos_ = model_->jnt_qposadr[model_->body_jntadr[box]];
+  // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
+  robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+  trunk_body_ = robot_.root_body;
+  trunk_qpos_ = robot_.root_qpos;
+  box_qpos_ = robot_.object_qpos;
   if (config.plant.engine == PlantEngine::kOde)
     ode_ = std::make_unique<OdeWorld>(model_.get(), data_.get(), config.plant.ode);
   if (push_.enabled) {
-    push_body_ = mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
+    push_body_ =
+        push_.body.empty() ? trunk_body_ : mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
     if (push_body_ < 0)
       throw ConfigError("field 'run.push.body': plant model has no body '" + push_.body + "'");
   }
@@ -38,7 +36,7 @@ void MujocoPlant::Step(const Plan& plan) {
 void MujocoPlant::StepPd(const PdCommand& c) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < m->nu; ++i) {
     const int jnt = m->actuator_trnid[2 * i];
     const int dof = m->jnt_dofadr[jnt];
     m->actuator_gainprm[mjNGAIN * i] = c.kp[i];

@@ -21,7 +21,7 @@ RealtimeRunner::RealtimeRunner(const RunConfig& config)
     : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
   if (config.estimator.enabled)
     estimation_ = std::make_unique<EstimationLoop>(plant_.model(), stack_.model.get(),
-                                                   config.estimator, plant_.data());
+                                                   config.estimator, plant_.robot(), plant_.data());
 }
 
 RealtimeRunner::~RealtimeRunner() = default;

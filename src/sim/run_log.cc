@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 
 namespace wbmppi {
 
@@ -40,7 +41,7 @@ std::vector<std::string> JointColumns(const mjModel* m, bool velocity) {
 RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
     : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate) {
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw ConfigError("cannot open log file '" + path + "' for writing");
+  if (!file_) throw IoError("cannot open log file '" + path + "' for writing");
   header_ = "time,phase,goal_x,goal_y,goal_z";
   for (const auto& c : JointColumns(m, false)) header_ += "," + c;
   for (const auto& c : JointColumns(m, true)) header_ += "," + c;

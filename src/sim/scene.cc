@@ -1,5 +1,6 @@
 #include "wbmppi/sim/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -11,15 +12,34 @@ namespace wbmppi {
 
 namespace {
 
-constexpr double kRobotHalfLength = 0.33;  // trunk + feet footprint from the trunk centre [m]
+// Horizontal reach [m] of the robot (the subtree of the first free body other than the box) from
+// its root in the model's default pose: the farthest geom's bounding sphere.
+double RobotFootprint(const mjModel* m, int box_body) {
+  int root = -1;
+  for (int j = 0; j < m->njnt && root < 0; ++j)
+    if (m->jnt_type[j] == mjJNT_FREE && m->jnt_bodyid[j] != box_body) root = m->jnt_bodyid[j];
+  if (root < 0) return 0;
+  DataPtr d(mj_makeData(m));
+  mj_kinematics(m, d.get());
+  const double* r = d->xpos + 3 * root;
+  double reach = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != root) b = m->body_parentid[b];
+    if (b != root) continue;
+    const double* p = d->geom_xpos + 3 * g;
+    reach = std::max(reach, std::hypot(p[0] - r[0], p[1] - r[1]) + m->geom_rbound[g]);
+  }
+  return reach;
+}
 
 void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
-  const int geom = mj_name2id(m, mjOBJ_GEOM, "box");
+  const int geom = mj_name2id(m, mjOBJ_GEOM, kSceneBoxName);
   if (geom < 0 || m->geom_type[geom] != mjGEOM_BOX)
     throw ConfigError("scene: body 'box' needs a box geom named 'box'");
   const double half[3] = {c.size[0] / 2, c.size[1] / 2, c.size[2] / 2};
   // The box must leave room for the robot, which starts at the origin.
-  const double reach = std::hypot(half[0], half[1]) + kRobotHalfLength;
+  const double reach = std::hypot(half[0], half[1]) + RobotFootprint(m, body);
   if (std::hypot(c.position[0], c.position[1]) < reach)
     throw ConfigError("field 'scene.box.position' = [" + std::to_string(c.position[0]) + ", " +
                       std::to_string(c.position[1]) +
@@ -110,7 +130,7 @@ void ApplyStairs(mjModel* m, int steps, const StairsConfig& c) {
 
 SceneContents FindSceneContents(const mjModel* m) {
   SceneContents s;
-  s.box_body = mj_name2id(m, mjOBJ_BODY, "box");
+  s.box_body = mj_name2id(m, mjOBJ_BODY, kSceneBoxName);
   if (s.box_body >= 0) {
     const int j = m->body_jntadr[s.box_body];
     s.box_free = j >= 0 && m->jnt_type[j] == mjJNT_FREE;

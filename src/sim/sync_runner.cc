@@ -17,7 +17,7 @@ SyncRunner::SyncRunner(const RunConfig& config)
       cost_data_(mj_makeData(stack_.model.get())) {
   if (config.estimator.enabled)
     estimation_ = std::make_unique<EstimationLoop>(plant_.model(), stack_.model.get(),
-                                                   config.estimator, plant_.data());
+                                                   config.estimator, plant_.robot(), plant_.data());
 }
 
 RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop) {

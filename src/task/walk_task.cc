@@ -58,29 +58,25 @@ bool UsesResidual(const WalkTaskConfig& c, WalkResidual r) {
 
 }  // namespace
 
-WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon)
+WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon,
+                   const RobotConfig& robot_config)
     : config_(config),
       gait_(config.gait),
       goals_(config.goals, {config.box_target[0], config.box_target[1]}) {
-  const int trunk = mj_name2id(m, mjOBJ_BODY, config.trunk_body.c_str());
-  if (trunk < 0) throw ConfigError("walk task: model has no body '" + config.trunk_body + "'");
-  const int jnt = m->body_jntadr[trunk];
-  if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE)
-    throw ConfigError("walk task: body '" + config.trunk_body + "' has no free joint");
-  root_qpos_ = m->jnt_qposadr[jnt];
-  root_dof_ = m->jnt_dofadr[jnt];
-  if (m->nu != kLegJoints)
-    throw ConfigError(
-        "walk task: model has " + std::to_string(m->nu) +
-        " actuators; 12 joint servos (FR, FL, RR, RL x hip, thigh, calf) are required");
+  const RobotDescription robot = RobotDescription::FromModel(m, robot_config, "walk task");
+  root_qpos_ = robot.root_qpos;
+  root_dof_ = robot.root_dof;
+  if (robot.joints() != kLegJoints || robot.feet() != kLegs)
+    throw ConfigError("walk task: the model has " + std::to_string(robot.joints()) +
+                      " actuated joints and " + std::to_string(robot.feet()) +
+                      " feet; the trot needs " + std::to_string(kLegs) + " legs of " +
+                      std::to_string(kLegJoints / kLegs) + " joints (" +
+                      std::to_string(kLegJoints) + " joint servos)");
   for (int i = 0; i < kLegJoints; ++i) {
-    if (m->actuator_trntype[i] != mjTRN_JOINT)
-      throw ConfigError("walk task: actuator " + std::to_string(i) + " does not drive a joint");
-    const int j = m->actuator_trnid[2 * i];
-    joint_qpos_[i] = m->jnt_qposadr[j];
-    joint_dof_[i] = m->jnt_dofadr[j];
-    kp_[i] = m->actuator_gainprm[i * mjNGAIN];
-    kd_[i] = m->dof_damping[joint_dof_[i]];
+    joint_qpos_[i] = robot.joint_qpos[i];
+    joint_dof_[i] = robot.joint_dof[i];
+    kp_[i] = robot.kp[i];
+    kd_[i] = robot.kd[i];
   }
   if (UsesResidual(config, WalkResidual::kBoxPosition) ||
       UsesResidual(config, WalkResidual::kPushAlignment) || goals_.uses_box()) {
@@ -91,12 +87,13 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
                         config.box_body + "' in the planner model (field 'task.box_body')");
     box_qpos_ = m->jnt_qposadr[bj];
   }
-  static const char* kThighs[kLegs] = {"FR_thigh", "FL_thigh", "RR_thigh", "RL_thigh"};
+  // The upper leg of each leg: the second body below the root (hip, then thigh).
   for (int leg = 0; leg < kLegs; ++leg) {
-    thigh_body_[leg] = mj_name2id(m, mjOBJ_BODY, kThighs[leg]);
+    const std::vector<int>& chain = robot.legs[leg].bodies;
+    thigh_body_[leg] = chain.size() >= 2 ? chain[1] : -1;
     if (config.gait.terrain_aware && thigh_body_[leg] < 0)
-      throw ConfigError(std::string("walk task: terrain-aware gait needs a body '") + kThighs[leg] +
-                        "'");
+      throw ConfigError("walk task: terrain-aware gait needs at least two bodies in leg '" +
+                        robot.legs[leg].name + "'");
   }
   if (max_horizon < 1) throw ConfigError("walk task: horizon must be positive");
   uref_.assign(max_horizon + 1, gait_.Stand());

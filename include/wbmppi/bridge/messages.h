@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The bridge's LCM messages: channel names, conversions to and from wbmppi types, and validation.
-/// Joint order on the wire: FR, FL, RR, RL x (hip, thigh, calf), the Go1 model's actuator order.
+/// The wire format is the Go1 driver's (lcm/*.lcm): its joint and foot counts are the arrays'
+/// sizes, and the joint order on the wire is the model's actuator order.
 
 #include <mujoco/mujoco.h>
 
@@ -30,21 +31,31 @@ inline constexpr const char* kStatus = "wbmppi_status";
 inline constexpr const char* kCommand = "wbmppi_command";
 }  // namespace channel
 
+/// Joints and feet the driver messages carry (sizes of leg_control_data_lcmt::q and of
+/// state_estimator_lcmt::contact_estimate).
+inline constexpr int kMessageJoints =
+    static_cast<int>(sizeof(leg_control_data_lcmt::q) / sizeof(leg_control_data_lcmt::q[0]));
+inline constexpr int kMessageFeet =
+    static_cast<int>(sizeof(state_estimator_lcmt::contact_estimate) /
+                     sizeof(state_estimator_lcmt::contact_estimate[0]));
+static_assert(kMessageJoints <= kMaxJoints && kMessageFeet <= kMaxFeet);
+
 /// Operator commands on channel::kCommand.
 enum class OperatorCommand : std::int8_t { kDamp = 1, kStop = 2, kResume = 3 };
 
 /// What a valid message may hold. Anything else (NaN, inf, out of range) is rejected.
 struct MessageLimits {
-  std::array<double, 12> q_lo{}, q_hi{};  ///< joint range +- tolerance [rad]
-  double qd_max = 60;                     ///< |joint velocity| [rad/s]
-  double tau_max = 100;                   ///< |torque| (estimate and feed-forward) [N m]
-  double kp_max = 200, kd_max = 20;       ///< gains
-  double omega_max = 50;                  ///< |angular velocity| per axis [rad/s]
-  double accel_max = 300;                 ///< |specific force| per axis [m/s^2]
-  double quat_norm_tolerance = 0.05;      ///< | |q| - 1 |
-  double position_max = 1000;             ///< |mocap position| per axis [m]
+  std::array<double, kMessageJoints> q_lo{}, q_hi{};  ///< joint range +- tolerance [rad]
+  double qd_max = 60;                                 ///< |joint velocity| [rad/s]
+  double tau_max = 100;               ///< |torque| (estimate and feed-forward) [N m]
+  double kp_max = 200, kd_max = 20;   ///< gains
+  double omega_max = 50;              ///< |angular velocity| per axis [rad/s]
+  double accel_max = 300;             ///< |specific force| per axis [m/s^2]
+  double quat_norm_tolerance = 0.05;  ///< | |q| - 1 |
+  double position_max = 1000;         ///< |mocap position| per axis [m]
 
-  /// Joint ranges from the model's 12 actuated joints, widened by tolerance_rad.
+  /// Joint ranges from the model's actuated joints, widened by tolerance_rad. Throws ConfigError
+  /// unless the model has exactly kMessageJoints actuators.
   static MessageLimits FromModel(const mjModel* m, double tolerance_rad = 0.2);
 };
 

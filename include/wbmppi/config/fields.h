@@ -39,6 +39,8 @@ class FieldReader {
   void Double(const char* key, double& value, double lo, double hi);
   void Bool(const char* key, bool& value);
   void String(const char* key, std::string& value);
+  /// A list of strings with `min_size..max_size` entries.
+  void Strings(const char* key, std::vector<std::string>& value, int min_size, int max_size);
   /// A list of doubles with `min_size..max_size` entries, each in [lo, hi].
   void Doubles(const char* key, std::vector<double>& value, int min_size, int max_size, double lo,
                double hi);
@@ -123,6 +125,7 @@ class FieldWriter {
   void String(const char* key, std::string& value) {
     out_ << YAML::Key << key << YAML::Value << value;
   }
+  void Strings(const char* key, std::vector<std::string>& value, int, int);
   void Doubles(const char* key, std::vector<double>& value, int, int, double, double);
 
   template <class E>
@@ -151,6 +154,10 @@ class FieldWriter {
  private:
   YAML::Emitter& out_;
 };
+
+/// The shortest decimal text that reads back to exactly `value` (e.g. "0.1", not
+/// "0.10000000000000001"); "inf", "-inf" or "nan" for non-finite values.
+std::string ShortestDouble(double value);
 
 /// Largest finite double, for open-ended ranges.
 inline constexpr double kInf = std::numeric_limits<double>::max();

@@ -10,6 +10,7 @@
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/render/video_config.h"
+#include "wbmppi/robot/robot_description.h"
 #include "wbmppi/sim/ode_world.h"
 #include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
@@ -58,7 +59,7 @@ struct PushConfig {
   double start_s = 2.0;
   double duration_s = 0.1;
   std::vector<double> force = {0.0, 30.0, 0.0};  ///< world frame [N]
-  std::string body = "trunk";
+  std::string body;                              ///< "": the robot's root body
 };
 
 template <class V>
@@ -120,6 +121,7 @@ void Visit(V& v, RunSettings& c) {
 
 struct RunConfig {
   ModelConfig model;
+  RobotConfig robot;  ///< which bodies and geoms of the model are the robot's root and feet
   PlantConfig plant;  ///< plant physics engine: mujoco or ode (sim-to-sim transfer)
   SceneConfig scene;
   MppiConfig planner;
@@ -133,6 +135,7 @@ struct RunConfig {
 template <class V>
 void Visit(V& v, RunConfig& c) {
   v.Struct("model", c.model);
+  v.Struct("robot", c.robot);
   v.Struct("plant", c.plant);
   v.Struct("scene", c.scene);
   v.Struct("planner", c.planner);

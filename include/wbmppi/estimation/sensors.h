@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
-#include "wbmppi/estimation/robot_layout.h"
 #include "wbmppi/planner/noise.h"
+#include "wbmppi/robot/robot_description.h"
 
 namespace wbmppi {
 
@@ -55,17 +55,19 @@ struct SensorSample {
   bool mocap = false;
   std::array<double, 3> mocap_position{};
   std::array<double, 4> mocap_quat{1, 0, 0, 0};
-  std::array<double, 3> box_position{};  ///< box mocap (box scenes)
-  std::array<double, 3> gyro{};          ///< body frame [rad/s]
-  std::array<double, 3> accel{};         ///< specific force, body frame [m/s^2]
-  std::array<double, 12> q{}, qd{};      ///< joint encoders, actuator order
-  std::array<bool, 4> contact{};         ///< foot contact FR, FL, RR, RL
+  std::array<double, 3> box_position{};      ///< box mocap (box scenes)
+  std::array<double, 3> gyro{};              ///< body frame [rad/s]
+  std::array<double, 3> accel{};             ///< specific force, body frame [m/s^2]
+  std::array<double, kMaxJoints> q{}, qd{};  ///< joint encoders, actuator order (robot.joints())
+  std::array<bool, kMaxFeet> contact{};      ///< foot contact, leg order (robot.feet())
 };
 
 /// Reads the plant's true state into noisy sensor samples. Call once per plant step.
 /// Allocation-free after construction.
 class SimulatedSensors {
  public:
+  SimulatedSensors(const mjModel* plant, const SensorConfig& config, const RobotDescription& robot);
+  /// The robot described from the plant model with the default rules (RobotConfig{}).
   SimulatedSensors(const mjModel* plant, const SensorConfig& config);
   void Sample(const mjModel* m, const mjData* d, SensorSample* out);
 
@@ -73,7 +75,7 @@ class SimulatedSensors {
   static constexpr int kHistory = 64;  // plant steps of pose history for mocap latency
   SensorConfig config_;
   NoiseStream noise_;
-  RobotLayout layout_;
+  RobotDescription layout_;
   std::array<double, 3> last_velocity_{};
   bool have_last_ = false;
   double next_mocap_ = 0;

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
-#include "wbmppi/estimation/robot_layout.h"
 #include "wbmppi/estimation/sensors.h"
+#include "wbmppi/robot/robot_description.h"
 #include "wbmppi/sim/mujoco_model.h"
 
 namespace wbmppi {
@@ -52,9 +52,14 @@ void Visit(V& v, EstimatorConfig& c) {
 class StateEstimator {
  public:
   using Vec3 = Eigen::Vector3d;
-  using Mat12 = Eigen::Matrix<double, 12, 12>;
+  /// Error state: position, velocity, attitude, gyro bias (3 each).
+  static constexpr int kErrorDim = 12;
+  using ErrorMatrix = Eigen::Matrix<double, kErrorDim, kErrorDim>;
 
   /// @param model a model with the robot's layout (the planner model): used for leg kinematics.
+  StateEstimator(const mjModel* model, const EstimatorConfig& config,
+                 const RobotDescription& robot);
+  /// The robot described from `model` with the default rules (RobotConfig{}).
   StateEstimator(const mjModel* model, const EstimatorConfig& config);
 
   /// Initialises the nominal state from a pose (qpos layout of `model`), zero velocity.
@@ -71,30 +76,30 @@ class StateEstimator {
   const Vec3& velocity() const { return v_; }
   const Eigen::Quaterniond& attitude() const { return q_; }
   const Vec3& gyro_bias() const { return b_; }
-  const Mat12& covariance() const { return P_; }
+  const ErrorMatrix& covariance() const { return P_; }
   long rejected() const { return rejected_; }
   /// Number of times the pose was re-anchored to mocap.
   long resets() const { return resets_; }
 
-  /// Kalman update with measurement z, prediction h, Jacobian H (m x 12) and noise std; gated.
-  /// Returns false (and counts a rejection) for non-finite or gated-out measurements.
+  /// Kalman update with measurement z, prediction h, Jacobian H (m x kErrorDim) and noise std;
+  /// gated. Returns false (and counts a rejection) for non-finite or gated-out measurements.
   template <int M>
-  bool Correct(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, 12>& H,
-               double noise_std);
+  bool Correct(const Eigen::Matrix<double, M, 1>& innovation,
+               const Eigen::Matrix<double, M, kErrorDim>& H, double noise_std);
 
  private:
-  void Inject(const Eigen::Matrix<double, 12, 1>& dx);
+  void Inject(const Eigen::Matrix<double, kErrorDim, 1>& dx);
   bool LegVelocity(const SensorSample& s, Vec3* v_body);
 
   EstimatorConfig config_;
   ModelPtr model_;
   DataPtr scratch_;  // leg kinematics with the trunk at the origin
-  RobotLayout layout_;
+  RobotDescription layout_;
   std::vector<double> jac_;  // 3 x nv
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero(), b_ = Vec3::Zero(), omega_ = Vec3::Zero();
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
-  Mat12 P_ = Mat12::Identity() * 1e-2;
-  std::array<double, 12> q_joint_{}, qd_joint_{};
+  ErrorMatrix P_ = ErrorMatrix::Identity() * 1e-2;
+  std::array<double, kMaxJoints> q_joint_{}, qd_joint_{};
   Vec3 box_p_ = Vec3::Zero(), box_v_ = Vec3::Zero();
   double box_time_ = -1;
   long rejected_ = 0;

@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <vector>
 
 #include "wbmppi/safety/pd_command.h"
 
@@ -14,10 +15,11 @@ namespace wbmppi {
 /// uses 0.087 rad). Allocation-free.
 class JointLimitClamp {
  public:
-  /// Throws std::invalid_argument if the margin leaves an empty range for some joint.
-  JointLimitClamp(const std::array<double, 12>& lower, const std::array<double, 12>& upper,
+  /// One entry per joint (1 .. kMaxJoints, actuator order). Throws ConfigError if the sizes differ
+  /// or the margin leaves an empty range for some joint.
+  JointLimitClamp(const std::vector<double>& lower, const std::vector<double>& upper,
                   double margin_rad);
-  /// The limits of the joints the model's 12 actuators drive (all must be limited).
+  /// The limits of the joints the model's actuators drive (all must be limited).
   static JointLimitClamp FromModel(const mjModel* m, double margin_rad);
 
   /// Clamps in place; returns the number of joints clamped.
@@ -27,7 +29,8 @@ class JointLimitClamp {
   double upper(int j) const { return hi_[j]; }
 
  private:
-  std::array<double, 12> lo_{}, hi_{};
+  int joints_ = 0;
+  std::array<double, kMaxJoints> lo_{}, hi_{};
 };
 
 }  // namespace wbmppi

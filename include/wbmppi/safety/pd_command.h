@@ -1,15 +1,19 @@
 #pragma once
 /// @file
-/// Joint PD targets for the 12 leg joints, the unit the safety layer checks and the robot applies.
+/// Joint PD targets for a robot's actuated joints, the unit the safety layer checks and the robot
+/// applies.
 
 #include <array>
 
+#include "wbmppi/robot/robot_description.h"
+
 namespace wbmppi {
 
-/// tau_j = kp_j (q_des_j - q_j) + kd_j (qd_des_j - qd_j) + tau_ff_j, joints in actuator order
-/// FR, FL, RR, RL x (hip, thigh, calf). Units: rad, rad/s, N m/rad, N m s/rad, N m.
+/// tau_j = kp_j (q_des_j - q_j) + kd_j (qd_des_j - qd_j) + tau_ff_j, joints in actuator order.
+/// Units: rad, rad/s, N m/rad, N m s/rad, N m. Fixed capacity (no allocation); the entries past
+/// the robot's joint count are unused and stay 0.
 struct PdCommand {
-  std::array<double, 12> q_des{}, qd_des{}, kp{}, kd{}, tau_ff{};
+  std::array<double, kMaxJoints> q_des{}, qd_des{}, kp{}, kd{}, tau_ff{};
 
   /// The joint torque this command produces at joint angle q and velocity qd [N m].
   double Torque(int j, double q, double qd) const {

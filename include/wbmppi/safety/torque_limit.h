@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <vector>
 
 #include "wbmppi/safety/pd_command.h"
 
@@ -18,8 +19,9 @@ namespace wbmppi {
 /// for. Allocation-free.
 class TorqueLimit {
  public:
-  /// Throws std::invalid_argument for a non-positive torque limit.
-  TorqueLimit(const std::array<double, 12>& tau_max, double power_max_w);
+  /// One limit per joint (1 .. kMaxJoints, actuator order). Throws ConfigError for a
+  /// non-positive torque limit or a bad count.
+  TorqueLimit(const std::vector<double>& tau_max, double power_max_w);
   /// Torque limits from the model's actuator force ranges, scaled by `fraction` (0, 1].
   static TorqueLimit FromModel(const mjModel* m, double fraction, double power_max_w);
 
@@ -30,7 +32,8 @@ class TorqueLimit {
   double Bound(int j, double tau, double qd) const;
 
  private:
-  std::array<double, 12> tau_max_{};
+  int joints_ = 0;
+  std::array<double, kMaxJoints> tau_max_{};
   double power_max_ = 0;
 };
 

@@ -8,7 +8,7 @@ namespace wbmppi {
 /// Feed (callers treat "never fed" as waiting). Times in seconds on one monotonic clock.
 class Watchdog {
  public:
-  /// Throws std::invalid_argument for timeout_s <= 0.
+  /// Throws ConfigError for timeout_s <= 0.
   explicit Watchdog(double timeout_s);
 
   void Feed(double now) {

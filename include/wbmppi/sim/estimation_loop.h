@@ -7,7 +7,6 @@
 
 #include <vector>
 
-#include "wbmppi/estimation/robot_layout.h"
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/sim/run_summary.h"
@@ -21,7 +20,7 @@ class EstimationLoop {
   /// @param plant the plant model (sensors). @param planner the planner model (estimate layout).
   /// @param initial the plant's initial state, which the estimator starts from. Throws ConfigError.
   EstimationLoop(const mjModel* plant, const mjModel* planner, const EstimatorConfig& config,
-                 const mjData* initial);
+                 const RobotDescription& robot, const mjData* initial);
 
   /// After a plant step: sample the sensors, update the EKF, accumulate the errors against `truth`.
   void AfterStep(const mjModel* plant, const mjData* truth);
@@ -39,7 +38,7 @@ class EstimationLoop {
 
   SimulatedSensors sensors_;
   StateEstimator estimator_;
-  RobotLayout layout_;
+  RobotDescription layout_;
   SensorSample sample_;
   std::vector<double> qpos_, qvel_;
   double sum_p_ = 0, sum_v_ = 0, sum_w_ = 0, sum_a_ = 0, sum_q_ = 0, max_p_ = 0;

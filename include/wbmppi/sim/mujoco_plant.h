@@ -7,6 +7,7 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
+#include "wbmppi/robot/robot_description.h"
 #include "wbmppi/safety/pd_command.h"
 #include "wbmppi/sim/mujoco_model.h"
 #include "wbmppi/sim/ode_world.h"
@@ -27,7 +28,7 @@ class MujocoPlant {
   /// One plant step with PD targets and their own gains, as the robot's motor drivers apply them:
   /// actuator j's stiffness becomes kp_j (its force range still clips that part), joint damping
   /// kd_j (integrated implicitly, like the model's own damping), and kd_j qd_des_j + tau_ff_j is
-  /// applied as a joint force. Requires the 12 position actuators of the robot model.
+  /// applied as a joint force. Requires position-servo actuators on every actuated joint.
   void StepPd(const PdCommand& command);
   /// Joint torque [N m] of actuator i in the last step (forces are computed at the step's start
   /// state): actuator force plus the joint's passive (damping) and applied forces.
@@ -40,7 +41,9 @@ class MujocoPlant {
   /// Trunk position (x, y, z) [m] in the world.
   const double* trunk_position() const { return data_->qpos + trunk_qpos_; }
   double trunk_height() const { return data_->xpos[3 * trunk_body_ + 2]; }
-  /// Box position (x, y, z) [m], or nullptr if the plant has no free body named task.box_body.
+  /// The robot's description in the plant model.
+  const RobotDescription& robot() const { return robot_; }
+  /// Box position (x, y, z) [m], or nullptr if the plant's scene has no free box.
   const double* box_position() const { return box_qpos_ >= 0 ? data_->qpos + box_qpos_ : nullptr; }
   /// World z component of the trunk's z axis (1 = upright).
   double trunk_upright() const { return data_->xmat[9 * trunk_body_ + 8]; }
@@ -51,6 +54,7 @@ class MujocoPlant {
   DataPtr data_;
   std::unique_ptr<OdeWorld> ode_;  // plant.engine: ode
   PushConfig push_;
+  RobotDescription robot_;
   int trunk_body_ = 0;
   int trunk_qpos_ = 0;
   int push_body_ = -1;

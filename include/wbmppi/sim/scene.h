@@ -17,6 +17,9 @@
 
 namespace wbmppi {
 
+/// Name of the scene's box body and geom (the placeholder scene files use).
+inline constexpr const char* kSceneBoxName = "box";
+
 /// A box: static (climb) or free (push), named "box" in the MJCF.
 struct BoxConfig {
   std::vector<double> size = {0.36, 0.36, 0.36};  ///< full extents x, y, z [m]

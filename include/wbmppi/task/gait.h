@@ -8,10 +8,12 @@
 
 namespace wbmppi {
 
-/// Leg order FR, FL, RR, RL; each leg's joints (hip, thigh, calf). 12 joint targets in actuator
-/// order.
+/// The trot is for a quadruped whose legs each have a hip abduction, a hip flexion (thigh) and a
+/// knee (calf) joint, in actuator order leg after leg: front right, front left, rear right, rear
+/// left (the diagonal pairs trot together).
 inline constexpr int kLegs = 4;
-inline constexpr int kLegJoints = 12;
+inline constexpr int kJointsPerLeg = 3;
+inline constexpr int kLegJoints = kLegs * kJointsPerLeg;
 using JointTargets = std::array<double, kLegJoints>;
 
 struct GaitConfig {

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "wbmppi/robot/robot_description.h"
 #include "wbmppi/task/cost_term.h"
 #include "wbmppi/task/gait.h"
 #include "wbmppi/task/goal_sequence.h"
@@ -20,12 +21,12 @@ namespace wbmppi {
 enum class WalkResidual {
   kBasePosition,   ///< [3] trunk position - goal position (world, m)
   kOrientation,    ///< [1] 1 - |<q, q_ref>|, q_ref = yaw toward the goal, pitch = -elevation to it
-  kJointPosition,  ///< [12] joint angles - gait reference u_ref(t) (rad)
-  kControl,        ///< [12] joint targets - gait reference u_ref(t) (rad)
-  kJointVelocity,  ///< [12] joint velocities (rad/s)
+  kJointPosition,  ///< [kLegJoints] joint angles - gait reference u_ref(t) (rad)
+  kControl,        ///< [kLegJoints] joint targets - gait reference u_ref(t) (rad)
+  kJointVelocity,  ///< [kLegJoints] joint velocities (rad/s)
   kForwardVelocity,  ///< [1] body-frame forward velocity - commanded speed (m/s)
   kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
-  kEffort,           ///< [12] estimated PD torque kp (u - q) - kd qdot (N m)
+  kEffort,           ///< [kLegJoints] estimated PD torque kp (u - q) - kd qdot (N m)
   kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
   kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
                    ///< direction (box -> target) (m); scaled by the phase's box_weight
@@ -70,7 +71,7 @@ void Visit(V& v, WalkCostTerm& c) {
   v.Enum("residual", c.residual, WalkResidualNames());
   v.Enum("norm", c.norm, NormNames());
   v.Double("weight", c.weight, 0.0, 1e12);
-  v.Doubles("scale", c.scale, 0, 12, 0.0, 1e12);
+  v.Doubles("scale", c.scale, 0, kLegJoints, 0.0, 1e12);
   v.Double("delta", c.delta, 1e-9, 1e6);
   const int n = ResidualSize(c.residual);
   if (!c.scale.empty() && static_cast<int>(c.scale.size()) != n)
@@ -89,7 +90,6 @@ struct WalkTaskConfig {
   /// Commanded speed ramps down linearly inside this distance to the goal [m] (0 = constant speed),
   /// so the Raibert stride shrinks to trotting in place at the goal.
   double slowdown_distance = 0.3;
-  std::string trunk_body = "trunk";
   std::string box_body = "box";                 ///< free body the box terms and phases refer to
   std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
@@ -108,19 +108,20 @@ void Visit(V& v, WalkTaskConfig& c) {
   if (c.pitch_reference == PitchReference::kTerrain && !c.gait.terrain_aware)
     v.Fail("pitch_reference", "is 'terrain', which needs gait.terrain_aware: true");
   v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
-  v.String("trunk_body", c.trunk_body);
   v.String("box_body", c.box_body);
   v.Doubles("box_target", c.box_target, 2, 2, -1e4, 1e4);
 }
 
-/// Walk task over a model whose trunk has a free joint and whose actuators are the 12 leg joint
-/// servos.
+/// Walk task over a quadruped (RobotDescription: a free root body, kLegs feet and kLegJoints joint
+/// servos, one leg after another in actuator order).
 class WalkTask : public Task, public TaskProgram {
  public:
   /// @param model the planner model (names and joint addresses are looked up once).
   /// @param max_horizon the longest horizon BeginIteration will be asked for.
-  /// Throws ConfigError if the model lacks the trunk body, its free joint, or 12 joint actuators.
-  WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon);
+  /// Throws ConfigError if the robot description has no free root or not the trot's legs and
+  /// joint servos.
+  WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon,
+           const RobotConfig& robot = RobotConfig{});
 
   // TaskProgram: the loop's side.
   Task& cost() override { return *this; }

@@ -1,0 +1,127 @@
+#include "wbmppi/robot/robot_description.h"
+
+#include <cmath>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+namespace {
+
+std::string Names(const mjModel* m, mjtObj type, int count, bool (*keep)(const mjModel*, int)) {
+  std::string s;
+  for (int i = 0; i < count; ++i) {
+    if (keep && !keep(m, i)) continue;
+    const char* n = mj_id2name(m, type, i);
+    if (n && *n) s += (s.empty() ? "" : ", ") + std::string(n);
+  }
+  return s.empty() ? "none" : s;
+}
+
+bool HasFreeJoint(const mjModel* m, int body) {
+  const int j = m->body_jntadr[body];
+  return j >= 0 && m->jnt_type[j] == mjJNT_FREE;
+}
+
+int FindRoot(const mjModel* m, const RobotConfig& c, const std::string& who) {
+  if (c.root_body.empty()) {
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_type[j] == mjJNT_FREE) return m->jnt_bodyid[j];
+    throw ConfigError(who + ": field 'robot.root_body': the model has no free joint");
+  }
+  const int b = mj_name2id(m, mjOBJ_BODY, c.root_body.c_str());
+  if (b < 0 || !HasFreeJoint(m, b))
+    throw ConfigError(who + ": field 'robot.root_body': no free body '" + c.root_body +
+                      "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) +
+                      ")");
+  return b;
+}
+
+bool Below(const mjModel* m, int body, int root) {
+  for (int b = body; b > 0; b = m->body_parentid[b])
+    if (b == root) return true;
+  return false;
+}
+
+// Leaf bodies below the root, in tree order; in each the geom farthest from the body's origin.
+std::vector<int> DefaultFeet(const mjModel* m, int root) {
+  std::vector<int> feet;
+  for (int b = root + 1; b < m->nbody; ++b) {
+    if (!Below(m, b, root)) continue;
+    bool leaf = true;
+    for (int c = b + 1; c < m->nbody && leaf; ++c) leaf = m->body_parentid[c] != b;
+    if (!leaf || m->body_geomnum[b] == 0) continue;
+    int best = -1;
+    double far = -1;
+    for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+      const double* p = m->geom_pos + 3 * g;
+      const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (d > far) far = d, best = g;
+    }
+    feet.push_back(best);
+  }
+  return feet;
+}
+
+}  // namespace
+
+RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig& config,
+                                             const std::string& who, const std::string& object) {
+  RobotDescription r;
+  r.root_body = FindRoot(m, config, who);
+  r.root_joint = m->body_jntadr[r.root_body];
+  r.root_qpos = m->jnt_qposadr[r.root_joint];
+  r.root_dof = m->jnt_dofadr[r.root_joint];
+  if (m->nu < 1) throw ConfigError(who + ": the model has no actuators");
+  if (m->nu > kMaxJoints)
+    throw ConfigError(who + ": the model has " + std::to_string(m->nu) +
+                      " actuators; at most " + std::to_string(kMaxJoints) + " are supported");
+  for (int i = 0; i < m->nu; ++i) {
+    const int j = m->actuator_trnid[2 * i];
+    if (m->actuator_trntype[i] != mjTRN_JOINT ||
+        (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE))
+      throw ConfigError(who + ": actuator " + std::to_string(i) +
+                        " does not drive a hinge or slide joint");
+    r.joint.push_back(j);
+    r.joint_qpos.push_back(m->jnt_qposadr[j]);
+    r.joint_dof.push_back(m->jnt_dofadr[j]);
+    r.kp.push_back(m->actuator_gainprm[i * mjNGAIN]);
+    r.kd.push_back(m->dof_damping[m->jnt_dofadr[j]]);
+  }
+  std::vector<int> feet;
+  if (config.feet.empty()) {
+    feet = DefaultFeet(m, r.root_body);
+  } else {
+    for (const std::string& name : config.feet) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+      if (g < 0 || !Below(m, m->geom_bodyid[g], r.root_body))
+        throw ConfigError(who + ": field 'robot.feet': no geom '" + name +
+                          "' on the robot (named geoms: " +
+                          Names(m, mjOBJ_GEOM, m->ngeom, nullptr) + ")");
+      feet.push_back(g);
+    }
+  }
+  if (static_cast<int>(feet.size()) > kMaxFeet)
+    throw ConfigError(who + ": the robot has " + std::to_string(feet.size()) +
+                      " feet; at most " + std::to_string(kMaxFeet) + " are supported");
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    LegDescription leg;
+    leg.foot_geom = feet[f];
+    const char* n = mj_id2name(m, mjOBJ_GEOM, feet[f]);
+    leg.name = n && *n ? n : "leg" + std::to_string(f);
+    for (int b = m->geom_bodyid[feet[f]]; b != r.root_body && b > 0; b = m->body_parentid[b])
+      leg.bodies.insert(leg.bodies.begin(), b);
+    for (int i = 0; i < m->nu; ++i)
+      for (int b : leg.bodies)
+        if (m->jnt_bodyid[r.joint[i]] == b) leg.actuators.push_back(i);
+    r.legs.push_back(leg);
+  }
+  const int ob = object.empty() ? -1 : mj_name2id(m, mjOBJ_BODY, object.c_str());
+  if (ob >= 0 && ob != r.root_body && HasFreeJoint(m, ob)) {
+    r.object_qpos = m->jnt_qposadr[m->body_jntadr[ob]];
+    r.object_dof = m->jnt_dofadr[m->body_jntadr[ob]];
+  }
+  return r;
+}
+
+}  // namespace wbmppi
