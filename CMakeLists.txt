@@ -33,50 +33,56 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 
 set(WBMPPI_WARNINGS -Wall -Wextra)
 
-add_library(wbmppi
-  src/config/fields.cc
-  src/config/run_config.cc
-  src/planner/interpolation.cc
-  src/planner/noise.cc
-  src/planner/plan.cc
-  src/planner/thread_pool.cc
-  src/planner/rollout_engine.cc
-  src/planner/mppi_planner.cc
-  src/task/cost_term.cc
-  src/task/gait.cc
-  src/task/goal_sequence.cc
-  src/task/walk_task.cc
-  src/robot/robot_description.cc
-  src/estimation/sensors.cc
-  src/estimation/state_estimator.cc
-  src/loop/control_step.cc
-  src/loop/planner_thread.cc
-  src/sim/estimation_loop.cc
-  src/sim/mujoco_model.cc
-  src/sim/mujoco_plant.cc
-  src/sim/planning_stack.cc
-  src/sim/run_monitor.cc
-  src/sim/planner_benchmark.cc
-  src/sim/run_log.cc
-  src/sim/run_summary.cc
-  src/sim/scene.cc
-  src/sim/realtime_runner.cc
-  src/sim/sync_runner.cc
-  src/sim/ode_world.cc
-  src/sim/live_session.cc
-  src/safety/pd_command.cc
-  src/safety/joint_limit_clamp.cc
-  src/safety/torque_limit.cc
-  src/safety/watchdog.cc
-  src/safety/tilt_check.cc
-  src/safety/safety_supervisor.cc
-  src/sweep/sweep_spec.cc
-)
-target_include_directories(wbmppi PUBLIC include)
-target_compile_options(wbmppi PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi PUBLIC mujoco::mujoco yaml-cpp Threads::Threads Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json ${ODE_LIBRARY})
-target_include_directories(wbmppi PRIVATE ${ODE_INCLUDE_DIR})
+# One shared library per module (folder). Each is linked with --no-undefined against only the
+# modules it declares, so a call into an undeclared module fails the build: the module rules in
+# docs/ARCHITECTURE.md are checked by the linker. `cmake --graphviz` draws the graph.
+function(wbmppi_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(wbmppi_${name} SHARED ${M_SOURCES})
+  target_link_options(wbmppi_${name} PRIVATE -Wl,--no-undefined)
+  target_include_directories(wbmppi_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
+  target_compile_options(wbmppi_${name} PRIVATE ${WBMPPI_WARNINGS})
+  target_link_libraries(wbmppi_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+endfunction()
+
+wbmppi_module(config SOURCES src/config/fields.cc DEPS yaml-cpp)
+wbmppi_module(robot SOURCES src/robot/robot_description.cc DEPS wbmppi_config mujoco::mujoco)
+wbmppi_module(planner
+  SOURCES src/planner/interpolation.cc src/planner/noise.cc src/planner/plan.cc
+          src/planner/thread_pool.cc src/planner/rollout_engine.cc src/planner/mppi_planner.cc
+  DEPS wbmppi_config mujoco::mujoco Threads::Threads PRIVATE_DEPS Eigen3::Eigen)
+wbmppi_module(task
+  SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_task.cc
+  DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
+wbmppi_module(estimation
+  SOURCES src/estimation/sensors.cc src/estimation/state_estimator.cc
+  DEPS wbmppi_robot wbmppi_planner Eigen3::Eigen)
+wbmppi_module(safety
+  SOURCES src/safety/pd_command.cc src/safety/joint_limit_clamp.cc src/safety/torque_limit.cc
+          src/safety/watchdog.cc src/safety/tilt_check.cc src/safety/safety_supervisor.cc
+  DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
+wbmppi_module(run_config SOURCES src/config/run_config.cc
+  DEPS wbmppi_task wbmppi_estimation wbmppi_planner wbmppi_config Eigen3::Eigen)
+wbmppi_module(plant
+  SOURCES src/plant/mujoco_model.cc src/plant/scene.cc src/plant/mujoco_plant.cc
+          src/plant/ode_world.cc
+  DEPS wbmppi_run_config wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
+target_include_directories(wbmppi_plant PRIVATE ${ODE_INCLUDE_DIR})
+wbmppi_module(eval
+  SOURCES src/eval/run_log.cc src/eval/run_monitor.cc src/eval/run_summary.cc
+          src/eval/planner_benchmark.cc
+  DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
+wbmppi_module(loop
+  SOURCES src/loop/control_step.cc src/loop/planner_thread.cc src/loop/planning_stack.cc
+          src/loop/estimation_loop.cc src/loop/sync_runner.cc src/loop/realtime_runner.cc
+          src/loop/live_session.cc
+  DEPS wbmppi_eval wbmppi_plant wbmppi_estimation wbmppi_task wbmppi_planner wbmppi_run_config)
+wbmppi_module(sweep SOURCES src/sweep/sweep_spec.cc DEPS wbmppi_run_config)
+
+# Everything above, for the command and the tests.
+add_library(wbmppi INTERFACE)
+target_link_libraries(wbmppi INTERFACE wbmppi_loop wbmppi_sweep wbmppi_safety)
 
 # LCM message types (lcm/*.lcm) -> C++ headers in the build tree, generated at build time.
 file(GLOB WBMPPI_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcm/*.lcm)
@@ -92,33 +98,25 @@ add_custom_command(OUTPUT ${WBMPPI_LCM_HEADERS}
 add_custom_target(wbmppi_lcmtypes DEPENDS ${WBMPPI_LCM_HEADERS})
 
 # The robot bridge: LCM messages, controller node and simulated robot node.
-add_library(wbmppi_bridge
-  src/bridge/messages.cc
-  src/bridge/controller_node.cc
-  src/bridge/sim_robot_node.cc
-)
+wbmppi_module(bridge
+  SOURCES src/bridge/messages.cc src/bridge/controller_node.cc src/bridge/sim_robot_node.cc
+  DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
-target_include_directories(wbmppi_bridge PUBLIC include ${WBMPPI_LCM_DIR} ${LCM_INCLUDE_DIR})
-target_compile_options(wbmppi_bridge PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi_bridge PUBLIC wbmppi ${LCM_LIBRARY} PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(wbmppi_bridge PUBLIC ${WBMPPI_LCM_DIR} ${LCM_INCLUDE_DIR})
 
 # Headless rendering: MuJoCo's renderer on an OSMesa context (Debian libosmesa6-dev), ffmpeg.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 # The interactive viewer: GLFW (Debian libglfw3-dev) with the system OpenGL.
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
-add_library(wbmppi_render
-  src/render/offscreen_renderer.cc
-  src/render/video_writer.cc
-  src/render/run_video.cc
-)
-target_include_directories(wbmppi_render PUBLIC include)
-target_compile_options(wbmppi_render PRIVATE ${WBMPPI_WARNINGS})
-target_link_libraries(wbmppi_render PUBLIC wbmppi PRIVATE ${OSMESA_LIBRARY})
+wbmppi_module(render
+  SOURCES src/render/offscreen_renderer.cc src/render/video_writer.cc src/render/run_video.cc
+  DEPS wbmppi_plant wbmppi_run_config PRIVATE_DEPS ${OSMESA_LIBRARY})
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
-               apps/child_process.cc apps/plot_command.cc apps/view_command.cc)
+               apps/child_process.cc apps/process_pool.cc apps/plot_command.cc apps/view_command.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11 glfw

@@ -4,9 +4,9 @@
 
 #include "commands.h"
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/planner_benchmark.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/eval/planner_benchmark.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi::app {

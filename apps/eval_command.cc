@@ -14,6 +14,7 @@
 
 #include "child_process.h"
 #include "commands.h"
+#include "process_pool.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
 
@@ -31,8 +32,8 @@ struct Trial {
   bool done = false;
 };
 
-// Starts `wbmppi run` for one trial with its output redirected to DIR/stdout.txt.
-pid_t Start(const EvalOptions& o, const Trial& t, int threads) {
+// `wbmppi run` for one trial, its output redirected to DIR/stdout.txt.
+ChildJob Job(const EvalOptions& o, const Trial& t, int threads) {
   std::vector<std::string> args = {"run",       o.config,
                                    "--seed",    std::to_string(t.seed),
                                    "--threads", std::to_string(threads),
@@ -42,13 +43,18 @@ pid_t Start(const EvalOptions& o, const Trial& t, int threads) {
     args.push_back("--set");
     args.push_back(s);
   }
-  return SpawnSelf(args, (t.dir / "stdout.txt").string());
+  return {args, (t.dir / "stdout.txt").string()};
 }
 
 nlohmann::ordered_json TrialResult(const Trial& t) {
   nlohmann::ordered_json j;
   j["seed"] = t.seed;
   j["dir"] = t.dir.string();
+  if (!t.done) {  // never started (the evaluation was interrupted first)
+    j["status"] = "not run";
+    j["success"] = false;
+    return j;
+  }
   std::ifstream in(t.dir / "summary.json");
   const bool exited = WIFEXITED(t.status);
   j["exit_code"] = exited ? WEXITSTATUS(t.status) : -1;
@@ -100,35 +106,28 @@ int EvalCommand(const EvalOptions& o) {
                "wbmppi eval %s: %d trials (seeds %llu..%llu), %d jobs x %d thread(s) -> %s\n",
                o.config.c_str(), o.trials, static_cast<unsigned long long>(o.seed0),
                static_cast<unsigned long long>(o.seed0 + o.trials - 1), jobs, threads, out.c_str());
-  std::map<pid_t, int> running;
-  int next = 0, finished = 0, successes = 0;
+  int finished = 0, successes = 0;
   const bool tty = isatty(STDERR_FILENO);
-  while (finished < o.trials) {
-    while (next < o.trials && static_cast<int>(running.size()) < jobs) {
-      trials[next].pid = Start(o, trials[next], threads);
-      running[trials[next].pid] = next;
-      ++next;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    Trial& t = trials[it->second];
-    running.erase(it);
+  std::vector<ChildJob> children;
+  for (const Trial& t : trials) children.push_back(Job(o, t, threads));
+  auto finish = [&](std::size_t i, int status) {
+    Trial& t = trials[i];
     t.status = status;
     t.done = true;
     ++finished;
     if (TrialResult(t)["success"].get<bool>()) ++successes;
     if (tty)
       std::fprintf(stderr, "\r  %d/%d trials done, %d successes   ", finished, o.trials, successes);
-  }
+  };
+  const bool completed = RunChildren(children, jobs, nullptr, finish);
   if (tty) std::fprintf(stderr, "\n");
 
   nlohmann::ordered_json eval;
   eval["config"] = o.config;
   eval["overrides"] = o.sets;
   eval["trials"] = o.trials;
+  eval["finished"] = finished;
+  eval["interrupted"] = !completed;
   eval["successes"] = successes;
   eval["success_rate"] = o.trials ? static_cast<double>(successes) / o.trials : 0.0;
   eval["per_trial"] = nlohmann::ordered_json::array();
@@ -150,7 +149,7 @@ int EvalCommand(const EvalOptions& o) {
   std::printf("successes: %d/%d (%.0f %%)   eval: %s\n", successes, o.trials,
               100.0 * eval["success_rate"].get<double>(), (out / "eval.json").c_str());
   std::ofstream(out / "eval.json") << eval.dump(2) << "\n";
-  return 0;
+  return completed ? 0 : 130;
 }
 
 }  // namespace wbmppi::app

@@ -13,9 +13,9 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/loop/realtime_runner.h"
+#include "wbmppi/loop/sync_runner.h"
 #include "wbmppi/render/run_video.h"
-#include "wbmppi/sim/realtime_runner.h"
-#include "wbmppi/sim/sync_runner.h"
 
 namespace wbmppi::app {
 

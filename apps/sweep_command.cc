@@ -15,6 +15,7 @@
 
 #include "child_process.h"
 #include "commands.h"
+#include "process_pool.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/sweep/sweep_spec.h"
 
@@ -23,8 +24,6 @@ namespace wbmppi::app {
 namespace {
 
 namespace fs = std::filesystem;
-std::atomic<bool> g_interrupted{false};
-void OnSignal(int) { g_interrupted.store(true); }
 
 std::vector<std::string> RunArgs(const SweepRun& r, const fs::path& dir) {
   std::vector<std::string> a = {"run",       r.config, "--seed", std::to_string(r.seed),
@@ -165,36 +164,22 @@ int SweepCommand(const SweepOptions& o) {
   std::fprintf(
       stderr, "wbmppi sweep %s: %zu runs, %zu finished before, %zu to run on %d jobs -> %s\n",
       o.sweep.c_str(), runs.size(), runs.size() - todo.size(), todo.size(), jobs, out.c_str());
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  std::map<pid_t, const SweepRun*> running;
-  std::size_t next = 0, done = 0, failed = 0;
-  while (done < todo.size()) {
-    while (!g_interrupted && next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const SweepRun& r = *todo[next++];
-      const fs::path dir = out / "runs" / r.id;
-      fs::remove_all(dir);
-      fs::create_directories(dir);
-      running[SpawnSelf(RunArgs(r, dir), (dir / "stdout.txt").string())] = &r;
-    }
-    if (running.empty()) break;
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) {
-        if (g_interrupted)
-          for (const auto& [p, r] : running) kill(p, SIGTERM);
-        continue;
-      }
-      break;
-    }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
+  std::vector<ChildJob> children;
+  for (const SweepRun* r : todo) {
+    const fs::path dir = out / "runs" / r->id;
+    children.push_back({RunArgs(*r, dir), (dir / "stdout.txt").string()});
+  }
+  std::size_t done = 0, failed = 0;
+  auto start = [&](std::size_t i) {
+    const fs::path dir = out / "runs" / todo[i]->id;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  };
+  auto finish = [&](std::size_t i, int) {
     nlohmann::json s;
-    if (!Finished(out / "runs" / it->second->id, &s)) ++failed;
-    running.erase(it);
+    if (!Finished(out / "runs" / todo[i]->id, &s)) ++failed;
     ++done;
     WriteCsv(spec, runs, out);
     if (tty) {
@@ -206,12 +191,13 @@ int SweepCommand(const SweepOptions& o) {
                    todo.size(), Duration(el).c_str(),
                    Duration(el / done * (todo.size() - done)).c_str());
     }
-  }
+  };
+  const bool completed = RunChildren(children, jobs, start, finish);
   if (tty) std::fprintf(stderr, "\n");
   const int rows = WriteCsv(spec, runs, out);
   std::printf("sweep: %d/%zu runs finished (%zu failed this time)  results: %s\n", rows,
               runs.size(), failed, (out / "results.csv").c_str());
-  if (g_interrupted) return 130;
+  if (!completed) return 130;
   return rows == static_cast<int>(runs.size()) ? 0 : 1;
 }
 

@@ -15,8 +15,8 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/live_session.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/loop/live_session.h"
+#include "wbmppi/plant/scene.h"
 
 namespace wbmppi::app {
 

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 int main(int argc, char** argv) {
   using namespace wbmppi::app;
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
   send_cmd->add_option("--url", send_url, "LCM URL (default bridge.url's default)");
 
   CLI11_PARSE(app, argc, argv);
+  wbmppi::QuietMujocoWarnings();  // the plant reports its own warnings (summary.json)
   try {
     if (run_cmd->parsed()) return RunCommand(run);
     if (render_cmd->parsed()) return RenderCommand(render_dir, render_video, render_sets);

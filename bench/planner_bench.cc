@@ -8,7 +8,7 @@
 
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/thread_pool.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {

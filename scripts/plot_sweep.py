@@ -4,7 +4,10 @@
 One panel per results.csv. An interpolation sweep gives paper Fig. 5 style bars (mean +- std of the
 closed-loop cost per interpolation, grouped by task); any other sweep gives a Fig. 6 style curve
 (mean +- std against the swept parameter, one line per plant engine, the base config's value as a
-dashed line, read from sweep.json beside the CSV). Prints the numbers it plots.
+dashed line, read from sweep.json beside the CSV). Falls are shown: each bar is labelled with the
+runs that fell, and curve points where a run fell are ringed in red with the count beside them (a
+fallen run is charged its fallen state's cost for every stage it did not run, so it never scores
+below a run that stayed up). Prints the numbers it plots.
 """
 import argparse
 import csv
@@ -66,18 +69,25 @@ def bars(ax, rows, key, path):
         r.setdefault("task", "task")
     present = [v for v in INTERPOLATION_ORDER if any(r[key] == v for r in rows)]
     width = 0.8 / max(1, len(present))
-    print(f"# {path}: closed-loop cost, mean +- std (n), success rate")
+    print(f"# {path}: closed-loop cost, mean +- std (n), success rate, falls")
     for i, interp in enumerate(present):
-        means, stds = [], []
+        means, stds, falls = [], [], []
         for t in tasks:
             sel = [r for r in rows if r["task"] == t and r[key] == interp]
             m, s = stats([float(r["cost"]) for r in sel]) if sel else (math.nan, 0)
             ok = sum(int(r["success"]) for r in sel)
-            print(f"{t:>8} {interp:>7}: {m:10.1f} +- {s:8.1f} ({len(sel)})  success {ok}/{len(sel)}")
+            fell = sum(int(r["fell"]) for r in sel)
+            print(f"{t:>8} {interp:>7}: {m:10.1f} +- {s:8.1f} ({len(sel)})  success {ok}/{len(sel)}"
+                  f"  fell {fell}/{len(sel)}")
             means.append(m)
             stds.append(s)
+            falls.append((fell, len(sel)))
         xs = [j + (i - (len(present) - 1) / 2) * width for j in range(len(tasks))]
         ax.bar(xs, means, width, yerr=stds, capsize=3, label=interp)
+        for x, m, (fell, n) in zip(xs, means, falls):
+            if fell:
+                ax.annotate(f"{fell}/{n} fell", (x, m), ha="center", va="bottom", fontsize=7,
+                            color="red", rotation=90)
     ax.set_xticks(range(len(tasks)))
     ax.set_xticklabels(tasks)
     ax.set_ylabel("closed-loop cost")
@@ -92,15 +102,23 @@ def curve(ax, rows, keys, meta, path):
         plant = " ".join([series[0]] + [f"{k}={v}" for k, v in zip(others, series[1:])])
         by = group(sel, key)
         xs = sorted(by, key=lambda v: float(v[0]))
-        ms, ss = [], []
+        ms, ss, fl = [], [], []
         for x in xs:
             m, s = stats([float(r["cost"]) for r in by[x]])
             ok = sum(int(r["success"]) for r in by[x])
-            print(f"{plant:>7} {key}={x[0]:>6}: {m:10.1f} +- {s:8.1f} ({len(by[x])})  success {ok}/{len(by[x])}")
+            fell = sum(int(r["fell"]) for r in by[x])
+            print(f"{plant:>7} {key}={x[0]:>6}: {m:10.1f} +- {s:8.1f} ({len(by[x])})  success {ok}/{len(by[x])}"
+                  f"  fell {fell}/{len(by[x])}")
             ms.append(m)
             ss.append(s)
+            fl.append(fell)
         xv = [float(x[0]) for x in xs]
         ax.errorbar(xv, ms, yerr=ss, marker="o", capsize=3, label=plant)
+        for x, m, fell in zip(xv, ms, fl):
+            if fell:
+                ax.scatter([x], [m], s=120, facecolors="none", edgecolors="red", zorder=3)
+                ax.annotate(f"{fell} fell", (x, m), fontsize=7, color="red",
+                            textcoords="offset points", xytext=(6, 6))
         best = xv[ms.index(min(ms))]
         print(f"{plant:>7} minimum mean cost at {key}={best:g}")
     default = meta.get("defaults", {}).get(key, {})

@@ -183,8 +183,11 @@ TEST_F(BridgeTest, DampCommandDampsAndStopEndsTheController) {
 }
 
 TEST_F(BridgeTest, BoxPushSucceedsAcrossTwoProcesses) {
-  // Real time on 2 cores plans at ~45 Hz (synchronous runs at 100 Hz push in ~4 s): allow 20 s.
-  const std::vector<std::string> sets = {"run.duration_s=20"};
+  // Real time on 2 cores plans at ~45 Hz (synchronous runs at 100 Hz push in ~4 s). The run stops
+  // at success (stop_on_success), so the 30 s allowed cost time only on a machine that plans at
+  // half that rate or less (measured: another process on one of the two cores left the box at
+  // 0.38 m after 20 s).
+  const std::vector<std::string> sets = {"run.duration_s=30"};
   const Result r = RunPair("box_push_forward.yaml", sets, sets);
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);

@@ -104,6 +104,29 @@ TEST(CliTest, RunWritesConfigLogAndSummary) {
   fs::remove_all(dir);
 }
 
+TEST(CliTest, InterruptedEvalKeepsItsFinishedTrialsInEvalJson) {
+  // eval and sweep share one process pool: an interrupt stops new trials, ends the running one
+  // cleanly and still writes eval.json with every trial that finished.
+  const std::string dir = TempDir("eval_sigint");
+  fs::remove_all(dir);
+  const std::string cmd = std::string(WBMPPI_CLI) + " eval " + kWalk +
+                          " --trials 6 --jobs 1 --set run.duration_s=0.3 --out " + dir +
+                          " > /dev/null 2>&1 & pid=$!; i=0; while [ ! -s " + dir +
+                          "/trial_2/summary.json ] && [ $i -lt 1200 ]; do sleep 0.05; i=$((i+1)); "
+                          "done; kill -INT $pid; wait $pid";
+  const int status = std::system(("bash -c '" + cmd + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream in(dir + "/eval.json");
+  ASSERT_TRUE(in.good());
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_GE(j["finished"].get<int>(), 2);  // seeds 1 and 2 had finished before the interrupt
+  EXPECT_LT(j["finished"].get<int>(), 6);
+  EXPECT_EQ(j["per_trial"][0]["status"], "ok");
+  EXPECT_EQ(j["per_trial"][5]["status"], "not run");
+  fs::remove_all(dir);
+}
+
 TEST(CliTest, InterruptKeepsTheLogAndWritesASummary) {
   const std::string dir = TempDir("sigint");
   fs::remove_all(dir);

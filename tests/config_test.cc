@@ -6,7 +6,7 @@
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/loop/sync_runner.h"
 
 namespace wbmppi {
 namespace {
@@ -61,6 +61,18 @@ TEST(ConfigTest, ResolvedConfigRoundTrips) {
   EXPECT_EQ(ToYaml(a), ToYaml(b));
   EXPECT_DOUBLE_EQ(b.planner.lambda, 0.2);
   std::remove(path.c_str());
+}
+
+TEST(ConfigTest, ResolvedDoublesAreTheShortestTextThatReadsBack) {
+  // 0.1 used to be written as 0.10000000000000001.
+  const RunConfig a = LoadRunConfig(kWalk, {"planner.lambda=0.1", "planner.sigma=[0.06,0.2,0.2]"});
+  const std::string yaml = ToYaml(a);
+  EXPECT_NE(yaml.find("lambda: 0.1\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("sigma: [0.06, 0.2, 0.2]"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("0000000000"), std::string::npos) << yaml;
+  for (double x : {0.1, 1.0 / 3.0, 2e5, 1e-9, -0.0125, 1e300, 6.02214076e23})
+    EXPECT_EQ(std::stod(ShortestDouble(x)), x) << ShortestDouble(x);
+  EXPECT_EQ(ShortestDouble(0.1), "0.1");
 }
 
 TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {

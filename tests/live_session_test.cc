@@ -1,6 +1,6 @@
 // Live tuning: commands reach planner and task between iterations and change what the robot does;
 // pause and step. And `wbmppi view` under Xvfb, driven through the GUI's key handler.
-#include "wbmppi/sim/live_session.h"
+#include "wbmppi/loop/live_session.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -38,6 +38,52 @@ TEST(LiveSessionTest, CommandsChangeThePlannerAndTheTaskLive) {
   EXPECT_EQ(s.commands_applied, 5);
   Sleep(0.5);  // the rebuilt planner keeps planning
   EXPECT_GT(session.Snapshot().planning_hz, 5);
+  session.Stop();
+}
+
+// Waits (bounded: 30 s) until the plant runs a plan with `knots` knots whose last knot lies
+// `span` seconds after its start.
+bool PlantRuns(LiveSession& session, int knots, double span) {
+  auto there = [&] {
+    const LiveSnapshot s = session.Snapshot();
+    return s.plan_knots == knots && std::abs(s.plan_span_s - span) < 1e-12;
+  };
+  for (int i = 0; i < 3000 && !there(); ++i) Sleep(0.01);
+  return there();
+}
+
+TEST(LiveSessionTest, HorizonChangesReachThePlantWithTheirKnotTimes) {
+  // Direct mode: four longer horizons (the viewer's 'h' four times) used to overflow the plant's
+  // plan copy (segmentation fault); the plant must run the new plan with its own knot times.
+  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2", "planner.interpolation=direct"}));
+  session.Start();
+  for (int h : {45, 50, 55, 60}) session.SetHorizon(h);
+  session.WaitApplied();
+  EXPECT_EQ(session.Snapshot().horizon, 60);
+  EXPECT_TRUE(PlantRuns(session, 60, 59 * 0.01));
+  EXPECT_EQ(session.Snapshot().rejected, 0);
+  session.Stop();
+}
+
+TEST(LiveSessionTest, InvalidLiveChangesAreRejectedWithAMessage) {
+  // Cubic: shortening the horizon step by step ('H' twelve times) used to reach 1 and abort the
+  // process from the planner thread. Out-of-range values change nothing and say why.
+  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
+  session.Start();
+  for (int h = 35; h >= -20; h -= 5) session.SetHorizon(h);
+  session.ScaleLambda(-1.0);
+  session.ScaleSigma(0.0);
+  session.SetSamples(0);
+  session.ScaleWeight(99, 2.0);
+  session.WaitApplied();
+  const LiveSnapshot s = session.Snapshot();
+  EXPECT_EQ(s.horizon, 5);       // 35, 30, ..., 5 applied; 0 and below rejected
+  EXPECT_EQ(s.rejected, 5 + 4);  // 0, -5, -10, -15, -20 and the four bad factors/values
+  EXPECT_NE(s.message.find("term"), std::string::npos) << s.message;
+  EXPECT_DOUBLE_EQ(s.lambda, 0.1);
+  EXPECT_EQ(s.samples, 30);
+  EXPECT_TRUE(PlantRuns(session, 4, 4 * 0.01));  // K 4 over steps 0 .. T-1 = 4
+  session.Check();  // the planner thread is still running: nothing to rethrow
   session.Stop();
 }
 

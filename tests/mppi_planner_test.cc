@@ -253,6 +253,24 @@ TEST(MppiPlannerTest, NonFiniteCostsKeepThePreviousPlan) {
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(planner.plan().knot_values()[j], 0.3, 1e-12);
 }
 
+void RecordWarning(const char*) {}
+
+TEST(MppiPlannerTest, LeavesMujocosWarningHandlerAlone) {
+  // Building planners (the viewer rebuilds them on its planner thread) must not write the
+  // process-wide handler: that silenced the plant's warnings and raced with other threads.
+  void (*const before)(const char*) = mju_user_warning;
+  mju_user_warning = RecordWarning;
+  {
+    ModelPtr m = testing::SliderModel();
+    SliderTask task(0.0);
+    MppiPlanner planner(m.get(), SliderConfig(), task);
+    const double q = 0, v = 0;
+    planner.Iterate(&q, &v, 0.0);
+  }
+  EXPECT_EQ(mju_user_warning, &RecordWarning);
+  mju_user_warning = before;
+}
+
 TEST(MppiPlannerTest, SigmaMustMatchTheActuators) {
   ModelPtr m = testing::SliderModel();
   SliderTask task(0.0);
@@ -320,6 +338,66 @@ TEST(MppiPlannerTest, NoHeapAllocationInAPlanningIteration) {
       allocations = counter.count();
     }
     EXPECT_EQ(allocations, 0);
+  }
+}
+
+TEST(MppiPlannerTest, PiecewiseConstantWarmStartShiftsByWholeKnotsAtAccumulatedPlantTimes) {
+  // Direct and zero-order-hold plans re-planned every 0.01 s at plant times summed from 0.002 s
+  // steps (as the runners do): each iteration must move every knot value one knot period earlier.
+  // Before the knot-time tolerance about three knots in four kept their old value.
+  for (auto interp : {Interpolation::kDirect, Interpolation::kZero}) {
+    ModelPtr m = testing::SliderModel();
+    SliderTask task(0.0);
+    MppiConfig c = SliderConfig();
+    c.sigma = {0.0};
+    c.interpolation = interp;
+    c.dt = 0.01;
+    c.horizon = 40;
+    c.knots = 40;   // zero order hold with one knot per step: the same layout as direct
+    c.samples = 1;  // the update is then the nominal itself, exactly (weight 1)
+    MppiPlanner planner(m.get(), c, task);
+    const int k = planner.plan().knots();
+    ASSERT_EQ(k, 40);
+    double* v = const_cast<double*>(planner.plan().knot_values());
+    for (int j = 0; j < k; ++j) v[j] = -0.9 + 0.04 * j;  // distinct values, within [-1, 1]
+    double t = 0;
+    std::vector<double> before(v, v + k);
+    int unshifted = 0;
+    for (int it = 1; it <= 50; ++it) {
+      for (int s = 0; s < 5; ++s) t += 0.002;
+      const double q = 0, vel = 0;
+      planner.Iterate(&q, &vel, t);
+      const double* now = planner.plan().knot_values();
+      for (int j = 0; j + 1 < k; ++j) unshifted += now[j] != before[j + 1];
+      EXPECT_EQ(now[k - 1], before[k - 1]);  // past the horizon the last value is held
+      before.assign(now, now + k);
+    }
+    EXPECT_EQ(unshifted, 0) << (interp == Interpolation::kDirect ? "direct" : "zero");
+  }
+}
+
+TEST(MppiPlannerTest, ZeroOrderHoldGivesEveryKnotAnEqualShareOfTheHorizon) {
+  // K knots over T steps: every knot drives floor(T/K) or ceil(T/K) rollout steps. Before, with
+  // knots spread over 0 .. (T-1) dt, the last of 4 knots drove 1 of 40 steps (and none for T = 10,
+  // 20 or 100, its time rounding above the last step's).
+  for (int horizon : {10, 20, 37, 40, 100}) {
+    for (int knots : {1, 2, 3, 4, 7}) {
+      MppiConfig c = SliderConfig();
+      c.interpolation = Interpolation::kZero;
+      c.horizon = horizon;
+      c.knots = knots;
+      const SplineBasis basis(Interpolation::kZero, KnotTimes(c));
+      std::vector<int> steps(knots, 0);
+      std::vector<double> w(knots);
+      for (int s = 0; s < horizon; ++s) {
+        basis.Weights(s * c.dt, w.data());
+        for (int j = 0; j < knots; ++j) steps[j] += w[j] == 1.0;
+      }
+      for (int j = 0; j < knots; ++j) {
+        EXPECT_GE(steps[j], horizon / knots) << "T " << horizon << " K " << knots << " knot " << j;
+        EXPECT_LE(steps[j], (horizon + knots - 1) / knots) << "T " << horizon << " K " << knots;
+      }
+    }
   }
 }
 

@@ -1,7 +1,9 @@
 // The plant's PD path used by the robot bridge: same physics as the plan path for the same gains.
-#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/plant/mujoco_plant.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/interpolation.h"
@@ -10,6 +12,22 @@ namespace wbmppi {
 namespace {
 
 const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+TEST(MujocoPlantTest, ReportsItsOwnMujocoWarnings) {
+  // The planner no longer silences MuJoCo's warnings process-wide: the plant counts its own from
+  // mjData::warning, whatever handler the program installed.
+  const RunConfig config = LoadRunConfig(kWalk);
+  MujocoPlant p(config);
+  const SplineBasis basis(Interpolation::kZero, {0.0});
+  Plan plan(basis, p.model()->nu);
+  std::copy(p.data()->ctrl, p.data()->ctrl + p.model()->nu, plan.knot_values());
+  for (int k = 0; k < 10; ++k) p.Step(plan);
+  EXPECT_EQ(p.warnings(), 0);
+  const_cast<mjData*>(p.data())->qvel[0] = std::nan("");  // MuJoCo resets and warns: bad QVEL
+  p.Step(plan);
+  EXPECT_EQ(p.warnings(), 1);
+  EXPECT_NE(p.first_warning().find("QVEL"), std::string::npos) << p.first_warning();
+}
 
 TEST(MujocoPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
   const RunConfig config = LoadRunConfig(kWalk);

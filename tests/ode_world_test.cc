@@ -1,5 +1,5 @@
 // The ODE plant against MuJoCo: passive dynamics, joint conventions, supported geometry.
-#include "wbmppi/sim/ode_world.h"
+#include "wbmppi/plant/ode_world.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/mujoco_plant.h"
 
 namespace wbmppi {
 namespace {
@@ -38,7 +38,6 @@ TEST(OdeWorldTest, DroppedRobotSettlesToMujocosStandingHeight) {
     mj_step(m.get(), mj.get());
     ode.Step(m.get(), od.get());
   }
-  std::printf("settled trunk height: ODE %.4f m, MuJoCo %.4f m\n", od->qpos[2], mj->qpos[2]);
   // Settled: at rest, upright, standing on its feet (a fall would be 10+ cm lower).
   EXPECT_LT(std::abs(od->qvel[2]), 1e-2);
   EXPECT_GT(od->qpos[3], 0.999);

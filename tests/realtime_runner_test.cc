@@ -1,13 +1,16 @@
 // Real-time mode: thread hand-over (run under TSan by scripts/sanitize.sh thread) and loop sanity.
 // No timing assertions: how fast the planner runs depends on the machine.
-#include "wbmppi/sim/realtime_runner.h"
+#include "wbmppi/loop/realtime_runner.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/triple_buffer.h"
+#include "wbmppi/loop/planner_thread.h"
+#include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/triple_buffer.h"
 
 namespace wbmppi {
 namespace {
@@ -38,18 +41,66 @@ TEST(TripleBufferTest, ReaderSeesOnlyWholeValuesInOrderAndTheLastOne) {
   EXPECT_FALSE(buffer.Fetch());  // nothing new after the last value was taken
 }
 
-TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyWithoutFalling) {
-  // One second of standing then trotting, with the planner on one thread beside the plant thread.
+const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+TEST(PlannerThreadTest, PublishesExactlyThePlanThePlannerComputesFromTheNewestState) {
+  // The thread's plan for a state must be bit for bit what the same planner computes from that
+  // state synchronously (same seed, first iteration): the hand-over carries the planner's output.
+  RunConfig config = LoadRunConfig(kWalk, {"planner.threads=1"});
+  MujocoPlant plant(config);
+  PlanningStack threaded = BuildPlanningStack(config, plant);
+  PlanningStack reference = BuildPlanningStack(config, plant);
+  StateSample x;
+  x.time = plant.time();
+  x.qpos.assign(plant.data()->qpos, plant.data()->qpos + plant.model()->nq);
+  x.qvel.assign(plant.data()->qvel, plant.data()->qvel + plant.model()->nv);
+  x.epoch = 0;  // idle until the state below is published
+  PlannerThread thread(*threaded.planner, *threaded.task, config.planner.rate_hz, x);
+  thread.Start();
+  x.epoch = 1;
+  thread.states().back() = x;
+  thread.states().Publish();
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!thread.plans().Fetch() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  thread.Stop();
+  const PlanSample& p = thread.plans().front();
+  ASSERT_GE(p.iteration, 0) << "no plan within 30 s";
+  EXPECT_EQ(p.epoch, 1);
+  // Every iteration of the thread planned from x (no newer state came): as many from x here.
+  PlanSample expected(reference.planner->plan());
+  for (long i = 0; i <= p.iteration; ++i)
+    PlanStep(*reference.task, *reference.planner, x.qpos.data(), x.qvel.data(), x.time, &expected);
+  const int values = p.plan.knots() * p.plan.nu();
+  for (int i = 0; i < values; ++i)
+    EXPECT_EQ(p.plan.knot_values()[i], expected.plan.knot_values()[i]);
+  EXPECT_EQ(p.cost_nominal, expected.cost_nominal);
+}
+
+TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyAndWalksTowardTheGoal) {
+  // 2.5 s of wall-clock time: 0.3 s standing, then trotting at 0.4 m/s toward (1, 0), with the
+  // planner on one thread beside the plant thread. A plant that never received the planner's
+  // plans would hold the start pose 1 m from the goal; 0.3 m of progress needs working plans.
   RunConfig config =
-      LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
-                    {"run.duration_s=1.0", "planner.threads=1", "run.realtime=true"});
+      LoadRunConfig(kWalk, {"run.duration_s=2.5", "planner.threads=1", "run.realtime=true"});
   RealtimeRunner runner(config);
   const RunSummary s = runner.Run();
   ASSERT_TRUE(s.realtime.has_value());
   EXPECT_GE(s.iterations, 1);
   EXPECT_GT(s.realtime->latency_ms_p50, 0.0);
   EXPECT_LE(s.realtime->overruns, s.iterations);
-  EXPECT_NEAR(s.sim_time_s, 1.0, 0.02);
+  EXPECT_NEAR(s.sim_time_s, 2.5, 0.02);
+  EXPECT_FALSE(s.fell);
+  EXPECT_LT(s.final_position_error_m, 0.7);
+}
+
+TEST(RealtimeRunnerTest, EstimatorInTheLoopPlansFromTheEstimate) {
+  RunConfig config = LoadRunConfig(kWalk, {"run.duration_s=1.0", "planner.threads=1",
+                                           "run.realtime=true", "estimator.enabled=true"});
+  RealtimeRunner runner(config);
+  const RunSummary s = runner.Run();
+  ASSERT_TRUE(s.estimation.has_value());
+  EXPECT_LT(s.estimation->position_rms_m, 0.02);  // mocap noise 0.5 mm: the EKF tracks the truth
   EXPECT_FALSE(s.fell);
 }
 

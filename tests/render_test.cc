@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/render/offscreen_renderer.h"
-#include "wbmppi/sim/mujoco_model.h"
 
 namespace wbmppi {
 namespace {

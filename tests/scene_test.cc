@@ -1,4 +1,4 @@
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/scene.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 
 #include "alloc_counter.h"
 #include "wbmppi/estimation/sensors.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
 namespace {

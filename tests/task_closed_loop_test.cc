@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/loop/sync_runner.h"
 
 namespace wbmppi {
 namespace {
@@ -35,12 +35,14 @@ TEST(TaskClosedLoopTest, BoxPushToTheSideDiffersFromTheDefault) {
   EXPECT_LE(*s.box_min_error_m, 1.25 - 0.3);
 }
 
-TEST(TaskClosedLoopTest, BoxClimbGetsTheFrontLegsOntoTheBox) {
-  // Standing trunk height is 0.27 m; with the front feet on the 0.24 m box the trunk rises above
-  // 0.40 m.
+TEST(TaskClosedLoopTest, BoxClimbStandsOnTheBoxWithinFiveSeconds) {
+  // Standing trunk height is 0.27 m; on flat ground the legs stretched straight reach about
+  // 0.41 m, and with only the front feet on the 0.24 m box the pitched trunk's centre stays near
+  // (0.27 + 0.51) / 2 = 0.39 m. Above 0.45 m (box_climb.yaml's require_height) the trunk stands
+  // over the box with its feet on it: 0.24 m + 0.27 m = 0.51 m when all four are up.
   const RunSummary s = RunFor("box_climb.yaml", {"run.duration_s=5"});
   EXPECT_FALSE(s.fell);
-  EXPECT_GT(s.max_height_m, 0.40);
+  EXPECT_GT(s.max_height_m, 0.45);
 }
 
 TEST(TaskClosedLoopTest, RoughTerrainWalkMakesProgress) {

@@ -9,6 +9,9 @@ namespace wbmppi::testing {
 
 namespace {
 
+// As the wbmppi command does at start: rollouts that diverge print nothing.
+[[maybe_unused]] const bool kQuiet = (QuietMujocoWarnings(), true);
+
 ModelPtr FromString(const std::string& xml, const std::string& name) {
   const std::string path = "/tmp/wbmppi_test_" + name + "_" + std::to_string(getpid()) + ".xml";
   std::ofstream(path) << xml;

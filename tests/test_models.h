@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/task/task.h"
 
 namespace wbmppi::testing {

@@ -3,10 +3,35 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <thread>
 #include <vector>
 
 namespace wbmppi {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kDeadline = std::chrono::seconds(20);  // far above any correct run (milliseconds)
+
+// Runs `fn` on its own thread; if it has not returned by the deadline (a deadlocked pool), reports
+// the failure and ends the test program, instead of hanging until ctest's timeout.
+template <class Fn>
+void WithinDeadline(const char* what, Fn fn) {
+  std::promise<void> done;
+  std::future<void> finished = done.get_future();
+  std::thread([&fn, &done] {
+    fn();
+    done.set_value();
+  }).detach();
+  if (finished.wait_for(kDeadline) == std::future_status::ready) return;
+  std::fprintf(stderr, "FAILED: %s did not finish within %lld s (deadlock?)\n", what,
+               static_cast<long long>(kDeadline.count()));
+  std::fflush(stderr);
+  std::_Exit(1);
+}
 
 TEST(ThreadPoolTest, EveryIndexRunsExactlyOnce) {
   for (int size : {1, 2, 4}) {
@@ -19,7 +44,7 @@ TEST(ThreadPoolTest, EveryIndexRunsExactlyOnce) {
         EXPECT_LT(worker, size);
         hits[i].fetch_add(1);
       };
-      pool.ParallelFor(97, body);
+      WithinDeadline("ParallelFor", [&] { pool.ParallelFor(97, body); });
       for (auto& h : hits) EXPECT_EQ(h.load(), 1);
     }
   }
@@ -30,7 +55,7 @@ TEST(ThreadPoolTest, ZeroCountAndZeroSize) {
   EXPECT_GE(pool.size(), 1);
   int calls = 0;
   auto body = [&](int, int) { ++calls; };
-  pool.ParallelFor(0, body);
+  WithinDeadline("ParallelFor(0)", [&] { pool.ParallelFor(0, body); });
   EXPECT_EQ(calls, 0);
 }
 
@@ -40,10 +65,10 @@ TEST(ThreadPoolTest, WorkersRunConcurrently) {
   std::atomic<int> arrived{0};
   auto body = [&](int, int) {
     arrived.fetch_add(1);
-    while (arrived.load() < 2) {
-    }
+    const auto give_up = Clock::now() + kDeadline;
+    while (arrived.load() < 2 && Clock::now() < give_up) std::this_thread::yield();
   };
-  pool.ParallelFor(2, body);
+  WithinDeadline("ParallelFor(2)", [&] { pool.ParallelFor(2, body); });
   EXPECT_EQ(arrived.load(), 2);
 }
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/loop/sync_runner.h"
 
 namespace wbmppi {
 namespace {
@@ -22,7 +22,40 @@ void ExpectWalksOneMetre(const std::vector<std::string>& sets) {
   EXPECT_TRUE(s.success);
   EXPECT_EQ(s.phases_reached, 3);  // standing phase at the goal
   ASSERT_TRUE(s.closed_loop_cost.has_value());
-  EXPECT_GT(*s.closed_loop_cost, 0);
+  // Against a baseline that does not plan: one noise-free sample keeps the start plan, so the
+  // robot holds its home pose 1 m from the goal. Its closed-loop cost (same terms, same stages)
+  // is dominated by the base_position term, 300 per metre per stage; walking to the goal must
+  // cost well under half of it.
+  std::vector<std::string> hold = all;
+  hold.insert(hold.end(), {"planner.samples=1", "planner.sigma=[0]"});
+  SyncRunner baseline(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml", hold));
+  const RunSummary b = baseline.Run();
+  ASSERT_TRUE(b.closed_loop_cost.has_value());
+  EXPECT_GT(b.final_position_error_m, 0.9);  // the baseline really stood still
+  EXPECT_LT(*s.closed_loop_cost, 0.5 * *b.closed_loop_cost)
+      << "planned " << *s.closed_loop_cost << ", holding the home pose " << *b.closed_loop_cost;
+}
+
+TEST(WalkClosedLoopTest, AFallNeverScoresBelowARunThatStaysUp) {
+  // The box climb: a 300 N lateral shove for 0.2 s (60 N s on a 12 kg robot) at 0.5 s knocks the
+  // robot over at about 0.74 s; with stop_on_fall the run ends there. Summing only the stages it
+  // ran gave 5.5e4, below the 2.2e5 of the clean 4 s climb (measured); now every stage it did not
+  // run costs its fallen state's stage cost.
+  const std::string walk = std::string(WBMPPI_SOURCE_DIR) + "/configs/box_climb.yaml";
+  const std::vector<std::string> base = {"run.duration_s=4", "planner.threads=2",
+                                         "run.stop_on_fall=true"};
+  SyncRunner clean(LoadRunConfig(walk, base));
+  const RunSummary c = clean.Run();
+  std::vector<std::string> shove = base;
+  shove.insert(shove.end(), {"run.push.enabled=true", "run.push.start_s=0.5",
+                             "run.push.duration_s=0.2", "run.push.force=[0,300,0]"});
+  SyncRunner pushed(LoadRunConfig(walk, shove));
+  const RunSummary f = pushed.Run();
+  ASSERT_FALSE(c.fell);
+  ASSERT_TRUE(f.fell);
+  EXPECT_LT(f.sim_time_s, 2.0);
+  ASSERT_TRUE(c.closed_loop_cost && f.closed_loop_cost);
+  EXPECT_GT(*f.closed_loop_cost, *c.closed_loop_cost);
 }
 
 TEST(WalkClosedLoopTest, ReachesOneMetreWithinFourSecondsWithoutFalling) {

@@ -6,8 +6,8 @@
 
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/scene.h"
 #include "wbmppi/task/goal_sequence.h"
 
 namespace wbmppi {

@@ -15,11 +15,11 @@
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/loop/planner_thread.h"
+#include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
-#include "wbmppi/sim/planning_stack.h"
 
 namespace wbmppi {
 

@@ -11,13 +11,13 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/sensors.h"
+#include "wbmppi/eval/run_monitor.h"
+#include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/planner/noise.h"
+#include "wbmppi/plant/mujoco_plant.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
-#include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/planning_stack.h"
-#include "wbmppi/sim/run_monitor.h"
 
 namespace wbmppi {
 

@@ -194,7 +194,6 @@ void StateEstimator::Update(const SensorSample& s, double dt) {
         P_.block<3, 3>(3, 6).setZero();
         P_.block<3, 3>(6, 3).setZero();
         mocap_rejected_in_row_ = 0;
-        ++resets_;
       }
     }
     if (layout_.object_qpos >= 0) {

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "wbmppi/sim/pacer.h"
+#include "wbmppi/loop/pacer.h"
 
 namespace wbmppi {
 

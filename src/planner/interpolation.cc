@@ -106,9 +106,14 @@ void SplineBasis::Weights(double t, double* w) const {
   const int s = Segment(tc);
   switch (interpolation_) {
     case Interpolation::kDirect:
-    case Interpolation::kZero:
-      w[tc >= times_.back() ? k - 1 : s] = 1;
+    case Interpolation::kZero: {
+      // The latest knot at or before t, with times within kKnotTimeTolerance of a knot counted as
+      // at it: plant time accumulates in small steps and lands a hair below a knot as often as on
+      // it.
+      const auto it = std::upper_bound(times_.begin(), times_.end(), tc + kKnotTimeTolerance);
+      w[std::max(0, static_cast<int>(it - times_.begin()) - 1)] = 1;
       return;
+    }
     case Interpolation::kLinear: {
       const double a = (tc - times_[s]) / (times_[s + 1] - times_[s]);
       w[s] = 1 - a;

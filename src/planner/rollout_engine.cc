@@ -11,8 +11,6 @@ namespace wbmppi {
 
 namespace {
 
-void SilentWarning(const char*) {}
-
 // Copies the dynamic state needed to reproduce a step exactly (warm start included).
 void CopyState(const mjModel* m, const mjData* src, mjData* dst) {
   dst->time = src->time;
@@ -41,11 +39,22 @@ bool Diverged(const mjModel* m, const mjData* d) {
 }  // namespace
 
 std::vector<double> KnotTimes(const MppiConfig& c) {
-  const bool direct = c.interpolation == Interpolation::kDirect;
-  const int k = direct ? c.horizon : c.knots;
+  const int k = c.interpolation == Interpolation::kDirect ? c.horizon : c.knots;
   std::vector<double> t(k, 0.0);
-  for (int j = 0; j < k; ++j)
-    t[j] = direct ? j * c.dt : (k == 1 ? 0.0 : j * (c.horizon - 1) * c.dt / (k - 1));
+  for (int j = 0; j < k; ++j) {
+    switch (c.interpolation) {
+      case Interpolation::kDirect:  // one knot per step
+        t[j] = j * c.dt;
+        break;
+      case Interpolation::kZero:  // each knot holds an equal share of the T steps
+        t[j] = j * c.horizon * c.dt / k;
+        break;
+      case Interpolation::kLinear:  // the first knot at step 0, the last at step T-1
+      case Interpolation::kCubic:
+        t[j] = k == 1 ? 0.0 : j * (c.horizon - 1) * c.dt / (k - 1);
+        break;
+    }
+  }
   return t;
 }
 
@@ -67,9 +76,6 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
       basis_(config.interpolation, KnotTimes(config)),
       pool_(config.threads) {
   if (!model) throw ConfigError("planner: no model");
-  // Divergence is detected from mjData warning counters; the default handler would print and write
-  // MUJOCO_LOG.TXT from inside rollouts.
-  mju_user_warning = SilentWarning;
   nu_ = model->nu;
   knots_ = basis_.knots();
   if (nu_ <= 0) throw ConfigError("planner: the model has no actuators");

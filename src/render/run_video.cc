@@ -10,7 +10,7 @@
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/run_log.h"
-#include "wbmppi/sim/run_summary.h"
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/eval/run_log.h"
+#include "wbmppi/eval/run_summary.h"
+#include "wbmppi/loop/sync_runner.h"
 
 namespace wbmppi {
 

@@ -9,10 +9,10 @@
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/plant/ode_world.h"
+#include "wbmppi/plant/scene.h"
 #include "wbmppi/render/video_config.h"
 #include "wbmppi/robot/robot_description.h"
-#include "wbmppi/sim/ode_world.h"
-#include "wbmppi/sim/scene.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {

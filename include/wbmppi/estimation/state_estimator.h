@@ -12,8 +12,8 @@
 
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/sensors.h"
+#include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/robot/robot_description.h"
-#include "wbmppi/sim/mujoco_model.h"
 
 namespace wbmppi {
 
@@ -79,7 +79,6 @@ class StateEstimator {
   const ErrorMatrix& covariance() const { return P_; }
   long rejected() const { return rejected_; }
   /// Number of times the pose was re-anchored to mocap.
-  long resets() const { return resets_; }
 
   /// Kalman update with measurement z, prediction h, Jacobian H (m x kErrorDim) and noise std;
   /// gated. Returns false (and counts a rejection) for non-finite or gated-out measurements.
@@ -103,7 +102,6 @@ class StateEstimator {
   Vec3 box_p_ = Vec3::Zero(), box_v_ = Vec3::Zero();
   double box_time_ = -1;
   long rejected_ = 0;
-  long resets_ = 0;
   int mocap_rejected_in_row_ = 0;
   Vec3 last_rejected_p_ = Vec3::Zero();
 };

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "wbmppi/loop/control_step.h"
+#include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/planner/planner.h"
-#include "wbmppi/sim/triple_buffer.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {

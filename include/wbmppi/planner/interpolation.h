@@ -10,10 +10,16 @@
 
 namespace wbmppi {
 
+/// Times closer than this to a knot count as at the knot for the piecewise-constant schemes [s]
+/// (direct, zero): far above the rounding of a time summed from a million plant steps (~1e-10 s),
+/// far below any step (1e-4 s or more).
+inline constexpr double kKnotTimeTolerance = 1e-9;
+
 /// How controls between knots are obtained (SPEC S4).
 enum class Interpolation {
   kDirect,  ///< one knot per planning step, held for that step (no spline; i.i.d. noise per step)
-  kZero,    ///< zero-order hold: the value of the latest knot at or before t
+  kZero,  ///< zero-order hold: the value of the latest knot at or before t; K knots hold T/K steps
+          ///< each (knot j at j T dt / K)
   kLinear,  ///< piecewise linear between knots
   kCubic,   ///< cubic spline through the knots with not-a-knot end conditions; for 4 knots this is
             ///< the single cubic polynomial through them, for 2 knots a line, for 3 a parabola

@@ -20,7 +20,7 @@ struct MppiConfig {
   int samples = 30;  ///< N, rollouts per iteration (sample 0 is the noise-free nominal)
   int horizon = 40;  ///< T, steps per rollout
   double dt = 0.01;  ///< planning model timestep [s]; overrides the model's own
-  int knots = 4;     ///< K, spline knots evenly spaced over steps 0..T-1 (ignored for direct)
+  int knots = 4;     ///< K, spline knots (ignored for direct; see KnotTimes for their placement)
   Interpolation interpolation = Interpolation::kCubic;
   /// Noise std per actuator [rad]: either 3 values (hip, thigh, calf; repeated per leg), or one per
   /// actuator.

@@ -16,8 +16,10 @@
 
 namespace wbmppi {
 
-/// The knot times (relative to a plan's start, [s]) of a sampling config: K knots evenly spaced
-/// over steps 0 .. T-1, or one knot per step for direct interpolation.
+/// The knot times (relative to a plan's start, [s]) of a sampling config: linear and cubic put K
+/// knots evenly over steps 0 .. T-1 (the first at the start, the last at the final step); zero
+/// order hold puts knot j at j T dt / K, so each knot holds T/K steps (rounded: every knot at least
+/// floor(T/K)); direct has one knot per step.
 std::vector<double> KnotTimes(const MppiConfig& config);
 
 /// Expands `planner.sigma` to one noise std per actuator: nu values as given, or a pattern whose

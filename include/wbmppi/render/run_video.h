@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/render/offscreen_renderer.h"
 #include "wbmppi/render/video_writer.h"
-#include "wbmppi/sim/mujoco_model.h"
 
 namespace wbmppi {
 

@@ -1,4 +1,4 @@
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/planner/noise.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
 

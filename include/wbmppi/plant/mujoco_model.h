@@ -35,6 +35,12 @@ void Visit(V& v, SolverConfig& c) {
   v.Bool("frictionloss", c.frictionloss);
 }
 
+/// Makes MuJoCo's process-wide warning handler (mju_user_warning) silent, once per process; the
+/// program calls it at start. Divergence in planner rollouts is read from mjData::warning counters
+/// (printing from inside rollouts would cost time and write MUJOCO_LOG.TXT), and the plant reports
+/// its own warnings from the same counters (MujocoPlant::warnings()). Thread-safe.
+void QuietMujocoWarnings();
+
 /// Applies the overrides to a compiled model.
 void ApplySolver(mjModel* m, const SolverConfig& solver);
 

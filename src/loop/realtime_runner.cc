@@ -1,11 +1,11 @@
-#include "wbmppi/sim/realtime_runner.h"
+#include "wbmppi/loop/realtime_runner.h"
 
 #include <chrono>
 #include <thread>
 #include <vector>
 
+#include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/planner_thread.h"
-#include "wbmppi/sim/run_monitor.h"
 
 namespace wbmppi {
 

@@ -7,10 +7,10 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/ode_world.h"
 #include "wbmppi/robot/robot_description.h"
 #include "wbmppi/safety/pd_command.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/ode_world.h"
 
 namespace wbmppi {
 
@@ -41,6 +41,10 @@ class MujocoPlant {
   /// Trunk position (x, y, z) [m] in the world.
   const double* trunk_position() const { return data_->qpos + trunk_qpos_; }
   double trunk_height() const { return data_->xpos[3 * trunk_body_ + 2]; }
+  /// MuJoCo warnings raised by plant steps so far (bad accelerations, contact buffer full, ...),
+  /// counted from mjData::warning, and the text of the first one ("" if none).
+  long warnings() const { return warnings_; }
+  const std::string& first_warning() const { return first_warning_; }
   /// The robot's description in the plant model.
   const RobotDescription& robot() const { return robot_; }
   /// Box position (x, y, z) [m], or nullptr if the plant's scene has no free box.
@@ -55,6 +59,9 @@ class MujocoPlant {
   std::unique_ptr<OdeWorld> ode_;  // plant.engine: ode
   PushConfig push_;
   RobotDescription robot_;
+  long warnings_ = 0;
+  std::string first_warning_;
+  void CountWarnings();
   int trunk_body_ = 0;
   int trunk_qpos_ = 0;
   int push_body_ = -1;

@@ -1,8 +1,8 @@
-#include "wbmppi/sim/planning_stack.h"
+#include "wbmppi/loop/planning_stack.h"
 
 #include <algorithm>
 
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi {

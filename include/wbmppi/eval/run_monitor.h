@@ -4,11 +4,12 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/run_summary.h"
+#include "wbmppi/eval/run_summary.h"
+#include "wbmppi/plant/mujoco_plant.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
@@ -42,6 +43,8 @@ class RunMonitor {
   std::vector<double> planning_ms_;
   bool GoalMet() const;
   RunSummary summary_;
+  long plant_warnings_ = 0;
+  std::string plant_warning_;
 };
 
 /// The p-quantile (0..1, nearest rank) of v; 0 for an empty vector.

@@ -9,7 +9,7 @@
 
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/estimation/state_estimator.h"
-#include "wbmppi/sim/run_summary.h"
+#include "wbmppi/eval/run_summary.h"
 
 namespace wbmppi {
 

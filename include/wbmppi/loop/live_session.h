@@ -18,8 +18,8 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/loop/planner_thread.h"
-#include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/planning_stack.h"
+#include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/plant/mujoco_plant.h"
 
 namespace wbmppi {
 
@@ -37,8 +37,10 @@ struct LiveSnapshot {
   double planning_hz = 0;          ///< iterations per second over the last second
   double cost_nominal = 0;
   long commands_applied = 0;
-  std::string message;  ///< why the last rejected live change was rejected ("" if none)
-  long rejected = 0;    ///< live changes rejected so far
+  int plan_knots = 0;      ///< knots of the plan the plant runs
+  double plan_span_s = 0;  ///< its last knot's time after its start [s]
+  std::string message;     ///< why the last rejected live change was rejected ("" if none)
+  long rejected = 0;       ///< live changes rejected so far
 };
 
 class LiveSession {

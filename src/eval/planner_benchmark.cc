@@ -1,14 +1,14 @@
-#include "wbmppi/sim/planner_benchmark.h"
+#include "wbmppi/eval/planner_benchmark.h"
 
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/thread_pool.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/run_monitor.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
 

@@ -7,13 +7,13 @@
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_log.h"
+#include "wbmppi/eval/run_summary.h"
+#include "wbmppi/loop/estimation_loop.h"
+#include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/planner/planner.h"
-#include "wbmppi/sim/estimation_loop.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/planning_stack.h"
-#include "wbmppi/sim/run_log.h"
-#include "wbmppi/sim/run_summary.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/mujoco_plant.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {

@@ -53,7 +53,11 @@ struct RunSummary {
   std::optional<double> box_final_error_m;
   /// Synchronous runs: the task's stage cost on the plant's true trajectory, summed over every
   /// planner dt (0.01 s) of the run: the paper's Fig. 5/6 "cost", comparable across control rates.
+  /// Synchronous runs: the task's stage cost of the true state every planner dt, summed over the
+  /// run; a run stopped by a fall adds its fallen state's stage cost for every remaining stage.
   std::optional<double> closed_loop_cost;
+  long plant_warnings = 0;                    ///< MuJoCo warnings raised by the plant's steps
+  std::string plant_warning;                  ///< the first one's text ("" if none)
   std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
 };

@@ -9,9 +9,9 @@ namespace wbmppi {
 
 /// Three slots: the writer fills back(), Publish() swaps it with the middle slot; the reader's
 /// Fetch() swaps the middle slot with its front slot if something new was published. Neither side
-/// ever waits, and neither sees a slot the other is using. Values are copied with CopyInto(const T&
-/// src, T& dst), which for fixed-size types never allocates. Exactly one writer and one reader
-/// thread.
+/// ever waits, and neither sees a slot the other is using. Nothing is copied after construction:
+/// slots change hands by index, and the writer writes into back() in place (for a value whose
+/// shape never changes, without allocating). Exactly one writer and one reader thread.
 template <class T>
 class TripleBuffer {
  public:

@@ -1,12 +1,12 @@
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/loop/sync_runner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <vector>
 
+#include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/control_step.h"
-#include "wbmppi/sim/run_monitor.h"
 
 namespace wbmppi {
 
@@ -35,7 +35,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   mjData* cd = cost_data_.get();
   const Task& cost = stack_.task->cost();
   const double cost_dt = config_.planner.dt;
-  double next_cost = t_start, closed_loop_cost = 0, iteration_start = t_start;
+  double next_cost = t_start, closed_loop_cost = 0, iteration_start = t_start, last_stage = 0;
   auto add_cost = [&] {
     mju_copy(cd->qpos, d->qpos, cm->nq);
     mju_copy(cd->qvel, d->qvel, cm->nv);
@@ -44,7 +44,8 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     mj_forward(cm, cd);
     const int k = std::clamp(static_cast<int>(std::lround((d->time - iteration_start) / cost_dt)),
                              0, config_.planner.horizon);
-    closed_loop_cost += cost.StageCost(cm, cd, k);
+    last_stage = cost.StageCost(cm, cd, k);
+    closed_loop_cost += last_stage;
     next_cost += cost_dt;
   };
 
@@ -81,6 +82,11 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
                         monitor.summary().final_position_error_m, step.planning_ms});
   }
   RunSummary summary = monitor.Finish();
+  // A run that stopped on a fall is charged its fallen state's stage cost for every stage it did
+  // not run, so a fall never scores below a run that stayed up for the whole duration.
+  if (summary.fell && rs.stop_on_fall)
+    for (double t = next_cost; t < t_start + rs.duration_s - 1e-9; t += cost_dt)
+      closed_loop_cost += last_stage;
   summary.closed_loop_cost = closed_loop_cost;
   if (estimation_) summary.estimation = estimation_->Stats();
   return summary;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
 

@@ -1,11 +1,21 @@
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 #include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
+
+namespace {
+void IgnoreWarning(const char*) {}
+}  // namespace
+
+void QuietMujocoWarnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = IgnoreWarning; });
+}
 
 ModelPtr LoadModel(const std::string& path, const std::string& what) {
   if (!std::ifstream(path).good())

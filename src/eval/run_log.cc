@@ -1,4 +1,4 @@
-#include "wbmppi/sim/run_log.h"
+#include "wbmppi/eval/run_log.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "wbmppi/sim/ode_world.h"
+#include "wbmppi/plant/ode_world.h"
 
 #include <ode/ode.h>
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "wbmppi/config/config_error.h"
-#include "wbmppi/sim/mujoco_model.h"
+#include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
 

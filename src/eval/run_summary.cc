@@ -1,4 +1,4 @@
-#include "wbmppi/sim/run_summary.h"
+#include "wbmppi/eval/run_summary.h"
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -29,6 +29,8 @@ std::string ToJson(const RunSummary& s) {
   if (s.box_min_error_m) j["box_min_error_m"] = *s.box_min_error_m;
   if (s.box_final_error_m) j["box_final_error_m"] = *s.box_final_error_m;
   if (s.closed_loop_cost) j["closed_loop_cost"] = *s.closed_loop_cost;
+  j["plant_warnings"] = s.plant_warnings;
+  if (!s.plant_warning.empty()) j["plant_warning"] = s.plant_warning;
   if (s.estimation) {
     const EstimationStats& e = *s.estimation;
     j["estimation"] = {{"position_rms_m", e.position_rms_m},
@@ -62,6 +64,9 @@ std::string ToText(const RunSummary& s) {
                 s.phases_reached, s.phases_total, s.sim_time_s, s.iterations, s.planning_ms_mean,
                 s.planning_ms_p99, s.threads, static_cast<unsigned long long>(s.seed));
   std::string text = buf;
+  if (s.plant_warnings > 0)
+    text += "  plant: " + std::to_string(s.plant_warnings) +
+            " MuJoCo warning(s), the first: " + s.plant_warning + "\n";
   std::snprintf(buf, sizeof(buf), "  waypoints %d/%d   max trunk height %.3f m",
                 s.waypoints_reached, s.waypoints_total, s.max_height_m);
   text += buf;

@@ -7,8 +7,8 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/planner.h"
-#include "wbmppi/sim/mujoco_model.h"
-#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/mujoco_plant.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {

@@ -1,7 +1,7 @@
-#include "wbmppi/sim/mujoco_plant.h"
+#include "wbmppi/plant/mujoco_plant.h"
 
 #include "wbmppi/config/config_error.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
 
@@ -64,6 +64,17 @@ void MujocoPlant::Advance() {
     ode_->Step(model_.get(), d);
   else
     mj_step(model_.get(), d);
+  CountWarnings();
+}
+
+void MujocoPlant::CountWarnings() {
+  mjData* d = data_.get();
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (d->warning[i].number == 0) continue;
+    if (first_warning_.empty()) first_warning_ = mju_warningText(i, d->warning[i].lastinfo);
+    warnings_ += d->warning[i].number;
+    d->warning[i].number = 0;  // counted: the next step reports only new ones
+  }
 }
 
 }  // namespace wbmppi

@@ -1,4 +1,4 @@
-#include "wbmppi/sim/live_session.h"
+#include "wbmppi/loop/live_session.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <string>
 
 #include "wbmppi/config/config_error.h"
-#include "wbmppi/sim/pacer.h"
-#include "wbmppi/sim/scene.h"
+#include "wbmppi/loop/pacer.h"
+#include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
 
@@ -250,6 +250,8 @@ void LiveSession::PlantLoop() {
       if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
         std::lock_guard<std::mutex> lock(mutex_);
         snapshot_.time = d->time;
+        snapshot_.plan_knots = plans.front().plan.knots();
+        snapshot_.plan_span_s = plans.front().plan.basis().times().back();
         std::copy(d->qpos, d->qpos + m->nq, snapshot_.qpos.begin());
         std::copy(d->qvel, d->qvel + m->nv, snapshot_.qvel.begin());
       }

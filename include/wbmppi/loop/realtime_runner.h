@@ -7,12 +7,12 @@
 #include <memory>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/sim/estimation_loop.h"
-#include "wbmppi/sim/mujoco_plant.h"
-#include "wbmppi/sim/planning_stack.h"
-#include "wbmppi/sim/run_log.h"
-#include "wbmppi/sim/run_summary.h"
-#include "wbmppi/sim/sync_runner.h"
+#include "wbmppi/eval/run_log.h"
+#include "wbmppi/eval/run_summary.h"
+#include "wbmppi/loop/estimation_loop.h"
+#include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/sync_runner.h"
+#include "wbmppi/plant/mujoco_plant.h"
 
 namespace wbmppi {
 

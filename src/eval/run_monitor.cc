@@ -1,4 +1,4 @@
-#include "wbmppi/sim/run_monitor.h"
+#include "wbmppi/eval/run_monitor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +57,8 @@ bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_co
     s.box_final_error_m = e;
     s.box_min_error_m = std::min(s.box_min_error_m.value_or(e), e);
   }
+  plant_warnings_ = plant.warnings();
+  plant_warning_ = plant.first_warning();
   if (plant.trunk_height() < settings_.fall_height || plant.trunk_upright() < settings_.min_upright)
     s.fell = true;
   return s.fell;
@@ -87,6 +89,8 @@ RunSummary RunMonitor::Finish() {
   s.planning_ms_mean = planning_ms_.empty() ? 0 : sum / planning_ms_.size();
   s.planning_ms_p99 = Percentile(planning_ms_, 0.99);
   s.success = GoalMet() && !s.fell && !s.interrupted && s.reached_top.value_or(true);
+  s.plant_warnings = plant_warnings_;
+  s.plant_warning = plant_warning_;
   return s;
 }
 

@@ -1,4 +1,4 @@
-#include "wbmppi/sim/estimation_loop.h"
+#include "wbmppi/loop/estimation_loop.h"
 
 #include <algorithm>
 #include <cmath>
