@@ -6,7 +6,7 @@ model:
   plant: ../models/go1/box_climb_plant.xml
   keyframe: home
 scene:
-  box: {size: [1.0, 0.8, 0.24], position: [1.1, 0.0], yaw: 0.0, friction: 0.8}
+  box: {size: [1.0, 0.8, 0.24], position: [1.1, 0.0], yaw: 0.0, robot_friction: 0.8}
 planner:
   samples: 30
   horizon: 40

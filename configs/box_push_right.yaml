@@ -7,7 +7,8 @@ model:
   plant: ../models/go1/box_push_plant.xml
   keyframe: home
 scene:
-  box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0, friction: 0.1}
+  box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0,
+       friction: 0.8, robot_friction: 0.1}  # box-floor 0.8 (what it was under the larger-of rule)
 planner:
   samples: 30
   horizon: 40

@@ -23,7 +23,9 @@ wbmppi_add_test(mppi_planner_test LABELS unit
 wbmppi_add_test(gait_test LABELS unit SOURCES gait_test.cc)
 wbmppi_add_test(walk_task_test LABELS unit SOURCES walk_task_test.cc alloc_counter.cc)
 wbmppi_add_test(config_test LABELS unit SOURCES config_test.cc)
-wbmppi_add_test(realtime_runner_test LABELS unit SOURCES realtime_runner_test.cc)
+# Real time (wall-clock loops, progress toward a goal): run alone, like the other real-time tests.
+wbmppi_add_test(realtime_runner_test LABELS unit SOURCES realtime_runner_test.cc
+                PROPS RUN_SERIAL TRUE)
 wbmppi_add_test(scene_test LABELS unit SOURCES scene_test.cc)
 wbmppi_add_test(state_estimator_test LABELS unit SOURCES state_estimator_test.cc alloc_counter.cc)
 wbmppi_add_test(cli_test LABELS integration SOURCES cli_test.cc)

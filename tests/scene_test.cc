@@ -20,7 +20,7 @@ TEST(SceneTest, FreeBoxTakesSizeMassInertiaAndPose) {
   s.box.mass = 2.0;
   s.box.position = {1.2, -0.5};
   s.box.yaw = 0.3;
-  s.box.friction = 0.05;
+  s.box.robot_friction = 0.05;
   ApplyScene(m.get(), s);
   const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
   const int geom = mj_name2id(m.get(), mjOBJ_GEOM, "box");
@@ -42,6 +42,40 @@ TEST(SceneTest, FreeBoxTakesSizeMassInertiaAndPose) {
   for (int i = 0; i < 50; ++i) mj_step(m.get(), d.get());
   EXPECT_NEAR(d->qpos[adr + 2], 0.1, 0.005);
   EXPECT_NEAR(d->qpos[adr + 0], 1.2, 0.005);
+}
+
+// How far the box slides [m] in 1.5 s after being launched along +x at 1 m/s, away from the robot,
+// on the plant model (elliptic cone) with the given scene.box.friction.
+double SlideDistance(double friction) {
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/box_push_plant.xml", "box_push");
+  SceneConfig s;
+  s.box.friction = friction;
+  ApplyScene(m.get(), s);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  const int qadr = m->jnt_qposadr[m->body_jntadr[body]];
+  const int vadr = m->jnt_dofadr[m->body_jntadr[body]];
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  for (int i = 0; i < 100; ++i) mj_step(m.get(), d.get());  // settle on the floor
+  const double x0 = d->qpos[qadr];
+  d->qvel[vadr] = 1.0;
+  for (int i = 0; i < 750; ++i) mj_step(m.get(), d.get());
+  return d->qpos[qadr] - x0;
+}
+
+TEST(SceneTest, BoxFrictionIsTheBoxFloorFrictionExactly) {
+  // Coulomb sliding from v0 stops after v0^2 / (2 mu g). Before, MuJoCo's rule (the larger of the
+  // two geoms' coefficients) made every value below the floor's 0.8 give 0.8: 0.05 and 0.4 slid the
+  // same. MuJoCo's soft contact lets the box creep a little: 10 % tolerance.
+  const double g = 9.81;
+  for (double mu : {0.15, 0.3, 0.6}) {
+    const double expected = 1.0 / (2 * mu * g);
+    EXPECT_NEAR(SlideDistance(mu), expected, 0.1 * expected) << "friction " << mu;
+  }
+  // At 0.05 the box is still sliding after 1.5 s: x = v0 t - mu g t^2 / 2 = 0.945 m.
+  const double x = 1.5 - 0.05 * g * 1.5 * 1.5 / 2;
+  EXPECT_NEAR(SlideDistance(0.05), x, 0.1 * x);
 }
 
 TEST(SceneTest, StaticBoxRestsOnTheFloor) {

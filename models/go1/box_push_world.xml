@@ -1,5 +1,7 @@
 <!-- A free box to push. Size, mass, friction and start pose come from the config (scene.box). The box
-     collides with the floor and the robot; its low friction lets it slide. -->
+     collides with the robot (its own geom friction, combined by MuJoCo's larger-of-the-two rule) and
+     with the floor through the explicit pair box_floor, whose friction is scene.box.friction exactly;
+     the floor is excluded from the box's other contacts so that the pair is the only box-floor contact. -->
 <mujoco>
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.1 0.15 0.25" width="128" height="128"/>
@@ -14,6 +16,10 @@
       <geom name="box" type="box" size="0.18 0.18 0.18" mass="3.5" contype="1" conaffinity="1" condim="3" friction="0.1 0.005 0.0001" rgba="0.55 0.45 0.35 1"/>
     </body>
   </worldbody>
+  <contact>
+    <pair name="box_floor" geom1="box" geom2="floor" condim="3" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <exclude body1="world" body2="box"/>
+  </contact>
   <keyframe>
     <key name="home" qpos="0 0 0.27 1 0 0 0  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  1 0 0.18 1 0 0 0"
          ctrl="0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8  0 0.9 -1.8"/>

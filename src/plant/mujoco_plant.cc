@@ -1,11 +1,17 @@
 #include "wbmppi/plant/mujoco_plant.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
 
-MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
+MujocoPlant::MujocoPlant(const RunConfig& config)
+    : push_(config.run.push),
+      hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner.dt
+                                                                          : 0.0) {
   model_ = LoadScene(config.model.plant, "plant", config.scene);
   const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
   data_ = DataPtr(mj_makeData(model_.get()));
@@ -29,7 +35,12 @@ MujocoPlant::MujocoPlant(const RunConfig& config) : push_(config.run.push) {
 MujocoPlant::~MujocoPlant() = default;
 
 void MujocoPlant::Step(const Plan& plan) {
-  plan.Evaluate(data_->time, data_->ctrl);
+  double t = data_->time;
+  if (hold_dt_ > 0) {  // the start of the planner step this time falls in (rollout convention)
+    const double k = std::floor((t - plan.start_time()) / hold_dt_ + kKnotTimeTolerance / hold_dt_);
+    t = plan.start_time() + std::max(0.0, k) * hold_dt_;
+  }
+  plan.Evaluate(t, data_->ctrl);
   Advance();
 }
 

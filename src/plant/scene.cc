@@ -48,7 +48,16 @@ void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
                       " m from the origin for this size");
   for (int i = 0; i < 3; ++i) m->geom_size[3 * geom + i] = half[i];
   m->geom_rbound[geom] = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
-  m->geom_friction[3 * geom] = c.friction;
+  m->geom_friction[3 * geom] = c.robot_friction;
+  const int pair = mj_name2id(m, mjOBJ_PAIR, kSceneBoxFloorPair);
+  if (pair >= 0) {
+    m->pair_friction[5 * pair] = c.friction;  // both tangential directions
+    m->pair_friction[5 * pair + 1] = c.friction;
+  } else if (free_body) {
+    throw ConfigError(std::string("scene: a free box needs a contact pair '") + kSceneBoxFloorPair +
+                      "' (geoms box and floor) and the floor excluded from its other contacts, so "
+                      "that field 'scene.box.friction' sets their friction");
+  }
   const double pos[3] = {c.position[0], c.position[1], half[2]};
   const double quat[4] = {std::cos(c.yaw / 2), 0, 0, std::sin(c.yaw / 2)};
   if (!free_body) {

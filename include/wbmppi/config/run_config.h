@@ -42,15 +42,30 @@ inline const EnumNames<PlantEngine>& PlantEngineNames() {
 }
 
 /// The physics engine of the plant (the planner always plans in MuJoCo).
+/// When the plant reads the plan's controls.
+enum class ControlTiming {
+  kSpline,      ///< at every plant step, the plan evaluated at the plant's time
+  kRolloutHold  ///< as the rollouts saw it: the plan at the start of each planner step (dt) after
+                ///< the plan's start, held over that step
+};
+
+inline const EnumNames<ControlTiming>& ControlTimingNames() {
+  static const EnumNames<ControlTiming> names = {{"spline", ControlTiming::kSpline},
+                                                 {"rollout_hold", ControlTiming::kRolloutHold}};
+  return names;
+}
+
 struct PlantConfig {
   PlantEngine engine = PlantEngine::kMujoco;
   OdeConfig ode;  ///< settings of the ODE plant
+  ControlTiming control_timing = ControlTiming::kSpline;
 };
 
 template <class V>
 void Visit(V& v, PlantConfig& c) {
   v.Enum("engine", c.engine, PlantEngineNames());
   v.Struct("ode", c.ode);
+  v.Enum("control_timing", c.control_timing, ControlTimingNames());
 }
 
 /// A horizontal push on a body of the plant: force [N] applied from start_s for duration_s.

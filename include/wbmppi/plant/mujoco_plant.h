@@ -24,6 +24,8 @@ class MujocoPlant {
   explicit MujocoPlant(const RunConfig& config);
   ~MujocoPlant();
 
+  /// One plant step with the plan's controls (plant.control_timing: at the plant's time, or held
+  /// per planner step as the rollouts saw them).
   void Step(const Plan& plan);
   /// One plant step with PD targets and their own gains, as the robot's motor drivers apply them:
   /// actuator j's stiffness becomes kp_j (its force range still clips that part), joint damping
@@ -58,6 +60,7 @@ class MujocoPlant {
   DataPtr data_;
   std::unique_ptr<OdeWorld> ode_;  // plant.engine: ode
   PushConfig push_;
+  double hold_dt_ = 0;  // plant.control_timing: rollout_hold: the planner dt, else 0
   RobotDescription robot_;
   long warnings_ = 0;
   std::string first_warning_;

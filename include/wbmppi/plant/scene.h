@@ -19,6 +19,9 @@ namespace wbmppi {
 
 /// Name of the scene's box body and geom (the placeholder scene files use).
 inline constexpr const char* kSceneBoxName = "box";
+/// Name of the explicit contact pair box against floor that a free box's scene declares (with the
+/// floor excluded from the box's other contacts), so that its friction is exactly the config's.
+inline constexpr const char* kSceneBoxFloorPair = "box_floor";
 
 /// A box: static (climb) or free (push), named "box" in the MJCF.
 struct BoxConfig {
@@ -26,7 +29,12 @@ struct BoxConfig {
   std::vector<double> position = {1.0, 0.0};      ///< centre x, y [m]; it rests on the floor
   double yaw = 0.0;                               ///< [rad]
   double mass = 3.5;                              ///< free boxes only [kg]
-  double friction = 0.1;                          ///< sliding friction coefficient of the box geom
+  /// Sliding friction of the box-floor contact, exactly (an explicit contact pair, so MuJoCo's
+  /// rule of taking the larger of the two geoms' coefficients does not apply). Free boxes only.
+  double friction = 0.8;
+  /// Sliding friction of the box geom itself, for its contacts with the robot (MuJoCo combines it
+  /// with the robot geom's by taking the larger).
+  double robot_friction = 0.1;
 };
 
 template <class V>
@@ -36,6 +44,7 @@ void Visit(V& v, BoxConfig& c) {
   v.Double("yaw", c.yaw, -10.0, 10.0);
   v.Double("mass", c.mass, 0.01, 1000.0);
   v.Double("friction", c.friction, 0.0, 5.0);
+  v.Double("robot_friction", c.robot_friction, 0.0, 5.0);
 }
 
 /// Random smooth bumps on the hfield named "terrain".
