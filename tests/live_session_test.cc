@@ -36,8 +36,11 @@ TEST(LiveSessionTest, CommandsChangeThePlannerAndTheTaskLive) {
   EXPECT_EQ(s.samples, 20);
   EXPECT_EQ(s.horizon, 30);
   EXPECT_EQ(s.commands_applied, 5);
-  Sleep(0.5);  // the rebuilt planner keeps planning
-  EXPECT_GT(session.Snapshot().planning_hz, 5);
+  // The rebuilt planner keeps planning: 10 more iterations, however slow the machine (bounded
+  // wait).
+  const long before = session.Snapshot().iterations;
+  for (int i = 0; i < 3000 && session.Snapshot().iterations < before + 10; ++i) Sleep(0.01);
+  EXPECT_GE(session.Snapshot().iterations, before + 10);
   session.Stop();
 }
 

@@ -214,6 +214,7 @@ void LiveSession::BetweenIterations() {
     for (std::size_t i = 0; i < snapshot_.weights.size(); ++i)
       snapshot_.weights[i] = stack_.task->cost_weight(static_cast<int>(i));
     snapshot_.planning_hz = static_cast<double>(recent_.size());
+    snapshot_.iterations = planner_thread_->iterations();
     snapshot_.cost_nominal = planner.iteration() > 0 ? planner.nominal_cost() : 0;
     applied_ += n;
     snapshot_.commands_applied = applied_;
