@@ -8,7 +8,6 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
   const Plan& plan = planner.Iterate(qpos, qvel, time);
   out->plan.CopyFrom(plan);
   out->iteration = static_cast<long>(planner.iteration()) - 1;
-  out->state_time = time;
   out->phase = task.goals().index();
   out->completed = task.goals().completed();
   out->goal = task.Goal(qpos);

@@ -19,14 +19,11 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
   mj_forward(model_.get(), data_.get());
   // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
   robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
-  trunk_body_ = robot_.root_body;
-  trunk_qpos_ = robot_.root_qpos;
-  box_qpos_ = robot_.object_qpos;
   if (config.plant.engine == PlantEngine::kOde)
     ode_ = std::make_unique<OdeWorld>(model_.get(), data_.get(), config.plant.ode);
   if (push_.enabled) {
-    push_body_ =
-        push_.body.empty() ? trunk_body_ : mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
+    push_body_ = push_.body.empty() ? robot_.root_body
+                                    : mj_name2id(model_.get(), mjOBJ_BODY, push_.body.c_str());
     if (push_body_ < 0)
       throw ConfigError("field 'run.push.body': plant model has no body '" + push_.body + "'");
   }

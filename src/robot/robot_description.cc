@@ -31,9 +31,9 @@ int FindRoot(const mjModel* m, const RobotConfig& c, const std::string& who) {
   }
   const int b = mj_name2id(m, mjOBJ_BODY, c.root_body.c_str());
   if (b < 0 || !HasFreeJoint(m, b))
-    throw ConfigError(who + ": field 'robot.root_body': no free body '" + c.root_body +
-                      "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) +
-                      ")");
+    throw ConfigError(
+        who + ": field 'robot.root_body': no free body '" + c.root_body +
+        "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) + ")");
   return b;
 }
 
@@ -74,8 +74,8 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
   r.root_dof = m->jnt_dofadr[r.root_joint];
   if (m->nu < 1) throw ConfigError(who + ": the model has no actuators");
   if (m->nu > kMaxJoints)
-    throw ConfigError(who + ": the model has " + std::to_string(m->nu) +
-                      " actuators; at most " + std::to_string(kMaxJoints) + " are supported");
+    throw ConfigError(who + ": the model has " + std::to_string(m->nu) + " actuators; at most " +
+                      std::to_string(kMaxJoints) + " are supported");
   for (int i = 0; i < m->nu; ++i) {
     const int j = m->actuator_trnid[2 * i];
     if (m->actuator_trntype[i] != mjTRN_JOINT ||
@@ -95,15 +95,15 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
     for (const std::string& name : config.feet) {
       const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
       if (g < 0 || !Below(m, m->geom_bodyid[g], r.root_body))
-        throw ConfigError(who + ": field 'robot.feet': no geom '" + name +
-                          "' on the robot (named geoms: " +
-                          Names(m, mjOBJ_GEOM, m->ngeom, nullptr) + ")");
+        throw ConfigError(
+            who + ": field 'robot.feet': no geom '" + name +
+            "' on the robot (named geoms: " + Names(m, mjOBJ_GEOM, m->ngeom, nullptr) + ")");
       feet.push_back(g);
     }
   }
   if (static_cast<int>(feet.size()) > kMaxFeet)
-    throw ConfigError(who + ": the robot has " + std::to_string(feet.size()) +
-                      " feet; at most " + std::to_string(kMaxFeet) + " are supported");
+    throw ConfigError(who + ": the robot has " + std::to_string(feet.size()) + " feet; at most " +
+                      std::to_string(kMaxFeet) + " are supported");
   for (std::size_t f = 0; f < feet.size(); ++f) {
     LegDescription leg;
     leg.foot_geom = feet[f];

@@ -27,11 +27,10 @@ struct StateSample {
 struct PlanSample {
   explicit PlanSample(const Plan& p) : plan(p) {}
   Plan plan;
-  long epoch = 0;         ///< the epoch of the state it was planned from
-  long iteration = -1;    ///< planner iteration index (-1: the initial plan)
-  double state_time = 0;  ///< time of the state it was planned from [s]
-  int phase = 0;          ///< active goal phase
-  int completed = 0;      ///< goal phases completed
+  long epoch = 0;       ///< the epoch of the state it was planned from
+  long iteration = -1;  ///< planner iteration index (-1: the initial plan)
+  int phase = 0;        ///< active goal phase
+  int completed = 0;    ///< goal phases completed
   std::array<double, 3> goal{};
   double cost_nominal = 0, cost_best = 0;
   double planning_ms = 0;  ///< duration of Iterate() [ms] (wall clock)

@@ -17,12 +17,11 @@
 namespace wbmppi {
 
 /// Owns the thread that runs planner and task program (both owned by the caller, used only by this
-/// thread while it runs). Each cycle:
-///   1. the between-iterations hook, if set (live commands: the only place planner and task change)
-///   2. fetch the newest StateSample; epoch 0: idle 1 ms and restart the pacing
-///   3. a new epoch: planner.ResetPlan(q_init, time)
-///   4. PlanStep (Observe, Iterate), publish the PlanSample
-///   5. sleep to the next multiple of 1/rate_hz (an overrun starts the next cycle at once)
+/// thread while it runs). Each cycle first runs the between-iterations hook, if one is set (live
+/// commands: the only place planner and task change). It then fetches the newest StateSample; in
+/// epoch 0 it idles for 1 ms and restarts its pacing, and in a new epoch it restarts the plan from
+/// the sample's q_init. It then plans one step (PlanStep: observe, iterate), publishes the
+/// PlanSample and sleeps to the next multiple of 1/rate_hz, or goes on at once after an overrun.
 /// States come in through states() (one writer: the plant side), plans go out through plans() (one
 /// reader). An exception on the thread stops it; Stop() then rethrows it on the caller's thread.
 class PlannerThread {

@@ -41,8 +41,8 @@ class MujocoPlant {
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
   /// Trunk position (x, y, z) [m] in the world.
-  const double* trunk_position() const { return data_->qpos + trunk_qpos_; }
-  double trunk_height() const { return data_->xpos[3 * trunk_body_ + 2]; }
+  const double* trunk_position() const { return data_->qpos + robot_.root_qpos; }
+  double trunk_height() const { return data_->xpos[3 * robot_.root_body + 2]; }
   /// MuJoCo warnings raised by plant steps so far (bad accelerations, contact buffer full, ...),
   /// counted from mjData::warning, and the text of the first one ("" if none).
   long warnings() const { return warnings_; }
@@ -50,9 +50,11 @@ class MujocoPlant {
   /// The robot's description in the plant model.
   const RobotDescription& robot() const { return robot_; }
   /// Box position (x, y, z) [m], or nullptr if the plant's scene has no free box.
-  const double* box_position() const { return box_qpos_ >= 0 ? data_->qpos + box_qpos_ : nullptr; }
+  const double* box_position() const {
+    return robot_.object_qpos >= 0 ? data_->qpos + robot_.object_qpos : nullptr;
+  }
   /// World z component of the trunk's z axis (1 = upright).
-  double trunk_upright() const { return data_->xmat[9 * trunk_body_ + 8]; }
+  double trunk_upright() const { return data_->xmat[9 * robot_.root_body + 8]; }
 
  private:
   void Advance();  // push, then mj_step
@@ -65,10 +67,7 @@ class MujocoPlant {
   long warnings_ = 0;
   std::string first_warning_;
   void CountWarnings();
-  int trunk_body_ = 0;
-  int trunk_qpos_ = 0;
   int push_body_ = -1;
-  int box_qpos_ = -1;
 };
 
 }  // namespace wbmppi

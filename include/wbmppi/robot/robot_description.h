@@ -36,7 +36,7 @@ void Visit(V& v, RobotConfig& c) {
 
 /// One leg: the chain of bodies from below the root to the foot's body, and its actuators.
 struct LegDescription {
-  std::string name;            ///< the foot geom's name (or "leg<i>" if the geom is unnamed)
+  std::string name;  ///< the foot geom's name (or "leg<i>" if the geom is unnamed)
   int foot_geom = -1;
   std::vector<int> bodies;     ///< from the root's child down to the foot's body
   std::vector<int> actuators;  ///< actuators driving joints of those bodies, root side first
