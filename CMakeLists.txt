@@ -53,7 +53,9 @@ wbmppi_module(planner
           src/planner/thread_pool.cc src/planner/rollout_engine.cc src/planner/mppi_planner.cc
   DEPS wbmppi_config mujoco::mujoco Threads::Threads PRIVATE_DEPS Eigen3::Eigen)
 wbmppi_module(task
-  SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_task.cc
+  SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_residual.cc
+          src/task/body_terms.cc src/task/leg_terms.cc src/task/box_terms.cc
+          src/task/terrain_probe.cc src/task/walk_task.cc
   DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
 wbmppi_module(estimation
   SOURCES src/estimation/sensors.cc src/estimation/state_estimator.cc

@@ -360,5 +360,30 @@ TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
   EXPECT_NEAR(clamped.attitude_reference()[2], std::sin(-0.05), 1e-9);
 }
 
+// The term sets partition the residuals: each residual is evaluated, at its full size, by the set
+// TermSetOf names and by no other, so the composed WalkTask can never drop or double a term.
+TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
+  const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
+  ModelPtr m = LoadModel(dir + "box_push_planner.xml", "planner");
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5);
+  LegTerms legs(robot, GaitConfig{}, 10);
+  BoxTerms box(m.get(), "box", {2.0, 0.0});
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  body.Prepare(d->qpos, {1, 0, 0.27}, 0.3, nullptr, nullptr);
+  legs.Prepare(false, 0.0, 10, 0.01, 0.0, nullptr, 0.0);
+  box.Prepare(1.0);
+  for (const auto& [name, kind] : WalkResidualNames()) {
+    double r[kLegJoints];
+    const int sizes[3] = {body.Residual(kind, d.get(), r), legs.Residual(kind, d.get(), 3, r),
+                          box.Residual(kind, d.get(), d->qpos + robot.root_qpos, r)};
+    for (int set = 0; set < 3; ++set)
+      EXPECT_EQ(sizes[set], set == static_cast<int>(TermSetOf(kind)) ? ResidualSize(kind) : 0)
+          << name << " in term set " << set;
+  }
+  EXPECT_THROW(BoxTerms(m.get(), "FR_thigh", {0.0, 0.0}), ConfigError);  // a hinged body
+}
+
 }  // namespace
 }  // namespace wbmppi

@@ -1,56 +1,27 @@
 #pragma once
 /// @file
 /// The walk task (paper eq. 3): track a goal pose, a body-velocity reference and a gait's joint
-/// targets.
+/// targets; with box terms, push a box to a target or climb it; with the terrain probe, walk
+/// over steps and rough ground. Composed of term sets (body, legs, box) and the probe.
 
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "wbmppi/robot/robot_description.h"
-#include "wbmppi/task/cost_term.h"
+#include "wbmppi/task/body_terms.h"
+#include "wbmppi/task/box_terms.h"
 #include "wbmppi/task/gait.h"
 #include "wbmppi/task/goal_sequence.h"
+#include "wbmppi/task/leg_terms.h"
 #include "wbmppi/task/task.h"
 #include "wbmppi/task/task_program.h"
+#include "wbmppi/task/terrain_probe.h"
+#include "wbmppi/task/walk_residual.h"
 
 namespace wbmppi {
-
-/// Residuals of the walk task. Dimensions in brackets.
-enum class WalkResidual {
-  kBasePosition,   ///< [3] trunk position - goal position (world, m)
-  kOrientation,    ///< [1] 1 - |<q, q_ref>|, q_ref = yaw toward the goal, pitch = -elevation to it
-  kJointPosition,  ///< [kLegJoints] joint angles - gait reference u_ref(t) (rad)
-  kControl,        ///< [kLegJoints] joint targets - gait reference u_ref(t) (rad)
-  kJointVelocity,  ///< [kLegJoints] joint velocities (rad/s)
-  kForwardVelocity,  ///< [1] body-frame forward velocity - commanded speed (m/s)
-  kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
-  kEffort,           ///< [kLegJoints] estimated PD torque kp (u - q) - kd qdot (N m)
-  kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
-  kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
-                   ///< direction (box -> target) (m); scaled by the phase's box_weight
-};
-
-inline const EnumNames<WalkResidual>& WalkResidualNames() {
-  static const EnumNames<WalkResidual> names = {
-      {"base_position", WalkResidual::kBasePosition},
-      {"orientation", WalkResidual::kOrientation},
-      {"joint_position", WalkResidual::kJointPosition},
-      {"control", WalkResidual::kControl},
-      {"joint_velocity", WalkResidual::kJointVelocity},
-      {"forward_velocity", WalkResidual::kForwardVelocity},
-      {"body_velocity", WalkResidual::kBodyVelocity},
-      {"effort", WalkResidual::kEffort},
-      {"box_position", WalkResidual::kBoxPosition},
-      {"push_alignment", WalkResidual::kPushAlignment}};
-  return names;
-}
-
-/// Dimension of a residual.
-int ResidualSize(WalkResidual r);
-
-using WalkCostTerm = CostTermConfig<WalkResidual>;
 
 /// Where the orientation residual's pitch reference comes from.
 enum class PitchReference {
@@ -64,19 +35,6 @@ inline const EnumNames<PitchReference>& PitchReferenceNames() {
   static const EnumNames<PitchReference> names = {{"goal", PitchReference::kGoal},
                                                   {"terrain", PitchReference::kTerrain}};
   return names;
-}
-
-template <class V>
-void Visit(V& v, WalkCostTerm& c) {
-  v.Enum("residual", c.residual, WalkResidualNames());
-  v.Enum("norm", c.norm, NormNames());
-  v.Double("weight", c.weight, 0.0, 1e12);
-  v.Doubles("scale", c.scale, 0, kLegJoints, 0.0, 1e12);
-  v.Double("delta", c.delta, 1e-9, 1e6);
-  const int n = ResidualSize(c.residual);
-  if (!c.scale.empty() && static_cast<int>(c.scale.size()) != n)
-    v.Fail("scale", "has " + std::to_string(c.scale.size()) + " entries; allowed 0 or " +
-                        std::to_string(n) + " for this residual");
 }
 
 struct WalkTaskConfig {
@@ -113,7 +71,10 @@ void Visit(V& v, WalkTaskConfig& c) {
 }
 
 /// Walk task over a quadruped (RobotDescription: a free root body, kLegs feet and kLegJoints joint
-/// servos, one leg after another in actuator order).
+/// servos, one leg after another in actuator order). It owns the goal phases and composes the
+/// term sets: body terms (root pose and velocity), leg terms (joints against the gait reference),
+/// box terms (only when a cost term or a phase uses the box) and the terrain probe (only with
+/// gait.terrain_aware). StageCost() sums the configured terms in their config order.
 class WalkTask : public Task, public TaskProgram {
  public:
   /// @param model the planner model (names and joint addresses are looked up once).
@@ -126,10 +87,10 @@ class WalkTask : public Task, public TaskProgram {
   // TaskProgram: the loop's side.
   Task& cost() override { return *this; }
   void Observe(const double* qpos, double t) override {
-    goals_.Update(qpos + root_qpos_, box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr, t);
+    goals_.Update(qpos + root_qpos_, BoxPose(qpos), t);
   }
   std::array<double, 3> Goal(const double* qpos) const override {
-    return goals_.Goal(box_qpos_ >= 0 ? qpos + box_qpos_ : nullptr);
+    return goals_.Goal(BoxPose(qpos));
   }
   const GoalSequence& goals() const override { return goals_; }
   GoalSequence& mutable_goals() override { return goals_; }
@@ -146,47 +107,37 @@ class WalkTask : public Task, public TaskProgram {
   JointTargets Reference(double t, double v) const;
 
   /// Per-leg stance depth offsets [m] of the last iteration (0 unless gait.terrain_aware).
-  const std::array<double, kLegs>& depth_offsets() const { return depth_offsets_; }
+  const std::array<double, kLegs>& depth_offsets() const {
+    return terrain_ ? terrain_->depth_offsets() : kNoOffsets;
+  }
   /// Ground slope pitch [rad] under the legs in the last iteration (positive = nose down, as a
   /// rotation about the trunk's y axis; 0 unless gait.terrain_aware).
-  double terrain_pitch() const { return terrain_pitch_; }
+  double terrain_pitch() const { return terrain_ ? terrain_->pitch() : 0.0; }
 
   /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
   /// its goal.
   double CommandedSpeed(double distance) const;
 
   const WalkTaskConfig& config() const { return config_; }
-  const TrotGait& gait() const { return gait_; }
+  const TrotGait& gait() const { return legs_.gait(); }
   /// Orientation reference (w, x, y, z) used in the last iteration.
-  const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
+  const std::array<double, 4>& attitude_reference() const { return body_.attitude_reference(); }
 
  private:
+  WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon,
+           const RobotDescription& robot);
+  static constexpr std::array<double, kLegs> kNoOffsets{};
+  const double* BoxPose(const double* qpos) const { return box_ ? box_->Pose(qpos) : nullptr; }
   int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
 
   WalkTaskConfig config_;
-  TrotGait gait_;
   GoalSequence goals_;
   int root_qpos_ = 0;
-  int root_dof_ = 0;
-  void UpdateDepthOffsets(const mjModel* m, const mjData* start);
-
-  std::array<int, kLegs> thigh_body_{};
-  std::array<double, kLegs> depth_offsets_{};
-  double terrain_pitch_ = 0;  // ground slope under the legs [rad], nose down positive
-  double trunk_pitch_ = 0;    // measured trunk pitch at the iteration start [rad]
-  int box_qpos_ = -1;  // qpos address of the box's free joint, -1 if the task does not use a box
-  double box_weight_ = 1;
-  std::array<int, kLegJoints> joint_qpos_{};
-  std::array<int, kLegJoints> joint_dof_{};
-  std::array<double, kLegJoints> kp_{};
-  std::array<double, kLegJoints> kd_{};
-  // References prepared by BeginIteration.
-  std::vector<JointTargets> uref_;  // horizon + 1 entries
-  std::array<double, 3> goal_{};
-  std::array<double, 4> quat_ref_{1, 0, 0, 0};
-  double speed_ = 0;
-  double yaw_ref_ = 0;
-  bool have_yaw_ = false;
+  BodyTerms body_;
+  LegTerms legs_;
+  std::optional<BoxTerms> box_;          // only if a term or a phase uses the box
+  std::optional<TerrainProbe> terrain_;  // only with gait.terrain_aware
+  double trunk_pitch_ = 0;               // measured trunk pitch at the iteration start [rad]
 };
 
 }  // namespace wbmppi

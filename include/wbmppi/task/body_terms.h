@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// The walk family's root terms: the trunk's position against the goal, its attitude against a
+/// reference (yaw toward the goal or along a push, pitch toward the goal or along the terrain),
+/// the commanded forward speed and the remaining body velocities.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+
+#include "wbmppi/task/walk_residual.h"
+
+namespace wbmppi {
+
+/// Evaluates the body term set's residuals (TermSetOf(r) == TermSet::kBody) for one iteration's
+/// references. Prepare() on the planning thread, Residual() from any worker.
+class BodyTerms {
+ public:
+  /// @param root_qpos, root_dof addresses of the root's free joint in qpos and qvel.
+  /// @param face_goal_distance yaw faces the goal while farther than this [m], else holds.
+  /// @param max_pitch |pitch reference| limit [rad].
+  BodyTerms(int root_qpos, int root_dof, double face_goal_distance, double max_pitch)
+      : root_qpos_(root_qpos),
+        root_dof_(root_dof),
+        face_goal_distance_(face_goal_distance),
+        max_pitch_(max_pitch) {}
+
+  /// Prepares one iteration from the start state's qpos.
+  /// @param goal trunk goal (world) [m]; @param speed commanded forward speed [m/s].
+  /// @param push_yaw if not null, the yaw to face [rad] (pushing); else the goal's direction.
+  /// @param terrain_pitch if not null, the pitch reference [rad]; else minus the goal's elevation.
+  void Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
+               const double* push_yaw, const double* terrain_pitch);
+
+  /// Writes residual `kind` of state d into r; returns its size.
+  int Residual(WalkResidual kind, const mjData* d, double* r) const;
+
+  /// Orientation reference (w, x, y, z) of the last Prepare().
+  const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
+  /// Measured trunk pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).
+  static double Pitch(const double* q);
+
+ private:
+  int root_qpos_, root_dof_;
+  double face_goal_distance_, max_pitch_;
+  std::array<double, 3> goal_{};
+  std::array<double, 4> quat_ref_{1, 0, 0, 0};
+  double speed_ = 0;
+  double yaw_ref_ = 0;
+  bool have_yaw_ = false;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The walk family's box terms: the box's horizontal distance to its target, and the trunk's
+/// offset from the line along which it pushes the box there.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+
+#include "wbmppi/task/walk_residual.h"
+
+namespace wbmppi {
+
+/// Evaluates the box term set's residuals (TermSetOf(r) == TermSet::kBox) for a free body.
+class BoxTerms {
+ public:
+  /// Throws ConfigError if `body` is not a free body of the planner model.
+  BoxTerms(const mjModel* model, const std::string& body, const std::array<double, 2>& target);
+
+  /// The box's free-joint qpos (position, quaternion) within a qpos vector of the planner model.
+  const double* Pose(const double* qpos) const { return qpos + qpos_; }
+  /// Yaw [rad] of the push direction box -> target for the box in qpos.
+  double PushYaw(const double* qpos) const;
+
+  /// Scales both residuals by the current phase's box weight.
+  void Prepare(double weight) { weight_ = weight; }
+  /// Writes residual `kind` of state d into r; `root` is the trunk's position [m]. Returns its
+  /// size.
+  int Residual(WalkResidual kind, const mjData* d, const double* root, double* r) const;
+
+  const std::array<double, 2>& target() const { return target_; }
+
+ private:
+  int qpos_ = -1;
+  std::array<double, 2> target_;
+  double weight_ = 1;
+};
+
+}  // namespace wbmppi

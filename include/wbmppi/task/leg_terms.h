@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// The walk family's leg terms: joint angles and joint targets against the gait's reference over
+/// the horizon, joint velocities, and the PD effort the servos would spend.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <vector>
+
+#include "wbmppi/robot/robot_description.h"
+#include "wbmppi/task/gait.h"
+#include "wbmppi/task/walk_residual.h"
+
+namespace wbmppi {
+
+/// Evaluates the leg term set's residuals (TermSetOf(r) == TermSet::kLegs). Prepare() on the
+/// planning thread, Residual() from any worker.
+class LegTerms {
+ public:
+  /// @param robot joints in actuator order (kLegJoints of them) with their servo gains.
+  /// @param max_horizon the longest horizon Prepare() will be asked for.
+  LegTerms(const RobotDescription& robot, const GaitConfig& gait, int max_horizon);
+
+  /// Joint-target reference at time t [s]: the trot at forward speed v [m/s] with per-leg stance
+  /// depth offsets [m] and the trunk's measured pitch [rad], or the standing pose.
+  JointTargets Reference(bool trot, double t, double v, const double* depth_offsets,
+                         double trunk_pitch) const;
+
+  /// Fills the reference of steps 0..horizon (step k at t0 + k dt).
+  void Prepare(bool trot, double t0, int horizon, double dt, double speed,
+               const double* depth_offsets, double trunk_pitch);
+
+  /// Writes residual `kind` of state d at rollout step `step` into r; returns its size.
+  int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
+
+  const TrotGait& gait() const { return gait_; }
+
+ private:
+  TrotGait gait_;
+  std::array<int, kLegJoints> joint_qpos_{};
+  std::array<int, kLegJoints> joint_dof_{};
+  std::array<double, kLegJoints> kp_{};
+  std::array<double, kLegJoints> kd_{};
+  std::vector<JointTargets> uref_;  // horizon + 1 entries
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The residuals a walk-family task can weigh, by name, and their dimensions. Each residual
+/// belongs to one term set: body (root pose and velocity), legs (joints against the gait
+/// reference) or box (the pushed or climbed object).
+
+#include <string>
+#include <vector>
+
+#include "wbmppi/task/cost_term.h"
+#include "wbmppi/task/gait.h"
+
+namespace wbmppi {
+
+/// Residuals of the walk task. Dimensions in brackets.
+enum class WalkResidual {
+  kBasePosition,   ///< [3] trunk position - goal position (world, m)
+  kOrientation,    ///< [1] 1 - |<q, q_ref>|, q_ref = yaw toward the goal, pitch = -elevation to it
+  kJointPosition,  ///< [kLegJoints] joint angles - gait reference u_ref(t) (rad)
+  kControl,        ///< [kLegJoints] joint targets - gait reference u_ref(t) (rad)
+  kJointVelocity,  ///< [kLegJoints] joint velocities (rad/s)
+  kForwardVelocity,  ///< [1] body-frame forward velocity - commanded speed (m/s)
+  kBodyVelocity,     ///< [5] body-frame lateral, vertical linear and the three angular velocities
+  kEffort,           ///< [kLegJoints] estimated PD torque kp (u - q) - kd qdot (N m)
+  kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
+  kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
+                   ///< direction (box -> target) (m); scaled by the phase's box_weight
+};
+
+inline const EnumNames<WalkResidual>& WalkResidualNames() {
+  static const EnumNames<WalkResidual> names = {
+      {"base_position", WalkResidual::kBasePosition},
+      {"orientation", WalkResidual::kOrientation},
+      {"joint_position", WalkResidual::kJointPosition},
+      {"control", WalkResidual::kControl},
+      {"joint_velocity", WalkResidual::kJointVelocity},
+      {"forward_velocity", WalkResidual::kForwardVelocity},
+      {"body_velocity", WalkResidual::kBodyVelocity},
+      {"effort", WalkResidual::kEffort},
+      {"box_position", WalkResidual::kBoxPosition},
+      {"push_alignment", WalkResidual::kPushAlignment}};
+  return names;
+}
+
+/// Dimension of a residual.
+int ResidualSize(WalkResidual r);
+
+/// The term set that evaluates a residual.
+enum class TermSet { kBody, kLegs, kBox };
+TermSet TermSetOf(WalkResidual r);
+
+using WalkCostTerm = CostTermConfig<WalkResidual>;
+
+template <class V>
+void Visit(V& v, WalkCostTerm& c) {
+  v.Enum("residual", c.residual, WalkResidualNames());
+  v.Enum("norm", c.norm, NormNames());
+  v.Double("weight", c.weight, 0.0, 1e12);
+  v.Doubles("scale", c.scale, 0, kLegJoints, 0.0, 1e12);
+  v.Double("delta", c.delta, 1e-9, 1e6);
+  const int n = ResidualSize(c.residual);
+  if (!c.scale.empty() && static_cast<int>(c.scale.size()) != n)
+    v.Fail("scale", "has " + std::to_string(c.scale.size()) + " entries; allowed 0 or " +
+                        std::to_string(n) + " for this residual");
+}
+
+}  // namespace wbmppi

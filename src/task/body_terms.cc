@@ -1,0 +1,74 @@
+#include "wbmppi/task/body_terms.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wbmppi {
+
+double BodyTerms::Pitch(const double* q) {
+  return std::asin(std::clamp(2 * (q[0] * q[2] - q[3] * q[1]), -1.0, 1.0));
+}
+
+void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
+                        const double* push_yaw, const double* terrain_pitch) {
+  goal_ = goal;
+  speed_ = speed;
+  const double* p = qpos + root_qpos_;
+  const double* q = p + 3;
+  const double dx = goal_[0] - p[0];
+  const double dy = goal_[1] - p[1];
+  const double dxy = std::hypot(dx, dy);
+  double pitch = 0;
+  if (!have_yaw_) {
+    yaw_ref_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+    have_yaw_ = true;
+  }
+  if (push_yaw) {
+    yaw_ref_ = *push_yaw;
+  } else if (dxy > face_goal_distance_) {
+    yaw_ref_ = std::atan2(dy, dx);
+    pitch = -std::atan2(goal_[2] - p[2], dxy);
+  }
+  if (terrain_pitch) pitch = *terrain_pitch;
+  pitch = std::clamp(pitch, -max_pitch_, max_pitch_);
+  // q_ref = yaw about z, then pitch about the new y (ZY Euler).
+  const double cy = std::cos(0.5 * yaw_ref_), sy = std::sin(0.5 * yaw_ref_);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  quat_ref_ = {cy * cp, -sy * sp, cy * sp, sy * cp};
+}
+
+int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
+  const double* p = d->qpos + root_qpos_;
+  const double* q = p + 3;
+  const double* v = d->qvel + root_dof_;  // world linear velocity, then body angular velocity
+  switch (kind) {
+    case WalkResidual::kBasePosition:
+      for (int i = 0; i < 3; ++i) r[i] = p[i] - goal_[i];
+      return 3;
+    case WalkResidual::kOrientation: {
+      const double dot =
+          q[0] * quat_ref_[0] + q[1] * quat_ref_[1] + q[2] * quat_ref_[2] + q[3] * quat_ref_[3];
+      r[0] = 1 - std::abs(dot);
+      return 1;
+    }
+    case WalkResidual::kForwardVelocity:
+    case WalkResidual::kBodyVelocity: {
+      double quat[4] = {q[0], q[1], q[2], q[3]};
+      double vb[3];
+      mju_negQuat(quat, quat);
+      mju_rotVecQuat(vb, v, quat);  // world -> body
+      if (kind == WalkResidual::kForwardVelocity) {
+        r[0] = vb[0] - speed_;
+        return 1;
+      }
+      r[0] = vb[1];
+      r[1] = vb[2];
+      for (int i = 0; i < 3; ++i) r[2 + i] = v[3 + i];
+      return 5;
+    }
+    default:
+      return 0;
+  }
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,42 @@
+#include "wbmppi/task/box_terms.h"
+
+#include <cmath>
+
+#include "wbmppi/config/config_error.h"
+
+namespace wbmppi {
+
+BoxTerms::BoxTerms(const mjModel* m, const std::string& body, const std::array<double, 2>& target)
+    : target_(target) {
+  const int box = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  const int bj = box >= 0 ? m->body_jntadr[box] : -1;
+  if (bj < 0 || m->jnt_type[bj] != mjJNT_FREE)
+    throw ConfigError("walk task: the box cost or a box phase needs a free body '" + body +
+                      "' in the planner model (field 'task.box_body')");
+  qpos_ = m->jnt_qposadr[bj];
+}
+
+double BoxTerms::PushYaw(const double* qpos) const {
+  const double* box = Pose(qpos);
+  return std::atan2(target_[1] - box[1], target_[0] - box[0]);
+}
+
+int BoxTerms::Residual(WalkResidual kind, const mjData* d, const double* p, double* r) const {
+  const double* b = Pose(d->qpos);
+  switch (kind) {
+    case WalkResidual::kBoxPosition:
+      r[0] = weight_ * (b[0] - target_[0]);
+      r[1] = weight_ * (b[1] - target_[1]);
+      return 2;
+    case WalkResidual::kPushAlignment: {
+      const double ux = target_[0] - b[0], uy = target_[1] - b[1];
+      const double n = std::hypot(ux, uy);
+      r[0] = n > 1e-9 ? weight_ * (ux * (p[1] - b[1]) - uy * (p[0] - b[0])) / n : 0.0;
+      return 1;
+    }
+    default:
+      return 0;
+  }
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,46 @@
+#include "wbmppi/task/walk_residual.h"
+
+namespace wbmppi {
+
+int ResidualSize(WalkResidual r) {
+  switch (r) {
+    case WalkResidual::kBasePosition:
+      return 3;
+    case WalkResidual::kOrientation:
+    case WalkResidual::kForwardVelocity:
+      return 1;
+    case WalkResidual::kBoxPosition:
+      return 2;
+    case WalkResidual::kPushAlignment:
+      return 1;
+    case WalkResidual::kBodyVelocity:
+      return 5;
+    case WalkResidual::kJointPosition:
+    case WalkResidual::kControl:
+    case WalkResidual::kJointVelocity:
+    case WalkResidual::kEffort:
+      return kLegJoints;
+  }
+  return 0;
+}
+
+TermSet TermSetOf(WalkResidual r) {
+  switch (r) {
+    case WalkResidual::kBasePosition:
+    case WalkResidual::kOrientation:
+    case WalkResidual::kForwardVelocity:
+    case WalkResidual::kBodyVelocity:
+      return TermSet::kBody;
+    case WalkResidual::kJointPosition:
+    case WalkResidual::kControl:
+    case WalkResidual::kJointVelocity:
+    case WalkResidual::kEffort:
+      return TermSet::kLegs;
+    case WalkResidual::kBoxPosition:
+    case WalkResidual::kPushAlignment:
+      return TermSet::kBox;
+  }
+  return TermSet::kBody;
+}
+
+}  // namespace wbmppi
