@@ -1,5 +1,5 @@
 // Real-time mode: thread hand-over (run under TSan by scripts/sanitize.sh thread) and loop sanity.
-// No timing assertions: how fast the planner runs depends on the machine.
+// No upper bounds on time: how fast the planner runs depends on the machine.
 #include "wbmppi/loop/realtime_runner.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/triple_buffer.h"
+#include "wbmppi/loop/wall_clock.h"
 
 namespace wbmppi {
 namespace {
@@ -43,6 +44,27 @@ TEST(TripleBufferTest, ReaderSeesOnlyWholeValuesInOrderAndTheLastOne) {
 }
 
 const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+
+// Lower bounds only (a loaded machine may always be late, never early): step k is never
+// released before k * dt after Start(), and a clock with a lag limit that stalled paces the
+// following steps again instead of releasing them in a burst.
+TEST(WallClockTest, NeverReleasesAStepEarlyAndRestartsAfterAStall) {
+  using namespace std::chrono;
+  const double dt = 0.002;
+  WallClock clock(dt, 0.01);
+  clock.Start();
+  const auto t0 = steady_clock::now();
+  for (long k = 1; k <= 10; ++k) {
+    clock.WaitForStep(k);
+    EXPECT_GE(duration<double>(steady_clock::now() - t0).count(), k * dt - 1e-6) << k;
+  }
+  std::this_thread::sleep_for(milliseconds(50));  // a stall far past the 10 ms limit
+  clock.WaitForStep(11);                          // late: the schedule restarts here
+  const auto resumed = steady_clock::now();
+  for (long k = 12; k <= 16; ++k) clock.WaitForStep(k);
+  EXPECT_GE(duration<double>(steady_clock::now() - resumed).count(), 5 * dt - 1e-6);
+  EXPECT_GE(clock.Elapsed(), 16 * dt - 1e-6);  // measured from the restarted schedule's origin
+}
 
 TEST(PlannerThreadTest, PublishesExactlyThePlanThePlannerComputesFromTheNewestState) {
   // The thread's plan for a state must be bit for bit what the same planner computes from that

@@ -13,6 +13,7 @@
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/planner/noise.h"
 #include "wbmppi/plant/mujoco_plant.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
@@ -22,7 +23,6 @@
 namespace wbmppi {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 
 template <class T>
 nlohmann::json Opt(const std::optional<T>& v) {
@@ -78,7 +78,7 @@ struct SimRobotNode::Impl {
     }
   }
 
-  double Wall() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
+  double Wall() const { return clock.Elapsed(); }
 
   void OnTargets(const lcm::ReceiveBuffer*, const std::string&, const pd_tau_targets_lcmt* msg) {
     if (Check(*msg, limits)) {
@@ -174,7 +174,7 @@ struct SimRobotNode::Impl {
     RunSummary& s = monitor.summary();
     const mjData* d = plant.data();
     const double dt = plant.timestep();
-    wall0 = Clock::now();
+    clock.Start();
 
     // Wait for the controller: publish the (paused) state every plant period until targets come.
     if (rc.wait_for_controller) {
@@ -191,7 +191,7 @@ struct SimRobotNode::Impl {
         lcm.handleTimeout(2);
       }
     }
-    wall0 = Clock::now();
+    clock.Start();
     watchdog.Feed(0.0);
     const double period = 1.0 / config.planner.rate_hz;
     const double t0 = d->time;
@@ -202,8 +202,7 @@ struct SimRobotNode::Impl {
         s.interrupted = true;
         break;
       }
-      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(k * dt)));
+      clock.WaitForStep(k);
       Drain();
       if (!tripped && watchdog.Expired(Wall())) {
         tripped = true;
@@ -259,7 +258,7 @@ struct SimRobotNode::Impl {
   MessageLimits limits;
   NoiseStream faults;
   RobotDescription layout;
-  Clock::time_point wall0 = Clock::now();
+  WallClock clock{plant.timestep()};
   SensorSample sample, last_mocap;
   PdCommand command;
   bool have_command = false, tripped = false;

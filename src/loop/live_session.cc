@@ -7,6 +7,7 @@
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/loop/pacer.h"
+#include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
@@ -226,8 +227,9 @@ void LiveSession::PlantLoop() {
   const mjModel* m = plant_.model();
   const mjData* d = plant_.data();
   const double dt = plant_.timestep();
-  Clock::time_point next = Clock::now();
-  long step = 0;
+  // A stalled loop (a paused process, a slow frame) restarts its schedule instead of racing.
+  WallClock clock(dt, 0.05);
+  long step = 0, tick = 0;
   while (!done_) {
     bool run = true;
     {
@@ -257,9 +259,7 @@ void LiveSession::PlantLoop() {
         std::copy(d->qvel, d->qvel + m->nv, snapshot_.qvel.begin());
       }
     }
-    next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
-    if (Clock::now() > next + std::chrono::milliseconds(50)) next = Clock::now();  // fell behind
-    std::this_thread::sleep_until(next);
+    clock.WaitForStep(++tick);
   }
 }
 

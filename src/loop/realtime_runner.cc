@@ -1,21 +1,12 @@
 #include "wbmppi/loop/realtime_runner.h"
 
-#include <chrono>
-#include <thread>
 #include <vector>
 
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/planner_thread.h"
+#include "wbmppi/loop/wall_clock.h"
 
 namespace wbmppi {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-}  // namespace
 
 RealtimeRunner::RealtimeRunner(const RunConfig& config)
     : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
@@ -35,6 +26,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   RunMonitor monitor(config_.run, stack_.task->scoring(), config_.planner.seed, plant_);
   RunSummary& s = monitor.summary();
   s.threads = stack_.planner->threads();
+  s.rollouts_per_step = stack_.planner->rollouts_per_iteration();
 
   // The planner sees the estimate with the estimator in the loop, else the plant's truth.
   auto planner_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
@@ -43,17 +35,17 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   initial.time = d->time;
   initial.qpos.assign(planner_qpos(), planner_qpos() + m->nq);
   initial.qvel.assign(planner_qvel(), planner_qvel() + m->nv);
-  const Clock::time_point wall0 = Clock::now();
+  const double dt = plant_.timestep();
+  WallClock clock(dt);
   const double sim0 = d->time;
   // Latency: the state's time to the plan being available, both on the plant clock.
   PlannerThread planner(*stack_.planner, *stack_.task, config_.planner.rate_hz, initial,
-                        [&] { return sim0 + Seconds(Clock::now() - wall0); });
+                        [&] { return sim0 + clock.Elapsed(); });
   TripleBuffer<StateSample>& states = planner.states();
   TripleBuffer<PlanSample>& plans = planner.plans();
   planner.Start();
 
   // Plant thread (this one): wall-clock plant steps with the newest plan.
-  const double dt = plant_.timestep();
   std::vector<double> u(m->nu);
   double est[10];
   double next_log = sim0;
@@ -63,8 +55,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       s.interrupted = true;
       break;
     }
-    std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(step * dt)));
+    clock.WaitForStep(step);
     plans.Fetch();
     const PlanSample& p = plans.front();
     if (d->time >= next_log - 1e-9) {
@@ -87,7 +78,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
     std::copy(planner_qvel(), planner_qvel() + m->nv, x.qvel.begin());
     states.Publish();
   }
-  const double wall = Seconds(Clock::now() - wall0);
+  const double wall = clock.Elapsed();
   planner.Stop();  // rethrows an error raised on the planner thread
 
   for (double ms : planner.iteration_ms()) monitor.AddPlanningTime(ms);
