@@ -20,6 +20,7 @@ planner:
   seed: 42
 task:
   gait:
+    stance_height: 0.2648  # foot depth below the thigh joint in stance [m]; leg lengths and home come from the model
     cycle_s: 0.74         # the paper code's slower trot, with a high swing for the 0.24 m step
     duty: 0.7
     swing_height: 0.20

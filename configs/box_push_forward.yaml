@@ -22,6 +22,7 @@ planner:
   seed: 42
 task:
   gait:
+    stance_height: 0.2648  # foot depth below the thigh joint in stance [m]; leg lengths and home come from the model
     cycle_s: 0.5
     duty: 0.7
     swing_height: 0.10

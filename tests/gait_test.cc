@@ -24,6 +24,16 @@ TEST(LegIkTest, HomePoseAndRoundTrip) {
     }
 }
 
+// A resolved gait with the Go1's numbers (models/go1: 0.213 m links, home 0, 0.9, -1.8 rad).
+GaitConfig Go1Gait() {
+  GaitConfig c;
+  c.thigh_length = 0.213;
+  c.calf_length = 0.213;
+  c.stance_height = 0.2648;
+  c.home = {0.0, 0.9, -1.8};
+  return c;
+}
+
 TEST(LegIkTest, OutOfReachIsProjected) {
   const auto q = LegIk(0.0, 1.0, 0.213, 0.213);
   const auto p = LegFk(q[0], q[1], 0.213, 0.213);
@@ -32,7 +42,7 @@ TEST(LegIkTest, OutOfReachIsProjected) {
 }
 
 TEST(TrotGaitTest, DiagonalPairsInPhaseAndHalfACycleApart) {
-  TrotGait gait{GaitConfig{}};
+  TrotGait gait{Go1Gait()};
   for (double t = 0; t < 2.0; t += 0.0137) {
     EXPECT_DOUBLE_EQ(gait.Phase(FR, t), gait.Phase(RL, t));
     EXPECT_DOUBLE_EQ(gait.Phase(FL, t), gait.Phase(RR, t));
@@ -42,7 +52,7 @@ TEST(TrotGaitTest, DiagonalPairsInPhaseAndHalfACycleApart) {
 }
 
 TEST(TrotGaitTest, DutyFactorIsTheStanceFraction) {
-  GaitConfig c;
+  GaitConfig c = Go1Gait();
   c.duty = 0.7;
   c.cycle_s = 0.6;
   TrotGait gait(c);
@@ -55,7 +65,7 @@ TEST(TrotGaitTest, DutyFactorIsTheStanceFraction) {
 }
 
 TEST(TrotGaitTest, TouchdownIsHalfTheStanceStrideAheadOfTheHip) {
-  GaitConfig c;
+  GaitConfig c = Go1Gait();
   TrotGait gait(c);
   const double v = 0.4;
   const double half = v * c.duty * c.cycle_s / 2;  // Raibert: v T_stance / 2
@@ -74,7 +84,7 @@ TEST(TrotGaitTest, TouchdownIsHalfTheStanceStrideAheadOfTheHip) {
 }
 
 TEST(TrotGaitTest, TargetsAreTheIkOfTheFeetAndStandIsHome) {
-  TrotGait gait{GaitConfig{}};
+  TrotGait gait{Go1Gait()};
   const auto q = gait.Targets(0.123, 0.3);
   for (int leg = 0; leg < kLegs; ++leg) {
     const auto foot = gait.Foot(leg, 0.123, 0.3);
@@ -93,10 +103,10 @@ TEST(TrotGaitTest, TargetsAreTheIkOfTheFeetAndStandIsHome) {
 }
 
 TEST(TrotGaitTest, LevelFeetRotateTheFootReferenceIntoThePitchedTrunk) {
-  GaitConfig c;
+  GaitConfig c = Go1Gait();
   c.level_feet = true;
   TrotGait level(c);
-  TrotGait plain{GaitConfig{}};
+  TrotGait plain{Go1Gait()};
   const double pitch = -0.5;  // nose up
   const auto q = level.Targets(0.123, 0.3, nullptr, pitch);
   const auto q_plain = plain.Targets(0.123, 0.3, nullptr, pitch);  // pitch ignored when off

@@ -313,9 +313,9 @@ TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
     const double dz = d->xpos[3 * thigh + 2] - d->geom_xpos[3 * foot + 2];
     if (level) {
       EXPECT_NEAR(dx, 0.0, 1e-9);
-      EXPECT_NEAR(dz, c.gait.stance_height, 1e-9);
+      EXPECT_NEAR(dz, task.gait_config().stance_height, 1e-9);
     } else {
-      EXPECT_NEAR(dx, c.gait.stance_height * std::sin(0.4), 1e-9);
+      EXPECT_NEAR(dx, task.gait_config().stance_height * std::sin(0.4), 1e-9);
     }
   }
 }
@@ -367,7 +367,7 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
   ModelPtr m = LoadModel(dir + "box_push_planner.xml", "planner");
   const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
   BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5);
-  LegTerms legs(robot, GaitConfig{}, 10);
+  LegTerms legs(m.get(), robot, GaitConfig{}, "home", 10);
   BoxTerms box(m.get(), "box", {2.0, 0.0});
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
@@ -383,6 +383,39 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
           << name << " in term set " << set;
   }
   EXPECT_THROW(BoxTerms(m.get(), "FR_thigh", {0.0, 0.0}), ConfigError);  // a hinged body
+}
+
+// Gait fields left to the model are read from it: the Go1's 0.213 m links (its MJCF offsets), the
+// keyframe's standing angles, and the stance depth as the forward kinematics of that pose. Set
+// fields are kept; a missing keyframe or unresolved gait is a config error.
+TEST(ResolveGaitTest, LegLengthsHomeAndStanceComeFromTheModelUnlessSet) {
+  ModelPtr m = Go1();
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  const GaitConfig g = ResolveGait(GaitConfig{}, m.get(), robot, "home");
+  EXPECT_EQ(g.thigh_length, 0.213);
+  EXPECT_EQ(g.calf_length, 0.213);
+  ASSERT_EQ(g.home.size(), 3u);
+  EXPECT_EQ(g.home[0], 0.0);
+  EXPECT_EQ(g.home[1], 0.9);
+  EXPECT_EQ(g.home[2], -1.8);
+  EXPECT_DOUBLE_EQ(g.stance_height, 0.213 * (std::cos(0.9) + std::cos(0.9 - 1.8)));
+  GaitConfig set;
+  set.thigh_length = 0.3;
+  set.calf_length = 0.25;
+  set.stance_height = 0.4;
+  set.home = {0.1, 0.7, -1.4};
+  const GaitConfig kept = ResolveGait(set, m.get(), robot, "no_such_key");  // nothing to read
+  EXPECT_EQ(kept.thigh_length, 0.3);
+  EXPECT_EQ(kept.calf_length, 0.25);
+  EXPECT_EQ(kept.stance_height, 0.4);
+  EXPECT_EQ(kept.home, set.home);
+  try {
+    ResolveGait(GaitConfig{}, m.get(), robot, "no_such_key");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("task.gait.home"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TrotGait{GaitConfig{}}, ConfigError);
 }
 
 }  // namespace

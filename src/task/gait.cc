@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wbmppi/config/config_error.h"
+
 namespace wbmppi {
 
 namespace {
@@ -36,7 +38,13 @@ std::array<double, 2> LegFk(double thigh, double calf, double l1, double l2) {
           l1 * std::cos(thigh) + l2 * std::cos(thigh + calf)};
 }
 
-TrotGait::TrotGait(const GaitConfig& config) : config_(config) {}
+TrotGait::TrotGait(const GaitConfig& config) : config_(config) {
+  if (!(config.thigh_length > 0) || !(config.calf_length > 0) || !(config.stance_height > 0) ||
+      config.home.size() != 3)
+    throw ConfigError(
+        "task.gait: the trot needs positive thigh_length, calf_length and stance_height and three "
+        "home angles (resolved from the model when left 0 / empty)");
+}
 
 double TrotGait::Phase(int leg, double t) const {
   const double p = t / config_.cycle_s + kTrotOffset[leg];

@@ -50,16 +50,16 @@ RobotDescription CheckedRobot(const mjModel* m, const RobotConfig& robot_config,
 }  // namespace
 
 WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon,
-                   const RobotConfig& robot_config)
-    : WalkTask(m, config, max_horizon, CheckedRobot(m, robot_config, max_horizon)) {}
+                   const RobotConfig& robot_config, const std::string& keyframe)
+    : WalkTask(m, config, max_horizon, CheckedRobot(m, robot_config, max_horizon), keyframe) {}
 
 WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horizon,
-                   const RobotDescription& robot)
+                   const RobotDescription& robot, const std::string& keyframe)
     : config_(config),
       goals_(config.goals, {config.box_target[0], config.box_target[1]}),
       root_qpos_(robot.root_qpos),
       body_(robot.root_qpos, robot.root_dof, config.face_goal_distance, config.max_pitch),
-      legs_(robot, config.gait, max_horizon) {
+      legs_(m, robot, config.gait, keyframe, max_horizon) {
   if (UsesBoxTerms(config) || goals_.uses_box())
     box_.emplace(m, config.box_body,
                  std::array<double, 2>{config.box_target[0], config.box_target[1]});

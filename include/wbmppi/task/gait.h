@@ -20,11 +20,15 @@ struct GaitConfig {
   double cycle_s = 0.5;        ///< trot cycle period [s] (paper code: 0.5 / 0.74 / 1.0)
   double duty = 0.7;           ///< stance fraction of a cycle
   double swing_height = 0.10;  ///< swing apex above the stance foot height [m]
-  double stance_height =
-      0.2648;  ///< foot-centre depth below the thigh joint in stance [m] (home pose)
-  double thigh_length = 0.213;                  ///< [m]
-  double calf_length = 0.213;                   ///< [m]
-  std::vector<double> home = {0.0, 0.9, -1.8};  ///< standing (hip, thigh, calf) [rad], every leg
+  /// Foot-centre depth below the thigh joint in stance [m]; 0 = the home pose's (LegFk of home).
+  double stance_height = 0;
+  /// Upper and lower leg lengths [m]; 0 = from the model: the knee body's offset from the thigh
+  /// body, and the foot geom's offset from the knee body.
+  double thigh_length = 0;
+  double calf_length = 0;
+  /// Standing (hip, thigh, calf) angles of every leg [rad]; empty = the first leg's joint angles in
+  /// the model's keyframe (model.keyframe).
+  std::vector<double> home;
   /// Adapt each leg's stance depth to the ground under it (rays onto geom group 0 of the planner
   /// model): a leg over higher ground gets a shorter reference, one over lower ground a longer one,
   /// so the trunk keeps `stance_height` above the mean ground under its feet. For steps, boxes and
@@ -43,10 +47,13 @@ void Visit(V& v, GaitConfig& c) {
   v.Double("cycle_s", c.cycle_s, 0.1, 5.0);
   v.Double("duty", c.duty, 0.5, 0.95);
   v.Double("swing_height", c.swing_height, 0.0, 0.3);
-  v.Double("stance_height", c.stance_height, 0.05, 0.42);
-  v.Double("thigh_length", c.thigh_length, 0.05, 1.0);
-  v.Double("calf_length", c.calf_length, 0.05, 1.0);
-  v.Doubles("home", c.home, 3, 3, -5.0, 5.0);
+  v.Double("stance_height", c.stance_height, 0.0, 2.0);
+  v.Double("thigh_length", c.thigh_length, 0.0, 2.0);
+  v.Double("calf_length", c.calf_length, 0.0, 2.0);
+  v.Doubles("home", c.home, 0, 3, -5.0, 5.0);
+  if (!c.home.empty() && c.home.size() != 3)
+    v.Fail("home",
+           "has " + std::to_string(c.home.size()) + " angles; allowed 0 (from the model) or 3");
   v.Bool("terrain_aware", c.terrain_aware);
   v.Double("terrain_lookahead", c.terrain_lookahead, 0.0, 1.0);
   v.Bool("level_feet", c.level_feet);
@@ -68,6 +75,8 @@ std::array<double, 2> LegFk(double thigh, double calf, double thigh_length, doub
 /// Raibert heuristic. Computed online for any time; no tables.
 class TrotGait {
  public:
+  /// `config` must be resolved (ResolveGait): positive leg lengths and stance height, three home
+  /// angles. Throws ConfigError otherwise.
   explicit TrotGait(const GaitConfig& config);
 
   /// Phase in [0, 1) of leg `leg` at time t [s] since the gait started; stance is [0, duty).

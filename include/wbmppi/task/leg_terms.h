@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "wbmppi/robot/robot_description.h"
@@ -14,13 +15,22 @@
 
 namespace wbmppi {
 
+/// The gait with every field left to the model filled in: leg lengths from each leg's chain
+/// (hip, thigh, knee bodies and the foot geom; all legs must agree), home angles from keyframe
+/// `keyframe` (the first leg's; all legs must agree), stance height from LegFk of home.
+/// Throws ConfigError naming the field to set when the model cannot answer.
+GaitConfig ResolveGait(GaitConfig gait, const mjModel* model, const RobotDescription& robot,
+                       const std::string& keyframe);
+
 /// Evaluates the leg term set's residuals (TermSetOf(r) == TermSet::kLegs). Prepare() on the
 /// planning thread, Residual() from any worker.
 class LegTerms {
  public:
   /// @param robot joints in actuator order (kLegJoints of them) with their servo gains.
+  /// @param gait resolved against `model` and `keyframe` (ResolveGait).
   /// @param max_horizon the longest horizon Prepare() will be asked for.
-  LegTerms(const RobotDescription& robot, const GaitConfig& gait, int max_horizon);
+  LegTerms(const mjModel* model, const RobotDescription& robot, const GaitConfig& gait,
+           const std::string& keyframe, int max_horizon);
 
   /// Joint-target reference at time t [s]: the trot at forward speed v [m/s] with per-leg stance
   /// depth offsets [m] and the trunk's measured pitch [rad], or the standing pose.

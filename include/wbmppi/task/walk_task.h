@@ -79,10 +79,11 @@ class WalkTask : public Task, public TaskProgram {
  public:
   /// @param model the planner model (names and joint addresses are looked up once).
   /// @param max_horizon the longest horizon BeginIteration will be asked for.
+  /// @param keyframe the model's keyframe that gait fields left to the model read (ResolveGait).
   /// Throws ConfigError if the robot description has no free root or not the trot's legs and
-  /// joint servos.
+  /// joint servos, or the gait cannot be resolved from the model.
   WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon,
-           const RobotConfig& robot = RobotConfig{});
+           const RobotConfig& robot = RobotConfig{}, const std::string& keyframe = "home");
 
   // TaskProgram: the loop's side.
   Task& cost() override { return *this; }
@@ -120,12 +121,14 @@ class WalkTask : public Task, public TaskProgram {
 
   const WalkTaskConfig& config() const { return config_; }
   const TrotGait& gait() const { return legs_.gait(); }
+  /// The gait as resolved against the model (leg lengths, home pose, stance height).
+  const GaitConfig& gait_config() const { return legs_.gait().config(); }
   /// Orientation reference (w, x, y, z) used in the last iteration.
   const std::array<double, 4>& attitude_reference() const { return body_.attitude_reference(); }
 
  private:
   WalkTask(const mjModel* model, const WalkTaskConfig& config, int max_horizon,
-           const RobotDescription& robot);
+           const RobotDescription& robot, const std::string& keyframe);
   static constexpr std::array<double, kLegs> kNoOffsets{};
   const double* BoxPose(const double* qpos) const { return box_ ? box_->Pose(qpos) : nullptr; }
   int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
