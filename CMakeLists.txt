@@ -50,7 +50,9 @@ wbmppi_module(config SOURCES src/config/fields.cc DEPS yaml-cpp)
 wbmppi_module(robot SOURCES src/robot/robot_description.cc DEPS wbmppi_config mujoco::mujoco)
 wbmppi_module(planner
   SOURCES src/planner/interpolation.cc src/planner/noise.cc src/planner/plan.cc
-          src/planner/thread_pool.cc src/planner/rollout_engine.cc src/planner/mppi_planner.cc
+          src/planner/thread_pool.cc src/planner/rollout_engine.cc src/planner/sampling_planner.cc
+          src/planner/mppi_planner.cc src/planner/predictive_sampling.cc src/planner/cem_planner.cc
+          src/planner/annealed_mppi.cc src/planner/planner.cc
   DEPS wbmppi_config mujoco::mujoco Threads::Threads PRIVATE_DEPS Eigen3::Eigen)
 wbmppi_module(task
   SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_residual.cc

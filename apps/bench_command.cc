@@ -24,9 +24,10 @@ WalkTaskConfig TrotTask(WalkTaskConfig task) {
 }
 
 void PrintRow(const BenchmarkResult& r) {
-  std::printf("%7d %7d %5d %-7s %7d %9.1f %9.2f %9.2f %12.0f %12.0f %6.3f\n", r.samples, r.horizon,
-              r.knots, r.interpolation.c_str(), r.threads, r.rate_hz, r.iteration_ms_p50,
-              r.iteration_ms_p99, r.raw_steps_per_s, r.planner_steps_per_s, r.efficiency);
+  std::printf("%-19s %8d %7d %7d %5d %-7s %7d %9.1f %9.2f %9.2f %12.0f %12.0f %6.3f\n",
+              r.algorithm.c_str(), r.rollouts, r.samples, r.horizon, r.knots,
+              r.interpolation.c_str(), r.threads, r.rate_hz, r.iteration_ms_p50, r.iteration_ms_p99,
+              r.raw_steps_per_s, r.planner_steps_per_s, r.efficiency);
   std::fflush(stdout);
 }
 
@@ -53,9 +54,9 @@ int BenchCommand(const BenchOptions& o) {
     grid.push_back(config.planner);
   }
   if (!o.json)
-    std::printf("%7s %7s %5s %-7s %7s %9s %9s %9s %12s %12s %6s\n", "samples", "horizon", "knots",
-                "interp", "threads", "rate_hz", "p50_ms", "p99_ms", "raw_steps/s", "plan_steps/s",
-                "effic");
+    std::printf("%-19s %8s %7s %7s %5s %-7s %7s %9s %9s %9s %12s %12s %6s\n", "algorithm",
+                "rollouts", "samples", "horizon", "knots", "interp", "threads", "rate_hz", "p50_ms",
+                "p99_ms", "raw_steps/s", "plan_steps/s", "effic");
   for (const MppiConfig& c : grid) {
     WalkTask task(model.get(), task_config, c.horizon);
     const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations);

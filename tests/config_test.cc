@@ -79,6 +79,11 @@ TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {
   ExpectError(kWalk, {"planner.samples=0"}, {"walk.yaml", "planner.samples", "[1, 100000]"});
   ExpectError(kWalk, {"planner.lambda=-1"}, {"planner.lambda", "-1", "allowed range"});
   ExpectError(kWalk, {"planner.knots=1"}, {"planner.knots", "[2, horizon]", "cubic"});
+  ExpectError(kWalk, {"planner.algorithm=ilqr"},
+              {"planner.algorithm", "mppi", "predictive_sampling", "cem", "annealed_mppi"});
+  ExpectError(kWalk, {"planner.cem.elite_fraction=0"}, {"planner.cem.elite_fraction"});
+  ExpectError(kWalk, {"planner.annealed.iterations=0"},
+              {"planner.annealed.iterations", "[1, 100]"});
   ExpectError(kWalk, {"planner.knots=50"}, {"planner.knots", "horizon = 40"});
   ExpectError(kWalk, {"planner.horizon=abc"}, {"planner.horizon", "not an integer"});
   ExpectError(kWalk, {"planner.dt=nan"}, {"planner.dt", "not a finite number"});

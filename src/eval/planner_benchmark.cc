@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/planner/mppi_planner.h"
+#include "wbmppi/planner/sampling_planner.h"
 #include "wbmppi/planner/thread_pool.h"
 #include "wbmppi/plant/mujoco_model.h"
 
@@ -24,12 +26,15 @@ double Ms(Clock::time_point a, Clock::time_point b) {
 
 BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfig& config,
                                int iterations, int warmup) {
-  MppiPlanner planner(model, config, task);
+  std::unique_ptr<Planner> owned = MakePlanner(model, config, task);
+  const SamplingPlanner& planner = dynamic_cast<const SamplingPlanner&>(*owned);
   const mjModel* m = planner.model();  // timestep = config.dt
+  // Rounds of N rollouts per iteration (refinements of cem and annealed_mppi).
+  const int rounds = owned->rollouts_per_iteration() / config.samples;
   DataPtr start(mj_makeData(m));
   if (m->nkey > 0) mj_resetDataKeyframe(m, start.get(), 0);
   mj_forward(m, start.get());
-  planner.ResetPlan(start->ctrl, start->time);
+  owned->ResetPlan(start->ctrl, start->time);
 
   ThreadPool pool(planner.threads());
   std::vector<DataPtr> data;
@@ -53,9 +58,9 @@ BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfi
   double t = start->time;
   for (int i = 0; i < warmup + iterations; ++i) {
     const auto a = Clock::now();
-    planner.Iterate(start->qpos, start->qvel, t);
+    owned->Iterate(start->qpos, start->qvel, t);
     const auto b = Clock::now();
-    pool.ParallelFor(config.samples, raw_round);
+    for (int round = 0; round < rounds; ++round) pool.ParallelFor(config.samples, raw_round);
     const auto c = Clock::now();
     t += 1.0 / config.rate_hz;
     if (i < warmup) continue;
@@ -64,12 +69,15 @@ BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfi
   }
   BenchmarkResult r;
   r.samples = config.samples;
+  r.rollouts = owned->rollouts_per_iteration();
+  for (const auto& [name, e] : PlannerAlgorithmNames())
+    if (e == config.algorithm) r.algorithm = name;
   r.horizon = config.horizon;
   r.knots = planner.plan().knots();
   r.threads = planner.threads();
   for (const auto& [name, e] : InterpolationNames())
     if (e == config.interpolation) r.interpolation = name;
-  const double steps = static_cast<double>(config.samples) * config.horizon;
+  const double steps = static_cast<double>(r.rollouts) * config.horizon;
   r.iteration_ms_p50 = Percentile(plan_ms, 0.5);
   r.iteration_ms_p99 = Percentile(plan_ms, 0.99);
   r.rate_hz = 1000.0 / r.iteration_ms_p50;
@@ -81,7 +89,9 @@ BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfi
 
 std::string ToJson(const BenchmarkResult& r) {
   nlohmann::ordered_json j;
+  j["algorithm"] = r.algorithm;
   j["samples"] = r.samples;
+  j["rollouts"] = r.rollouts;
   j["horizon"] = r.horizon;
   j["knots"] = r.knots;
   j["interpolation"] = r.interpolation;

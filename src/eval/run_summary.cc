@@ -18,6 +18,7 @@ std::string ToJson(const RunSummary& s) {
   j["planning_ms_p99"] = s.planning_ms_p99;
   j["iterations"] = s.iterations;
   j["threads"] = s.threads;
+  j["rollouts_per_step"] = s.rollouts_per_step;
   j["phases_reached"] = s.phases_reached;
   j["phases_total"] = s.phases_total;
   j["seed"] = s.seed;

@@ -25,6 +25,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   const double period = 1.0 / config_.planner.rate_hz;
   RunMonitor monitor(config_.run, stack_.task->scoring(), config_.planner.seed, plant_);
   monitor.summary().threads = stack_.planner->threads();
+  monitor.summary().rollouts_per_step = stack_.planner->rollouts_per_iteration();
   const mjData* d = plant_.data();
   const double t_start = d->time;
   std::vector<double> u(plant_.model()->nu);

@@ -7,42 +7,12 @@
 namespace wbmppi {
 
 MppiPlanner::MppiPlanner(const mjModel* model, const MppiConfig& config, Task& task)
-    : config_(config),
-      engine_(model, config, task),
-      plan_(engine_.basis(), engine_.nu()),
-      weights_(config.samples, 0.0) {
-  const mjModel* m = engine_.model();
-  std::vector<double> mid(m->nu);
-  for (int i = 0; i < m->nu; ++i)
-    mid[i] = 0.5 * (m->actuator_ctrlrange[2 * i] + m->actuator_ctrlrange[2 * i + 1]);
-  ResetPlan(mid.data(), 0.0);
-}
-
-void MppiPlanner::ResetPlan(const double* u, double t) {
-  const int nu = engine_.nu();
-  double* v = plan_.knot_values();
-  for (int j = 0; j < engine_.knots(); ++j) std::copy(u, u + nu, v + j * nu);
-  engine_.ClampKnots(v);
-  plan_.set_start_time(t);
-}
+    : SamplingPlanner(model, config, task), weights_(config.samples, 0.0) {}
 
 bool MppiPlanner::SetTemperature(double lambda) {
   if (!(lambda > 0) || !std::isfinite(lambda)) return false;
   config_.lambda = lambda;
   return true;
-}
-
-bool MppiPlanner::ScaleNoise(double factor) {
-  if (!(factor > 0) || !std::isfinite(factor)) return false;
-  engine_.scale_sigma(factor);
-  return true;
-}
-
-void MppiPlanner::AdoptPlan(const Plan& other) { engine_.Resample(other, &plan_); }
-
-double MppiPlanner::best_cost() const {
-  const std::vector<double>& c = engine_.sample_costs();
-  return *std::min_element(c.begin(), c.end());
 }
 
 bool MppiPlanner::ComputeWeights(const double* costs, const char* excluded, int n, double lambda,
@@ -89,10 +59,6 @@ const Plan& MppiPlanner::Iterate(const double* qpos, const double* qvel, double 
   }
   ++iteration_;
   return plan_;
-}
-
-std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task) {
-  return std::make_unique<MppiPlanner>(model, config, task);
 }
 
 }  // namespace wbmppi

@@ -153,21 +153,24 @@ void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, c
   task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
 }
 
-void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration) {
-  auto body = [this, nominal, iteration](int worker, int n) {
-    RolloutSample(worker, n, nominal, iteration);
+void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
+                             const double* noise_std) {
+  auto body = [this, nominal, iteration, noise_std](int worker, int n) {
+    RolloutSample(worker, n, nominal, iteration, noise_std);
   };
   pool_.ParallelFor(config_.samples, body);
 }
 
-void RolloutEngine::RolloutSample(int worker, int n, const double* nominal,
-                                  std::uint64_t iteration) {
+void RolloutEngine::RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration,
+                                  const double* noise_std) {
   const int t = config_.horizon;
   double* knots = &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
   NoiseStream noise(config_.seed, iteration, static_cast<std::uint64_t>(n));
   for (int j = 0; j < knots_; ++j)
-    for (int i = 0; i < nu_; ++i)
-      knots[j * nu_ + i] = nominal[j * nu_ + i] + (n == 0 ? 0.0 : sigma_[i] * noise.Normal());
+    for (int i = 0; i < nu_; ++i) {
+      const double sd = noise_std ? noise_std[j * nu_ + i] : sigma_[i];
+      knots[j * nu_ + i] = nominal[j * nu_ + i] + (n == 0 ? 0.0 : sd * noise.Normal());
+    }
   ClampKnots(knots);
 
   double* ctrl = &sample_ctrl_[static_cast<std::size_t>(n) * t * nu_];

@@ -12,7 +12,9 @@
 namespace wbmppi {
 
 struct BenchmarkResult {
+  std::string algorithm;  ///< planner.algorithm
   int samples = 0, horizon = 0, knots = 0, threads = 0;
+  int rollouts = 0;  ///< rollouts per planning iteration (samples x refinements)
   std::string interpolation;
   double rate_hz = 0;              ///< 1 / median planning iteration time
   double iteration_ms_p50 = 0;     ///< planning iteration, median [ms]
@@ -22,11 +24,12 @@ struct BenchmarkResult {
   double efficiency = 0;           ///< planner_steps_per_s / raw_steps_per_s
 };
 
-/// Runs `iterations` planning iterations from the model's keyframe 0 (after `warmup` unmeasured
-/// ones). After each one it replays the same N x T steps raw: every sample's controls from the same
-/// start state, on a pool of the same size, with no planner around them (no sampling,
-/// interpolation, cost or update). Medians of both give the efficiency; interleaving exposes both
-/// to the same machine load.
+/// Runs `iterations` planning iterations of the config's planner (planner.algorithm) from the
+/// model's keyframe 0 (after `warmup` unmeasured ones). After each one it replays as many steps
+/// raw (rollouts x T): the last round's sample controls from the same start state, once per round,
+/// on a pool of the same size, with no planner around them (no sampling, interpolation, cost or
+/// update). Medians of both give the efficiency; interleaving exposes both to the same machine
+/// load.
 BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfig& config,
                                int iterations, int warmup = 5);
 

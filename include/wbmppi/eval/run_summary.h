@@ -42,7 +42,8 @@ struct RunSummary {
   double planning_ms_p99 = 0;
   long iterations = 0;
   int threads = 0;
-  int phases_reached = 0;  ///< index of the last active phase + 1
+  int rollouts_per_step = 0;  ///< rollouts the planner simulates per control step
+  int phases_reached = 0;     ///< index of the last active phase + 1
   int phases_total = 0;
   std::uint64_t seed = 0;
   int waypoints_reached = 0;  ///< phases whose completion condition was met

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// MPPI planner parameters (SPEC S4). Defaults are the paper's hardware values.
+/// Sampling planner parameters (SPEC S4, S13): the shared ones (samples, horizon, knots, noise,
+/// rate, seed) and each algorithm's own. Defaults are the paper's MPPI hardware values.
 
 #include <cstdint>
 #include <vector>
@@ -16,7 +17,64 @@ enum class Weighting {
   kNormalized,   ///< the paper's code: w_n ∝ exp(-(L_n - L_min) / (lambda (L_max - L_min)))
 };
 
+/// Which update rule turns the rollouts into the next plan (planner/planner.h: MakePlanner).
+enum class PlannerAlgorithm {
+  kMppi,                ///< the paper's: cost-weighted average of the samples (eq. 1-2)
+  kPredictiveSampling,  ///< MJPC's: the single lowest-cost sample (the nominal included)
+  kCem,                 ///< cross-entropy: mean and per-knot std of the elite samples
+  kAnnealedMppi,        ///< DIAL-MPC-style: several MPPI refinements per step, annealed noise
+};
+
+inline const EnumNames<PlannerAlgorithm>& PlannerAlgorithmNames() {
+  static const EnumNames<PlannerAlgorithm> names = {
+      {"mppi", PlannerAlgorithm::kMppi},
+      {"predictive_sampling", PlannerAlgorithm::kPredictiveSampling},
+      {"cem", PlannerAlgorithm::kCem},
+      {"annealed_mppi", PlannerAlgorithm::kAnnealedMppi}};
+  return names;
+}
+
+/// Cross-entropy method (planner.cem).
+struct CemConfig {
+  double elite_fraction = 0.2;  ///< share of the N samples that are elites (at least one)
+  /// new = (1 - smoothing) * elite statistic + smoothing * old, for the mean and the std
+  double smoothing = 0.0;
+  double min_std = 0.01;  ///< floor on every knot's std [control units, rad for servos]
+  int iterations = 1;     ///< refinements per control step (each N rollouts)
+  /// Keep each knot's std from one control step to the next (else restart it at planner.sigma).
+  bool carry_std = false;
+};
+
+template <class V>
+void Visit(V& v, CemConfig& c) {
+  v.Double("elite_fraction", c.elite_fraction, 1e-6, 1.0);
+  v.Double("smoothing", c.smoothing, 0.0, 0.999);
+  v.Double("min_std", c.min_std, 0.0, 10.0);
+  v.Int("iterations", c.iterations, 1, 100);
+  v.Bool("carry_std", c.carry_std);
+}
+
+/// Annealed MPPI (planner.annealed): refinement r = 0..n-1 of a control step samples knot j with
+/// std sigma * exp(-iteration_rate * r / n - horizon_rate * (1 - tau_j / tau_last)), FACTS F7's
+/// DIAL-MPC schedule with iteration_rate = 1 / beta1 and horizon_rate = 1 / beta2: the noise
+/// shrinks over the refinements and grows along the horizon. Both rates 0: flat.
+struct AnnealedConfig {
+  int iterations = 3;           ///< n, MPPI refinements per control step (each N rollouts)
+  double iteration_rate = 1.0;  ///< 1 / beta1
+  double horizon_rate = 0.5;    ///< 1 / beta2
+};
+
+template <class V>
+void Visit(V& v, AnnealedConfig& c) {
+  v.Int("iterations", c.iterations, 1, 100);
+  v.Double("iteration_rate", c.iteration_rate, 0.0, 100.0);
+  v.Double("horizon_rate", c.horizon_rate, 0.0, 100.0);
+}
+
 struct MppiConfig {
+  PlannerAlgorithm algorithm = PlannerAlgorithm::kMppi;
+  CemConfig cem;
+  AnnealedConfig annealed;
   int samples = 30;  ///< N, rollouts per iteration (sample 0 is the noise-free nominal)
   int horizon = 40;  ///< T, steps per rollout
   double dt = 0.01;  ///< planning model timestep [s]; overrides the model's own
@@ -25,8 +83,8 @@ struct MppiConfig {
   /// Noise std per actuator [rad]: either 3 values (hip, thigh, calf; repeated per leg), or one per
   /// actuator.
   std::vector<double> sigma = {0.06, 0.2, 0.2};
-  double lambda = 0.1;  ///< temperature (unit of cost for kExponential; a fraction of the range for
-                        ///< kNormalized)
+  double lambda = 0.1;  ///< temperature of mppi and annealed_mppi (unit of cost for kExponential;
+                        ///< a fraction of the range for kNormalized)
   Weighting weighting = Weighting::kNormalized;
   double rate_hz = 100;     ///< planning / control update rate [Hz]
   int threads = 0;          ///< rollout workers including the caller; 0 = all cores
@@ -51,6 +109,9 @@ inline const EnumNames<Weighting>& WeightingNames() {
 
 template <class V>
 void Visit(V& v, MppiConfig& c) {
+  v.Enum("algorithm", c.algorithm, PlannerAlgorithmNames());
+  v.Struct("cem", c.cem);
+  v.Struct("annealed", c.annealed);
   v.Int("samples", c.samples, 1, 100000);
   v.Int("horizon", c.horizon, 2, 10000);
   v.Double("dt", c.dt, 1e-4, 0.1);

@@ -69,8 +69,9 @@ class RolloutEngine {
   /// time, runs mj_forward and lets the task prepare its references for the horizon.
   void Begin(const double* qpos, const double* qvel, double time, const Plan& plan);
   /// Samples around `nominal` (K x nu) with the noise of `iteration`, rolls every sample out from
-  /// the start state and scores it.
-  void Rollouts(const double* nominal, std::uint64_t iteration);
+  /// the start state and scores it. `noise_std` (K x nu, knot-major) gives each knot and actuator
+  /// its own noise std; nullptr uses sigma() at every knot.
+  void Rollouts(const double* nominal, std::uint64_t iteration, const double* noise_std = nullptr);
 
   /// Per-sample data of the last Rollouts() (size N): total cost and divergence flag.
   const std::vector<double>& sample_costs() const { return costs_; }
@@ -82,7 +83,8 @@ class RolloutEngine {
   const mjData* start_state() const { return start_; }
 
  private:
-  void RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration);
+  void RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration,
+                     const double* noise_std);
 
   MppiConfig config_;
   Task& task_;
