@@ -67,8 +67,9 @@ int WriteCsv(const SweepSpec& spec, const std::vector<SweepRun>& runs, const fs:
   std::ofstream csv(tmp);
   const bool tasks = spec.configs.size() > 1;
   if (tasks) csv << "task,";
+  if (!spec.variants.empty()) csv << "variant,";
   for (const auto& [key, values] : spec.grid) csv << key << ",";
-  csv << "seed,plant,cost,success,fell,planning_ms_mean\n";
+  csv << "seed,plant,cost,success,fell,planning_ms_mean,time_to_goal_s\n";
   int rows = 0;
   for (const SweepRun& r : runs) {
     nlohmann::json s;
@@ -77,7 +78,10 @@ int WriteCsv(const SweepSpec& spec, const std::vector<SweepRun>& runs, const fs:
     for (const auto& [key, value] : r.values) csv << CsvCell(value) << ",";
     csv << r.seed << "," << r.plant << "," << s.value("closed_loop_cost", 0.0) << ","
         << (s.value("success", false) ? 1 : 0) << "," << (s.value("fell", false) ? 1 : 0) << ","
-        << s.value("planning_ms_mean", 0.0) << "\n";
+        << s.value("planning_ms_mean", 0.0) << ",";
+    if (s.contains("time_to_goal_s") && s["time_to_goal_s"].is_number())
+      csv << s["time_to_goal_s"].get<double>();
+    csv << "\n";
     ++rows;
   }
   csv.close();
@@ -95,6 +99,9 @@ void WriteMeta(const SweepSpec& spec, const fs::path& out) {
     for (const auto& [task, config] : spec.configs) defaults[key][task] = DefaultValue(config, key);
   }
   j["defaults"] = defaults;
+  nlohmann::ordered_json variants;
+  for (const auto& [name, sets] : spec.variants) variants[name] = sets;
+  if (!spec.variants.empty()) j["variants"] = variants;
   j["tasks"] = nlohmann::json::array();
   for (const auto& [task, config] : spec.configs) j["tasks"].push_back(task);
   j["seeds"] = spec.seeds;

@@ -2,7 +2,8 @@
 """Figures of `wbmppi sweep` results (called by `wbmppi plot`).
 
 One panel per results.csv. An interpolation sweep gives paper Fig. 5 style bars (mean +- std of the
-closed-loop cost per interpolation, grouped by task); any other sweep gives a Fig. 6 style curve
+closed-loop cost per interpolation, grouped by task, each bar labelled with its successes); a sweep
+of `variants` alone (e.g. sweeps/planners.yaml) gives the same bars per variant; any other sweep gives a Fig. 6 style curve
 (mean +- std against the swept parameter, one line per plant engine, the base config's value as a
 dashed line, read from sweep.json beside the CSV). Falls are shown: each bar is labelled with the
 runs that fell, and curve points where a run fell are ringed in red with the count beside them (a
@@ -22,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FIXED = {"task", "seed", "plant", "cost", "success", "fell", "planning_ms_mean"}
+FIXED = {"task", "seed", "plant", "cost", "success", "fell", "planning_ms_mean", "time_to_goal_s"}
 INTERPOLATION_ORDER = ["direct", "zero", "linear", "cubic"]
 LOG_X = {"planner.lambda", "planner.samples"}
 
@@ -63,11 +64,15 @@ def group(rows, *cols):
     return out
 
 
-def bars(ax, rows, key, path):
-    tasks = sorted({r.get("task", "task") for r in rows}, key=lambda t: (t != "trot", t))
+def bars(ax, rows, key, path, order, title):
+    tasks = []
     for r in rows:
         r.setdefault("task", "task")
-    present = [v for v in INTERPOLATION_ORDER if any(r[key] == v for r in rows)]
+        if r["task"] not in tasks:
+            tasks.append(r["task"])
+    if key == "planner.interpolation":
+        tasks.sort(key=lambda t: (t != "trot", t))
+    present = [v for v in order if any(r[key] == v for r in rows)]
     width = 0.8 / max(1, len(present))
     print(f"# {path}: closed-loop cost, mean +- std (n), success rate, falls")
     for i, interp in enumerate(present):
@@ -77,21 +82,24 @@ def bars(ax, rows, key, path):
             m, s = stats([float(r["cost"]) for r in sel]) if sel else (math.nan, 0)
             ok = sum(int(r["success"]) for r in sel)
             fell = sum(int(r["fell"]) for r in sel)
+            ttg = [float(r["time_to_goal_s"]) for r in sel if r.get("time_to_goal_s")]
+            med = f"{statistics.median(ttg):.2f} s" if ttg else "-"
             print(f"{t:>8} {interp:>7}: {m:10.1f} +- {s:8.1f} ({len(sel)})  success {ok}/{len(sel)}"
-                  f"  fell {fell}/{len(sel)}")
+                  f"  fell {fell}/{len(sel)}  median time to goal {med}")
             means.append(m)
             stds.append(s)
             falls.append((fell, len(sel)))
         xs = [j + (i - (len(present) - 1) / 2) * width for j in range(len(tasks))]
         ax.bar(xs, means, width, yerr=stds, capsize=3, label=interp)
-        for x, m, (fell, n) in zip(xs, means, falls):
-            if fell:
-                ax.annotate(f"{fell}/{n} fell", (x, m), ha="center", va="bottom", fontsize=7,
-                            color="red", rotation=90)
+        for x, m, (fell, n), t in zip(xs, means, falls, tasks):
+            ok = sum(int(r["success"]) for r in rows if r["task"] == t and r[key] == interp)
+            label = f"{ok}/{n} ok" + (f", {fell} fell" if fell else "")
+            ax.annotate(label, (x, m), ha="center", va="bottom", fontsize=7,
+                        color="red" if fell else "black", rotation=90)
     ax.set_xticks(range(len(tasks)))
     ax.set_xticklabels(tasks)
     ax.set_ylabel("closed-loop cost")
-    ax.set_title("interpolation (Fig. 5)")
+    ax.set_title(title)
     ax.legend()
 
 
@@ -145,7 +153,10 @@ def main():
         rows, keys, meta = load(path)
         ax = axes[i // cols][i % cols]
         if keys == ["planner.interpolation"]:
-            bars(ax, rows, keys[0], path)
+            bars(ax, rows, keys[0], path, INTERPOLATION_ORDER, "interpolation (Fig. 5)")
+        elif keys == ["variant"]:
+            order = list(meta.get("variants", {})) or sorted({r["variant"] for r in rows})
+            bars(ax, rows, keys[0], path, order, "planners at an equal rollout budget")
         else:
             curve(ax, rows, keys, meta, path)
     for j in range(n, rows_n * cols):

@@ -86,6 +86,43 @@ TEST(SweepSpecTest, ExpansionIsTheFullProductWithStableUniqueIds) {
   EXPECT_EQ(DefaultValue(s.configs[0].second, "planner.samples"), "30");
 }
 
+// Variants (named override lists, e.g. planners at equal budgets) sweep as one leading column,
+// multiplied with the grid; a task's own `set` applies to that task's runs only.
+TEST(SweepSpecTest, VariantsAndPerTaskOverridesExpandInOrder) {
+  const fs::path d = Dir("variants");
+  const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+  std::ofstream(d / "s.yaml")
+      << "configs:\n  walk: " << cfg << "\n  fast: {config: " << cfg
+      << ", set: ['task.goals[1].speed=0.8']}\n"
+      << "seeds: 2\nvariants:\n  ps: [planner.algorithm=predictive_sampling]\n"
+      << "  cem: [planner.algorithm=cem, planner.samples=15, "
+         "planner.cem.iterations=2]\n"
+      << "grid: {planner.horizon: [20, 40]}\n";
+  const SweepSpec s = LoadSweep((d / "s.yaml").string());
+  const std::vector<SweepRun> runs = ExpandSweep(s);
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 2u);  // tasks x variants x grid x seeds
+  std::set<std::string> ids;
+  for (const SweepRun& r : runs) ids.insert(r.id);
+  EXPECT_EQ(ids.size(), runs.size());
+  EXPECT_EQ(runs[0].values, (std::vector<std::pair<std::string, std::string>>{
+                                {"variant", "ps"}, {"planner.horizon", "20"}}));
+  EXPECT_EQ(runs[4].values[0].second, "cem");
+  EXPECT_EQ(runs[4].sets, (std::vector<std::string>{
+                              "plant.engine=mujoco", "planner.algorithm=cem", "planner.samples=15",
+                              "planner.cem.iterations=2", "planner.horizon=20"}));
+  EXPECT_EQ(runs[8].task, "fast");
+  EXPECT_EQ(runs[8].sets.front(), "task.goals[1].speed=0.8");
+  std::ofstream(d / "bad.yaml") << "configs: {walk: " << cfg
+                                << "}\nvariants: {cem: [planner.cem.elite_fraction=0]}\n";
+  try {
+    LoadSweep((d / "bad.yaml").string());
+    FAIL() << "no error for a bad variant";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.cem.elite_fraction"), std::string::npos)
+        << e.what();
+  }
+}
+
 int Cli(const std::string& args) {
   const int status = std::system((std::string(WBMPPI_CLI) + " " + args).c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -142,7 +179,7 @@ TEST(SweepCommandTest, InterruptedSweepResumesWithoutRepeatingOrLosingRuns) {
   std::ifstream csv(out / "results.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "planner.lambda,seed,plant,cost,success,fell,planning_ms_mean");
+  EXPECT_EQ(line, "planner.lambda,seed,plant,cost,success,fell,planning_ms_mean,time_to_goal_s");
   std::set<std::string> keys;
   int rows = 0;
   while (std::getline(csv, line)) {

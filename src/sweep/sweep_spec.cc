@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -21,6 +22,17 @@ namespace fs = std::filesystem;
 std::string Scalar(const SweepSpec& s, const YAML::Node& n, const std::string& field) {
   if (!n.IsScalar()) Fail(s, field, "expected a single value");
   return n.Scalar();
+}
+
+// A list of key.path=value overrides (absent: none).
+std::vector<std::string> Overrides(const SweepSpec& s, const YAML::Node& n,
+                                   const std::string& field) {
+  std::vector<std::string> out;
+  if (!n) return out;
+  if (!n.IsSequence()) Fail(s, field, "expected a list of key.path=value");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(Scalar(s, n[i], field + "[" + std::to_string(i) + "]"));
+  return out;
 }
 
 // A folder-name-safe rendering of a value.
@@ -45,11 +57,12 @@ SweepSpec LoadSweep(const std::string& path) {
     throw ConfigError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw ConfigError(path + ": expected a map with configs, grid, ...");
-  static const std::set<std::string> kKeys = {"configs", "seeds", "seed0", "set", "plants", "grid"};
+  static const std::set<std::string> kKeys = {"configs", "seeds",    "seed0", "set",
+                                              "plants",  "variants", "grid"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!kKeys.count(k))
-      Fail(s, k, "unknown field (allowed: configs, seeds, seed0, set, plants, grid)");
+      Fail(s, k, "unknown field (allowed: configs, seeds, seed0, set, plants, variants, grid)");
   }
   const fs::path base = fs::absolute(path).parent_path();
 
@@ -58,10 +71,24 @@ SweepSpec LoadSweep(const std::string& path) {
     Fail(s, "configs", "required: a map task name -> config file");
   for (const auto& kv : configs) {
     const std::string task = kv.first.as<std::string>();
-    fs::path p = Scalar(s, kv.second, "configs." + task);
+    std::vector<std::string> task_sets;
+    YAML::Node file;
+    file.reset(kv.second);  // rebind (operator= would overwrite the tree)
+    if (kv.second.IsMap()) {
+      for (const auto& e : kv.second) {
+        const std::string k = e.first.as<std::string>();
+        if (k != "config" && k != "set")
+          Fail(s, "configs." + task + "." + k, "unknown field (allowed: config, set)");
+      }
+      file.reset(kv.second["config"]);
+      if (!file) Fail(s, "configs." + task + ".config", "required: the base config file");
+      task_sets = Overrides(s, kv.second["set"], "configs." + task + ".set");
+    }
+    fs::path p = Scalar(s, file, "configs." + task);
     if (p.is_relative()) p = base / p;
     if (!fs::exists(p)) Fail(s, "configs." + task, "file '" + p.string() + "' not found");
     s.configs.emplace_back(task, fs::weakly_canonical(p).string());
+    s.config_sets.push_back(task_sets);
   }
   if (root["seeds"]) {
     try {
@@ -79,11 +106,7 @@ SweepSpec LoadSweep(const std::string& path) {
       Fail(s, "seed0", "not a non-negative integer");
     }
   }
-  if (const YAML::Node sets = root["set"]) {
-    if (!sets.IsSequence()) Fail(s, "set", "expected a list of key.path=value");
-    for (std::size_t i = 0; i < sets.size(); ++i)
-      s.sets.push_back(Scalar(s, sets[i], "set[" + std::to_string(i) + "]"));
-  }
+  s.sets = Overrides(s, root["set"], "set");
   if (const YAML::Node plants = root["plants"]) {
     if (!plants.IsSequence() || plants.size() == 0) Fail(s, "plants", "expected a non-empty list");
     s.plants.clear();
@@ -95,38 +118,59 @@ SweepSpec LoadSweep(const std::string& path) {
       s.plants.push_back(p);
     }
   }
-  const YAML::Node grid = root["grid"];
-  if (!grid || !grid.IsMap() || grid.size() == 0)
-    Fail(s, "grid", "required: a map config key -> list of values");
-  for (const auto& kv : grid) {
-    const std::string key = kv.first.as<std::string>();
-    if (!kv.second.IsSequence() || kv.second.size() == 0)
-      Fail(s, "grid." + key, "expected a non-empty list of values");
-    std::vector<std::string> values;
-    for (std::size_t i = 0; i < kv.second.size(); ++i) {
-      const YAML::Node v = kv.second[i];
-      if (v.IsScalar()) {
-        values.push_back(v.Scalar());
-      } else {
-        YAML::Emitter e;
-        e << YAML::Flow << v;
-        values.push_back(e.c_str());
-      }
+  if (const YAML::Node variants = root["variants"]) {
+    if (!variants.IsMap() || variants.size() == 0)
+      Fail(s, "variants", "expected a map name -> list of key.path=value");
+    for (const auto& kv : variants) {
+      const std::string name = kv.first.as<std::string>();
+      std::vector<std::string> sets = Overrides(s, kv.second, "variants." + name);
+      if (sets.empty()) Fail(s, "variants." + name, "expected a non-empty list of key.path=value");
+      s.variants.emplace_back(name, sets);
     }
-    s.grid.emplace_back(key, values);
   }
+  const YAML::Node grid = root["grid"];
+  if (grid && (!grid.IsMap() || grid.size() == 0))
+    Fail(s, "grid", "expected a map config key -> list of values");
+  if (!grid && s.variants.empty())
+    Fail(s, "grid", "required (or variants): a map config key -> list of values");
+  if (grid)
+    for (const auto& kv : grid) {
+      const std::string key = kv.first.as<std::string>();
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        Fail(s, "grid." + key, "expected a non-empty list of values");
+      std::vector<std::string> values;
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        const YAML::Node v = kv.second[i];
+        if (v.IsScalar()) {
+          values.push_back(v.Scalar());
+        } else {
+          YAML::Emitter e;
+          e << YAML::Flow << v;
+          values.push_back(e.c_str());
+        }
+      }
+      s.grid.emplace_back(key, values);
+    }
   // Every override on every base config: key paths and ranges checked now.
-  for (const auto& [task, config] : s.configs) {
+  for (std::size_t c = 0; c < s.configs.size(); ++c) {
+    const auto& [task, config] = s.configs[c];
+    std::vector<std::string> common = s.sets;
+    common.insert(common.end(), s.config_sets[c].begin(), s.config_sets[c].end());
     try {
-      LoadRunConfig(config, s.sets);
+      LoadRunConfig(config, common);
       for (const std::string& plant : s.plants) {
-        std::vector<std::string> sets = s.sets;
+        std::vector<std::string> sets = common;
         sets.push_back("plant.engine=" + plant);
+        LoadRunConfig(config, sets);
+      }
+      for (const auto& [name, overrides] : s.variants) {
+        std::vector<std::string> sets = common;
+        sets.insert(sets.end(), overrides.begin(), overrides.end());
         LoadRunConfig(config, sets);
       }
       for (const auto& [key, values] : s.grid)
         for (const std::string& v : values) {
-          std::vector<std::string> sets = s.sets;
+          std::vector<std::string> sets = common;
           sets.push_back(key + "=" + v);
           LoadRunConfig(config, sets);
         }
@@ -140,37 +184,48 @@ SweepSpec LoadSweep(const std::string& path) {
 std::vector<SweepRun> ExpandSweep(const SweepSpec& s) {
   std::vector<SweepRun> runs;
   std::vector<std::size_t> index(s.grid.size(), 0);
-  for (const auto& [task, config] : s.configs)
-    for (const std::string& plant : s.plants) {
-      std::fill(index.begin(), index.end(), 0);
-      for (;;) {
-        for (int k = 0; k < s.seeds; ++k) {
-          SweepRun r;
-          r.task = task;
-          r.config = config;
-          r.plant = plant;
-          r.seed = s.seed0 + k;
-          r.sets = s.sets;
-          r.sets.push_back("plant.engine=" + plant);
-          r.id = Safe(task) + "__" + plant;
-          for (std::size_t g = 0; g < s.grid.size(); ++g) {
-            const auto& [key, values] = s.grid[g];
-            r.values.emplace_back(key, values[index[g]]);
-            r.sets.push_back(key + "=" + values[index[g]]);
-            r.id += "__" + Safe(key) + "=" + Safe(values[index[g]]);
+  // Variants are swept as a leading dimension; without any, one empty variant.
+  const std::size_t variants = std::max<std::size_t>(1, s.variants.size());
+  for (std::size_t c = 0; c < s.configs.size(); ++c)
+    for (const std::string& plant : s.plants)
+      for (std::size_t v = 0; v < variants; ++v) {
+        const auto& [task, config] = s.configs[c];
+        std::fill(index.begin(), index.end(), 0);
+        for (;;) {
+          for (int k = 0; k < s.seeds; ++k) {
+            SweepRun r;
+            r.task = task;
+            r.config = config;
+            r.plant = plant;
+            r.seed = s.seed0 + k;
+            r.sets = s.sets;
+            r.sets.insert(r.sets.end(), s.config_sets[c].begin(), s.config_sets[c].end());
+            r.sets.push_back("plant.engine=" + plant);
+            r.id = Safe(task) + "__" + plant;
+            if (!s.variants.empty()) {
+              const auto& [name, overrides] = s.variants[v];
+              r.values.emplace_back("variant", name);
+              r.sets.insert(r.sets.end(), overrides.begin(), overrides.end());
+              r.id += "__variant=" + Safe(name);
+            }
+            for (std::size_t g = 0; g < s.grid.size(); ++g) {
+              const auto& [key, values] = s.grid[g];
+              r.values.emplace_back(key, values[index[g]]);
+              r.sets.push_back(key + "=" + values[index[g]]);
+              r.id += "__" + Safe(key) + "=" + Safe(values[index[g]]);
+            }
+            r.id += "__seed=" + std::to_string(r.seed);
+            runs.push_back(r);
           }
-          r.id += "__seed=" + std::to_string(r.seed);
-          runs.push_back(r);
+          // Next grid point (odometer, last key fastest).
+          int g = static_cast<int>(s.grid.size()) - 1;
+          for (; g >= 0; --g) {
+            if (++index[g] < s.grid[g].second.size()) break;
+            index[g] = 0;
+          }
+          if (g < 0) break;
         }
-        // Next grid point (odometer, last key fastest).
-        int g = static_cast<int>(s.grid.size()) - 1;
-        for (; g >= 0; --g) {
-          if (++index[g] < s.grid[g].second.size()) break;
-          index[g] = 0;
-        }
-        if (g < 0) break;
       }
-    }
   return runs;
 }
 
