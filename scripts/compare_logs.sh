@@ -7,6 +7,8 @@
 #   bash scripts/compare_logs.sh --run DIR                   only run the cases with build/wbmppi
 #   bash scripts/compare_logs.sh --dirs OLD_RUNS NEW_RUNS    compare two folders made by --run
 #
+# WBMPPI_COMPARE_SETS (space-separated key=value) is appended to every run (both builds), e.g.
+# "plant.control_timing=spline" with --run to compare a build made after that default changed.
 # Each commit is checked out into a temporary worktree and built there (build/ of that worktree).
 # Runs go to $WBMPPI_COMPARE_DIR (default /tmp/wbmppi-compare)/<commit>/<case>/. Exit 0 when every
 # case is identical, 1 otherwise (the first differing row and column are printed).
@@ -42,7 +44,9 @@ run_cases() {
     local cfg=${args%% *} rest=""
     [ "$cfg" != "$args" ] && rest=${args#* }
     # shellcheck disable=SC2086
-    (cd "$src" && "$bin" run "$cfg" $rest --threads 1 --quiet --out "$dir/$name" >/dev/null)
+    local extra=""
+    for kv in ${WBMPPI_COMPARE_SETS:-}; do extra="$extra --set $kv"; done
+    (cd "$src" && "$bin" run "$cfg" $rest $extra --threads 1 --quiet --out "$dir/$name" >/dev/null)
   done
 }
 

@@ -58,7 +58,9 @@ inline const EnumNames<ControlTiming>& ControlTimingNames() {
 struct PlantConfig {
   PlantEngine engine = PlantEngine::kMujoco;
   OdeConfig ode;  ///< settings of the ODE plant
-  ControlTiming control_timing = ControlTiming::kSpline;
+  /// rollout_hold by measurement (docs/ABLATIONS.md, "Control timing"): the plant then runs what
+  /// the rollouts simulated; spline is the paper code's.
+  ControlTiming control_timing = ControlTiming::kRolloutHold;
 };
 
 template <class V>
