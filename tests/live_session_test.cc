@@ -20,6 +20,14 @@ const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
 
 void Sleep(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
+// Polls `done` every 10 ms for at most 30 s of wall time (a slow machine only waits longer);
+// returns its last value.
+template <class F>
+bool WaitFor(F done) {
+  for (int i = 0; i < 3000 && !done(); ++i) Sleep(0.01);
+  return done();
+}
+
 TEST(LiveSessionTest, CommandsChangeThePlannerAndTheTaskLive) {
   LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
   session.Start();
@@ -39,8 +47,7 @@ TEST(LiveSessionTest, CommandsChangeThePlannerAndTheTaskLive) {
   // The rebuilt planner keeps planning: 10 more iterations, however slow the machine (bounded
   // wait).
   const long before = session.Snapshot().iterations;
-  for (int i = 0; i < 3000 && session.Snapshot().iterations < before + 10; ++i) Sleep(0.01);
-  EXPECT_GE(session.Snapshot().iterations, before + 10);
+  EXPECT_TRUE(WaitFor([&] { return session.Snapshot().iterations >= before + 10; }));
   session.Stop();
 }
 
@@ -51,8 +58,7 @@ bool PlantRuns(LiveSession& session, int knots, double span) {
     const LiveSnapshot s = session.Snapshot();
     return s.plan_knots == knots && std::abs(s.plan_span_s - span) < 1e-12;
   };
-  for (int i = 0; i < 3000 && !there(); ++i) Sleep(0.01);
-  return there();
+  return WaitFor(there);
 }
 
 TEST(LiveSessionTest, HorizonChangesReachThePlantWithTheirKnotTimes) {
@@ -94,14 +100,14 @@ TEST(LiveSessionTest, AMovedGoalChangesWhereTheRobotWalks) {
   LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
   session.Start();
   // Phase 0 stands for 0.3 s; phase 1 walks to (1, 0). Move that goal to (0, 1).
-  for (int i = 0; i < 300 && session.Snapshot().phase < 1; ++i) Sleep(0.01);
+  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().phase >= 1; }));
   ASSERT_EQ(session.Snapshot().phase, 1);
   session.SetGoal(0.0, 1.0);
   session.WaitApplied();
-  Sleep(0.3);
-  EXPECT_DOUBLE_EQ(session.Snapshot().goal[1], 1.0);
-  // The robot turns to the new goal: after 4 s it has gone along +y, not along +x.
-  Sleep(4.0);
+  EXPECT_TRUE(WaitFor([&] { return session.Snapshot().goal[1] == 1.0; }));
+  // The robot turns to the new goal: 4 s of plant time later it has gone along +y, not along +x.
+  const double moved = session.Snapshot().time;
+  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().time >= moved + 4.0; }));
   const LiveSnapshot s = session.Snapshot();
   EXPECT_GT(s.qpos[1], 0.15) << "trunk at (" << s.qpos[0] << ", " << s.qpos[1] << ")";
   EXPECT_GT(s.qpos[1], std::abs(s.qpos[0]));
@@ -112,19 +118,19 @@ TEST(LiveSessionTest, AMovedGoalChangesWhereTheRobotWalks) {
 TEST(LiveSessionTest, PauseFreezesThePlantAndStepAdvancesOnePeriod) {
   LiveSession session(LoadRunConfig(kWalk, {"planner.threads=1"}));
   session.Start();
-  Sleep(0.3);
+  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().time > 0.2; }));
   session.TogglePause();
-  Sleep(0.1);
+  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().paused; }));
   const double t = session.Snapshot().time;
-  Sleep(0.3);
+  Sleep(0.3);  // nothing may happen while paused: a fixed span is the check
   EXPECT_EQ(session.Snapshot().time, t);
   EXPECT_TRUE(session.Snapshot().paused);
   session.StepOnce();  // 1 / 100 Hz = 5 plant steps of 0.002 s
-  Sleep(0.2);
+  EXPECT_TRUE(WaitFor([&] { return session.Snapshot().time != t; }));
+  Sleep(0.1);  // and no further than one period
   EXPECT_NEAR(session.Snapshot().time, t + 0.01, 1e-9);
   session.TogglePause();
-  Sleep(0.3);
-  EXPECT_GT(session.Snapshot().time, t + 0.1);
+  EXPECT_TRUE(WaitFor([&] { return session.Snapshot().time > t + 0.1; }));
   session.Stop();
 }
 
