@@ -33,6 +33,10 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 
 set(WBMPPI_WARNINGS -Wall -Wextra)
 
+# Installed binaries find the installed libraries beside them (cmake --install build --prefix P).
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
 # One shared library per module (folder). Each is linked with --no-undefined against only the
 # modules it declares, so a call into an undeclared module fails the build: the module rules in
 # docs/ARCHITECTURE.md are checked by the linker. `cmake --graphviz` draws the graph.
@@ -41,7 +45,8 @@ function(wbmppi_module name)
   add_library(wbmppi_${name} SHARED ${M_SOURCES})
   target_link_options(wbmppi_${name} PRIVATE -Wl,--no-undefined)
   target_include_directories(wbmppi_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_property(GLOBAL APPEND PROPERTY WBMPPI_MODULES wbmppi_${name})
   target_compile_options(wbmppi_${name} PRIVATE ${WBMPPI_WARNINGS})
   target_link_libraries(wbmppi_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
 endfunction()
@@ -107,7 +112,8 @@ wbmppi_module(bridge
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
-target_include_directories(wbmppi_bridge PUBLIC ${WBMPPI_LCM_DIR} ${LCM_INCLUDE_DIR})
+target_include_directories(wbmppi_bridge PUBLIC $<BUILD_INTERFACE:${WBMPPI_LCM_DIR}>
+                           $<BUILD_INTERFACE:${LCM_INCLUDE_DIR}>)
 
 # Headless rendering: MuJoCo's renderer on an OSMesa context (Debian libosmesa6-dev), ffmpeg.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
@@ -120,12 +126,47 @@ wbmppi_module(render
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
-               apps/child_process.cc apps/process_pool.cc apps/plot_command.cc apps/view_command.cc)
+               apps/child_process.cc apps/process_pool.cc apps/plot_command.cc apps/view_command.cc
+               apps/data_dir.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11 glfw
                       OpenGL::GL nlohmann_json::nlohmann_json)
 target_compile_definitions(wbmppi_cli PRIVATE WBMPPI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Install: libraries, public headers, the command, and models/configs/sweeps/plot script under
+# share/wbmppi (the installed command finds them beside itself); a CMake package
+# (find_package(wbmppi CONFIG) -> wbmppi::wbmppi and wbmppi::<module>), a pkg-config file, and a
+# Debian package (cpack -G DEB in build/).
+get_property(WBMPPI_MODULE_TARGETS GLOBAL PROPERTY WBMPPI_MODULES)
+install(TARGETS ${WBMPPI_MODULE_TARGETS} wbmppi EXPORT wbmppiTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS wbmppi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/wbmppi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY configs models sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/wbmppi)
+install(PROGRAMS scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/wbmppi/scripts)
+install(EXPORT wbmppiTargets NAMESPACE wbmppi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbmppi)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/wbmppiConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/wbmppiConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbmppi)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/wbmppiConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/wbmppiConfig.cmake ${CMAKE_BINARY_DIR}/wbmppiConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbmppi)
+list(TRANSFORM WBMPPI_MODULE_TARGETS PREPEND "-l" OUTPUT_VARIABLE WBMPPI_PC_LIBS)
+list(JOIN WBMPPI_PC_LIBS " " WBMPPI_PC_LIBS)
+configure_file(cmake/wbmppi.pc.in ${CMAKE_BINARY_DIR}/wbmppi.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/wbmppi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME wbmppi)
+set(CPACK_PACKAGE_CONTACT "wbmppi developers <wbmppi@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Whole-body MPPI control of legged robots on MuJoCo")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3-matplotlib")
+include(CPack)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "data_dir.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 
@@ -15,7 +16,7 @@ namespace wbmppi::app {
 
 int PlotCommand(const PlotOptions& o) {
   namespace fs = std::filesystem;
-  const fs::path script = fs::path(WBMPPI_SOURCE_DIR) / "scripts" / "plot_sweep.py";
+  const fs::path script = fs::path(DataDir()) / "scripts" / "plot_sweep.py";
   const char* python = "/usr/bin/python3";  // Debian's, where python3-matplotlib lives
   if (!fs::exists(script)) throw IoError("plot: '" + script.string() + "' not found");
   if (!fs::exists(python)) throw IoError("plot: /usr/bin/python3 not found (scripts/setup.sh)");

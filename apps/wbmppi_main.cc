@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "data_dir.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/plant/mujoco_model.h"
@@ -111,6 +112,9 @@ int main(int argc, char** argv) {
   send_cmd->add_option("--url", send_url, "LCM URL (default bridge.url's default)");
 
   CLI11_PARSE(app, argc, argv);
+  for (std::string* path : {&run.config, &eval.config, &bench.config, &sweep.sweep, &view.config,
+                            &control.config, &robot.config})
+    ResolveDataPath(path);
   wbmppi::QuietMujocoWarnings();  // the plant reports its own warnings (summary.json)
   try {
     if (run_cmd->parsed()) return RunCommand(run);
