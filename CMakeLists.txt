@@ -134,6 +134,22 @@ target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI1
                       OpenGL::GL nlohmann_json::nlohmann_json)
 target_compile_definitions(wbmppi_cli PRIVATE WBMPPI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Python bindings (Debian's pybind11-dev, python3-numpy): build/python/wbmppi*.so; installed to
+# lib/python3/dist-packages.
+# Debian's interpreter (where python3-numpy and python3-matplotlib live), not one found earlier in PATH.
+if(EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the bindings")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(wbmppi_python MODULE NO_EXTRAS python/wbmppi_python.cc)
+set_target_properties(wbmppi_python PROPERTIES OUTPUT_NAME wbmppi
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
+                      INSTALL_RPATH "$ORIGIN/../..")
+target_link_libraries(wbmppi_python PRIVATE wbmppi)
+target_compile_options(wbmppi_python PRIVATE ${WBMPPI_WARNINGS})
+install(TARGETS wbmppi_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+
 # Install: libraries, public headers, the command, and models/configs/sweeps/plot script under
 # share/wbmppi (the installed command finds them beside itself); a CMake package
 # (find_package(wbmppi CONFIG) -> wbmppi::wbmppi and wbmppi::<module>), a pkg-config file, and a
@@ -165,7 +181,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Whole-body MPPI control of legged robots 
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3-matplotlib")
+    "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3, python3-numpy, python3-matplotlib")
 include(CPack)
 
 include(CTest)

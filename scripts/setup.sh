@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liblcm-dev liblcm-bin iproute2  # robot bridge (lcm-gen, lcm-logger); ip for the bridge tests' netns
   python3 python3-matplotlib      # wbmppi plot
+  python3-dev python3-numpy pybind11-dev python3-pybind11  # the Python module (python/)
   libode-dev                      # the second plant engine (plant.engine: ode)
   libosmesa6-dev ffmpeg           # headless video (wbmppi run --video, wbmppi render)
   libglfw3-dev libgl-dev xvfb xauth  # wbmppi view (and its test under xvfb-run, which needs xauth)

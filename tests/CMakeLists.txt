@@ -58,3 +58,9 @@ add_test(NAME InstallTest.ExampleBuildsAgainstTheInstalledPackage
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallTest.ExampleBuildsAgainstTheInstalledPackage PROPERTIES
                      LABELS integration TIMEOUT 600)
+
+# The Python module (build/python), by Debian's interpreter.
+add_test(NAME PythonTest.BindingsMatchTheCppBehaviour
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python_test.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(PythonTest.BindingsMatchTheCppBehaviour PROPERTIES LABELS integration
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 300)

@@ -24,6 +24,14 @@ grep -q "rollouts 30" "$tmp/plan.txt"
 
 PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs wbmppi | grep -q -- "-lwbmppi_planner"
 
+# The installed Python module, with the installed config.
+PYTHONPATH="$tmp/prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import sys, wbmppi
+p = wbmppi.Planner(wbmppi.load_config(sys.argv[1], ['planner.threads=1']))
+q, v, t = p.initial_state()
+assert p.iterate(q, v, t).knots.shape == (4, 12)
+print('installed python module: ok')" "$tmp/prefix/share/wbmppi/configs/walk.yaml"
+
 mkdir -p "$tmp/elsewhere"
 cd "$tmp/elsewhere"
 "$tmp/prefix/bin/wbmppi" run configs/walk.yaml --set run.duration_s=0.5 --threads 1 --quiet --out out
