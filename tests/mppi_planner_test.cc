@@ -15,6 +15,7 @@ namespace wbmppi {
 namespace {
 
 using testing::AllocationCounter;
+using testing::Go1Fixture;
 using testing::SliderTask;
 
 // ---- eq. 1 weights --------------------------------------------------------------------------
@@ -280,24 +281,6 @@ TEST(MppiPlannerTest, SigmaMustMatchTheActuators) {
 }
 
 // ---- the planner on the Go1 --------------------------------------------------------------------
-
-struct Go1Fixture {
-  ModelPtr model = testing::Go1PlannerModel();
-  WalkTaskConfig task_config;
-  std::vector<double> qpos, qvel;
-  Go1Fixture() {
-    GoalPhase walk;
-    walk.position = {1.0, 0.0, 0.27};
-    walk.gait = GaitKind::kTrot;
-    walk.speed = 0.4;
-    task_config.goals = {walk};
-    DataPtr d(mj_makeData(model.get()));
-    mj_resetDataKeyframe(model.get(), d.get(), 0);
-    qpos.assign(d->qpos, d->qpos + model->nq);
-    qvel.assign(model->nv, 0.0);
-    qvel[0] = 0.1;  // a little motion so contacts and velocities matter
-  }
-};
 
 std::vector<double> PlanAfter(int threads, int iterations) {
   Go1Fixture f;

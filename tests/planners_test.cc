@@ -21,6 +21,7 @@ namespace wbmppi {
 namespace {
 
 using testing::AllocationCounter;
+using testing::Go1Fixture;
 using testing::SliderTask;
 
 MppiConfig SliderConfig(PlannerAlgorithm a) {
@@ -136,24 +137,6 @@ TEST(CemPlannerTest, SpreadShrinksOnAConvexProblemAndNeverDropsBelowItsFloor) {
   EXPECT_GE(lowest, 0.04);
   EXPECT_NEAR(lowest, 0.04, 1e-12);  // the spread reached the floor somewhere and stopped there
 }
-
-struct Go1Fixture {
-  ModelPtr model = testing::Go1PlannerModel();
-  WalkTaskConfig task_config;
-  std::vector<double> qpos, qvel;
-  Go1Fixture() {
-    GoalPhase walk;
-    walk.position = {1.0, 0.0, 0.27};
-    walk.gait = GaitKind::kTrot;
-    walk.speed = 0.4;
-    task_config.goals = {walk};
-    DataPtr d(mj_makeData(model.get()));
-    mj_resetDataKeyframe(model.get(), d.get(), 0);
-    qpos.assign(d->qpos, d->qpos + model->nq);
-    qvel.assign(model->nv, 0.0);
-    qvel[0] = 0.1;
-  }
-};
 
 std::vector<double> PlanAfter(const MppiConfig& c, int iterations, std::vector<double>* costs) {
   Go1Fixture f;

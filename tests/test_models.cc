@@ -56,4 +56,17 @@ ModelPtr Go1PlannerModel() {
   return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml", "planner");
 }
 
+Go1Fixture::Go1Fixture() {
+  GoalPhase walk;
+  walk.position = {1.0, 0.0, 0.27};
+  walk.gait = GaitKind::kTrot;
+  walk.speed = 0.4;
+  task_config.goals = {walk};
+  DataPtr d(mj_makeData(model.get()));
+  mj_resetDataKeyframe(model.get(), d.get(), 0);
+  qpos.assign(d->qpos, d->qpos + model->nq);
+  qvel.assign(model->nv, 0.0);
+  qvel[0] = 0.1;
+}
+
 }  // namespace wbmppi::testing

@@ -2,9 +2,11 @@
 // Small models and tasks with known answers for planner tests.
 
 #include <string>
+#include <vector>
 
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/task/task.h"
+#include "wbmppi/task/walk_task.h"
 
 namespace wbmppi::testing {
 
@@ -16,6 +18,15 @@ ModelPtr ExplodingModel();
 
 /// The Go1 flat planner model from models/go1.
 ModelPtr Go1PlannerModel();
+
+/// The Go1 planner model at its keyframe with a little forward motion (0.1 m/s, so contacts and
+/// velocities matter), and a walk task config trotting at 0.4 m/s to (1, 0).
+struct Go1Fixture {
+  ModelPtr model = Go1PlannerModel();
+  WalkTaskConfig task_config;
+  std::vector<double> qpos, qvel;
+  Go1Fixture();
+};
 
 /// Cost (x - target)^2 per step for the slider's position.
 class SliderTask : public Task {

@@ -30,7 +30,7 @@ bool AnnealedMppi::SetTemperature(double lambda) {
 }
 
 const Plan& AnnealedMppi::Iterate(const double* qpos, const double* qvel, double time) {
-  const int nu = engine_.nu(), knots = engine_.knots(), size = knots * nu;
+  const int nu = engine_.nu(), knots = engine_.knots();
   const int samples = engine_.samples(), n = config_.annealed.iterations;
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
@@ -45,14 +45,7 @@ const Plan& AnnealedMppi::Iterate(const double* qpos, const double* qvel, double
     const bool any =
         MppiPlanner::ComputeWeights(cost.data(), engine_.sample_diverged().data(), samples,
                                     config_.lambda, config_.weighting, weights_.data());
-    if (!any) continue;
-    std::fill(v, v + size, 0.0);
-    for (int s = 0; s < samples; ++s) {
-      if (weights_[s] == 0) continue;
-      const double* k = engine_.sample_knots(s);
-      for (int i = 0; i < size; ++i) v[i] += weights_[s] * k[i];
-    }
-    engine_.ClampKnots(v);
+    if (any) MppiPlanner::WeightedAverage(engine_, weights_.data(), v);
   }
   ++iteration_;
   return plan_;

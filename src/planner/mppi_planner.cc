@@ -38,6 +38,17 @@ bool MppiPlanner::ComputeWeights(const double* costs, const char* excluded, int 
   return true;
 }
 
+void MppiPlanner::WeightedAverage(const RolloutEngine& engine, const double* weights, double* v) {
+  const int size = engine.knots() * engine.nu();
+  std::fill(v, v + size, 0.0);
+  for (int n = 0; n < engine.samples(); ++n) {
+    if (weights[n] == 0) continue;
+    const double* k = engine.sample_knots(n);
+    for (int i = 0; i < size; ++i) v[i] += weights[n] * k[i];
+  }
+  engine.ClampKnots(v);
+}
+
 const Plan& MppiPlanner::Iterate(const double* qpos, const double* qvel, double time) {
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
@@ -46,17 +57,7 @@ const Plan& MppiPlanner::Iterate(const double* qpos, const double* qvel, double 
   const int samples = engine_.samples();
   const bool any = ComputeWeights(engine_.sample_costs().data(), engine_.sample_diverged().data(),
                                   samples, config_.lambda, config_.weighting, weights_.data());
-  if (any) {
-    const int size = engine_.knots() * engine_.nu();
-    double* v = plan_.knot_values();
-    std::fill(v, v + size, 0.0);
-    for (int n = 0; n < samples; ++n) {
-      if (weights_[n] == 0) continue;
-      const double* k = engine_.sample_knots(n);
-      for (int i = 0; i < size; ++i) v[i] += weights_[n] * k[i];
-    }
-    engine_.ClampKnots(v);
-  }
+  if (any) WeightedAverage(engine_, weights_.data(), plan_.knot_values());
   ++iteration_;
   return plan_;
 }

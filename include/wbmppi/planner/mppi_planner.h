@@ -43,6 +43,8 @@ class MppiPlanner : public SamplingPlanner {
   /// Exposed for tests; allocation-free.
   static bool ComputeWeights(const double* costs, const char* excluded, int n, double lambda,
                              Weighting weighting, double* weights);
+  /// knots (K x nu) <- sum_n weights[n] * engine.sample_knots(n), clamped (eq. 2). Allocation-free.
+  static void WeightedAverage(const RolloutEngine& engine, const double* weights, double* knots);
 
  private:
   std::vector<double> weights_;
