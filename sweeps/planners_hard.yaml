@@ -14,7 +14,7 @@ configs:
     config: ../configs/stairs.yaml
     set: [scene.stairs.rise=0.18, 'task.goals[1].position=[2.1, 0, 0.99]',
           'task.goals[2].position=[2.1, 0, 0.99]']
-seeds: 5   # 5, not 10: the sweep (60 runs) had to fit a 2-core session beside planners.yaml
+seeds: 5   # 5, not 10, for time on 2 cores; docs/PLANNERS.md has what was run
 set: [run.stop_on_fall=true]
 variants:
   mppi: [planner.algorithm=mppi]
