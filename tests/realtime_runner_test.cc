@@ -52,8 +52,8 @@ TEST(WallClockTest, NeverReleasesAStepEarlyAndRestartsAfterAStall) {
   using namespace std::chrono;
   const double dt = 0.002;
   WallClock clock(dt, 0.01);
+  const auto t0 = steady_clock::now();  // before Start(): the origin is never earlier than t0
   clock.Start();
-  const auto t0 = steady_clock::now();
   for (long k = 1; k <= 10; ++k) {
     clock.WaitForStep(k);
     EXPECT_GE(duration<double>(steady_clock::now() - t0).count(), k * dt - 1e-6) << k;
