@@ -81,6 +81,9 @@ void HandleKey(LiveSession& s, ViewerState& v, int key, int mods, int terms) {
     case GLFW_KEY_H:
       s.SetHorizon(snap.horizon + (shift ? -5 : 5));
       break;
+    case GLFW_KEY_P:
+      s.CycleAlgorithm(shift ? -1 : 1);
+      break;
     default:
       break;
   }
@@ -137,6 +140,7 @@ int KeyCode(const std::string& name) {
                                                       {"s", GLFW_KEY_S},
                                                       {"a", GLFW_KEY_A},
                                                       {"h", GLFW_KEY_H},
+                                                      {"p", GLFW_KEY_P},
                                                       {"escape", GLFW_KEY_ESCAPE}};
   for (const auto& [n, k] : kKeys)
     if (name == n) return k;
@@ -174,9 +178,10 @@ std::vector<ScriptEvent> LoadScript(const std::string& path) {
 
 void Overlay(const LiveSnapshot& s, const ViewerState& v, const mjrRect& view, mjrContext* c) {
   char left[2048], right[2048];
-  std::snprintf(left, sizeof(left),
-                "time\nplanning\nphase\nlambda\nsigma[0]\nsamples\nhorizon\ncost\n%s",
-                s.paused ? "PAUSED" : "");
+  std::snprintf(
+      left, sizeof(left),
+      "time\nplanning\nphase\nplanner\nlambda\nsigma[0]\nsamples\nrollouts\nhorizon\ncost\n%s",
+      s.paused ? "PAUSED" : "");
   std::string weights;
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     char buf[128];
@@ -184,15 +189,16 @@ void Overlay(const LiveSnapshot& s, const ViewerState& v, const mjrRect& view, m
                   i < s.terms.size() ? s.terms[i].c_str() : "?", s.weights[i]);
     weights += buf;
   }
-  std::snprintf(right, sizeof(right), "%.2f s\n%.0f Hz\n%d / %d\n%.4g\n%.3g\n%d\n%d\n%.4g\n",
-                s.time, s.planning_hz, s.phase + 1, s.phases, s.lambda, s.sigma0, s.samples,
-                s.horizon, s.cost_nominal);
+  std::snprintf(right, sizeof(right),
+                "%.2f s\n%.0f Hz\n%d / %d\n%s\n%.4g\n%.3g\n%d\n%d\n%d\n%.4g\n", s.time,
+                s.planning_hz, s.phase + 1, s.phases, s.algorithm.c_str(), s.lambda, s.sigma0,
+                s.samples, s.rollouts, s.horizon, s.cost_nominal);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, left, right, c);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, "cost weights (Tab, =, -)", weights.c_str(), c);
   mjr_overlay(
       mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view,
       "space pause  n step  arrows/ctrl-click goal  PgUp/PgDn phase  l/L lambda  s/S sigma  "
-      "a/A samples  h/H horizon  Esc quit",
+      "a/A samples  h/H horizon  p/P planner  Esc quit",
       nullptr, c);
 }
 
@@ -300,6 +306,8 @@ int ViewCommand(const ViewOptions& o) {
     j["sigma0"] = s.sigma0;
     j["samples"] = s.samples;
     j["horizon"] = s.horizon;
+    j["algorithm"] = s.algorithm;
+    j["rollouts"] = s.rollouts;
     j["weights"] = s.weights;
     j["terms"] = s.terms;
     j["planning_hz"] = s.planning_hz;

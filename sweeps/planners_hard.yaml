@@ -1,9 +1,10 @@
 # The planners at the edge of what works, at the same budget as sweeps/planners.yaml (30 rollouts
-# per control step), on harder variants of the shipped tasks:
-#   walk_fast:   the walk at 0.8 m/s instead of 0.4 (same goal 1 m ahead, same 6 s);
-#   climb_tall:  a 0.30 m box instead of 0.24 m (the Go1 stands 0.27 m tall), goals on top 0.06 m
-#                higher and require_height raised by the same 0.06 m;
+# per control step), on harder variants of the shipped tasks (5 seeds each, for time on 2 cores):
+#   walk_fast:    the walk at 0.8 m/s instead of 0.4 (same goal 1 m ahead, same 6 s);
+#   climb_tall:   a 0.30 m box instead of 0.24 m (the Go1 stands 0.27 m tall), goals on top 0.06 m
+#                 higher and require_height raised by the same 0.06 m;
 #   stairs_steep: 0.18 m risers instead of 0.15 m (same 0.20 m treads), the top goal 0.12 m higher.
+# sweeps/planners_edge.yaml goes one level further for the two planners that pass all of these.
 configs:
   walk_fast: {config: ../configs/walk.yaml, set: ['task.goals[1].speed=0.8']}
   climb_tall:
@@ -14,7 +15,7 @@ configs:
     config: ../configs/stairs.yaml
     set: [scene.stairs.rise=0.18, 'task.goals[1].position=[2.1, 0, 0.99]',
           'task.goals[2].position=[2.1, 0, 0.99]']
-seeds: 5   # 5, not 10, for time on 2 cores; docs/PLANNERS.md has what was run
+seeds: 5
 set: [run.stop_on_fall=true]
 variants:
   mppi: [planner.algorithm=mppi]

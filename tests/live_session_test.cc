@@ -96,6 +96,43 @@ TEST(LiveSessionTest, InvalidLiveChangesAreRejectedWithAMessage) {
   session.Stop();
 }
 
+TEST(LiveSessionTest, ThePlannerAlgorithmSwitchesLiveAndUnknownNamesAreRejected) {
+  // planner.cem.iterations 2 and planner.annealed.iterations 3 come from the config, so the
+  // rollouts per step tell which planner runs: cem 30 x 2, annealed 30 x 3, the others 30.
+  LiveSession session(LoadRunConfig(
+      kWalk, {"planner.threads=2", "planner.cem.iterations=2", "planner.annealed.iterations=3"}));
+  EXPECT_EQ(session.Snapshot().algorithm, "mppi");
+  session.Start();
+  session.SetAlgorithm("cem");
+  session.WaitApplied();
+  LiveSnapshot s = session.Snapshot();
+  EXPECT_EQ(s.algorithm, "cem");
+  EXPECT_EQ(s.rollouts, 60);
+  session.CycleAlgorithm(1);  // cem -> annealed_mppi
+  session.WaitApplied();
+  s = session.Snapshot();
+  EXPECT_EQ(s.algorithm, "annealed_mppi");
+  EXPECT_EQ(s.rollouts, 90);
+  session.CycleAlgorithm(1);  // wraps to mppi
+  session.CycleAlgorithm(-1);
+  session.CycleAlgorithm(-1);  // annealed_mppi, then cem
+  session.SetAlgorithm("gradient_descent");
+  session.WaitApplied();
+  s = session.Snapshot();
+  EXPECT_EQ(s.algorithm, "cem");
+  EXPECT_EQ(s.rejected, 1);
+  EXPECT_NE(s.message.find("allowed: mppi, predictive_sampling, cem, annealed_mppi"),
+            std::string::npos)
+      << s.message;
+  EXPECT_EQ(s.samples, 30);
+  EXPECT_EQ(s.horizon, 40);
+  // The switched planner keeps planning (bounded wait, however slow the machine).
+  const long before = s.iterations;
+  EXPECT_TRUE(WaitFor([&] { return session.Snapshot().iterations >= before + 10; }));
+  session.Check();
+  session.Stop();
+}
+
 TEST(LiveSessionTest, AMovedGoalChangesWhereTheRobotWalks) {
   LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
   session.Start();
@@ -141,7 +178,7 @@ TEST(ViewerTest, WindowUnderXvfbTakesKeysThroughTheGuiHandler) {
   fs::remove_all(d);
   fs::create_directories(d);
   std::ofstream(d / "keys.txt") << "# time key [shift]\n0.3 left\n0.4 left\n0.5 left\n"
-                                   "0.6 l shift\n0.7 =\n0.8 a\n0.9 tab\n1.0 -\n";
+                                   "0.6 l shift\n0.7 =\n0.8 a\n0.9 tab\n1.0 -\n1.1 p\n1.2 p\n1.3 p\n";
   const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(WBMPPI_CLI) +
                           " view " + kWalk + " --width 640 --height 480 --duration 2.5 --script " +
                           (d / "keys.txt").string() + " --screenshot " + (d / "shot.ppm").string() +
@@ -155,7 +192,11 @@ TEST(ViewerTest, WindowUnderXvfbTakesKeysThroughTheGuiHandler) {
   EXPECT_NEAR(s["weights"][0].get<double>(), 1.25, 1e-12);       // '=' on term 0
   EXPECT_NEAR(s["weights"][1].get<double>(), 2e5 / 1.25, 1e-6);  // tab, then '-' on term 1
   EXPECT_EQ(s["samples"], 35);
-  EXPECT_EQ(s["commands_applied"], 7);  // tab only changes the viewer's selection
+  // 'p' three times: mppi -> predictive_sampling -> cem -> annealed_mppi (3 refinements of 35
+  // samples); lambda survives the two planners that have none.
+  EXPECT_EQ(s["algorithm"], "annealed_mppi");
+  EXPECT_EQ(s["rollouts"], 105);
+  EXPECT_EQ(s["commands_applied"], 10);  // tab only changes the viewer's selection
   // The screenshot: a 640 x 480 PPM with an actual picture in it.
   std::ifstream ppm(d / "shot.ppm", std::ios::binary);
   std::string magic;

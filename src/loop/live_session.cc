@@ -14,7 +14,13 @@ namespace wbmppi {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+std::string AlgorithmName(PlannerAlgorithm a) {
+  for (const auto& [name, value] : PlannerAlgorithmNames())
+    if (value == a) return name;
+  return "?";
 }
+}  // namespace
 
 LiveSession::LiveSession(const RunConfig& config)
     : config_(config),
@@ -36,6 +42,8 @@ LiveSession::LiveSession(const RunConfig& config)
   snapshot_.qpos = initial.qpos;
   snapshot_.qvel = initial.qvel;
   snapshot_.phases = stack_.task->goals().size();
+  snapshot_.algorithm = AlgorithmName(planner_config_.algorithm);
+  snapshot_.rollouts = stack_.planner->rollouts_per_iteration();
   snapshot_.terms = stack_.task->cost_term_names();
   for (std::size_t i = 0; i < snapshot_.terms.size(); ++i)
     snapshot_.weights.push_back(stack_.task->cost_weight(static_cast<int>(i)));
@@ -155,6 +163,34 @@ void LiveSession::SetHorizon(int steps) {
   });
 }
 
+void LiveSession::SetAlgorithm(const std::string& name) {
+  Queue([this, name] {
+    const auto& names = PlannerAlgorithmNames();
+    std::string allowed;
+    for (const auto& [n, a] : names) {
+      if (name == n) {
+        MppiConfig c = planner_config_;
+        c.algorithm = a;
+        return Rebuild(c);
+      }
+      allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+    }
+    Reject("planner algorithm '" + name + "' unknown (allowed: " + allowed + ")");
+  });
+}
+
+void LiveSession::CycleAlgorithm(int delta) {
+  Queue([this, delta] {
+    const auto& names = PlannerAlgorithmNames();
+    const int n = static_cast<int>(names.size());
+    int i = 0;
+    while (i < n && names[i].second != planner_config_.algorithm) ++i;
+    MppiConfig c = planner_config_;
+    c.algorithm = names[((i + delta) % n + n) % n].second;
+    Rebuild(c);
+  });
+}
+
 void LiveSession::Rebuild(MppiConfig c) {
   // The current sigma and lambda (maybe changed live) carry over. A planner that cannot be built
   // from the new settings leaves the running one untouched.
@@ -212,6 +248,8 @@ void LiveSession::BetweenIterations() {
     snapshot_.sigma0 = planner.noise_scale().empty() ? 0 : planner.noise_scale()[0];
     snapshot_.samples = planner_config_.samples;
     snapshot_.horizon = planner_config_.horizon;
+    snapshot_.algorithm = AlgorithmName(planner_config_.algorithm);
+    snapshot_.rollouts = planner.rollouts_per_iteration();
     for (std::size_t i = 0; i < snapshot_.weights.size(); ++i)
       snapshot_.weights[i] = stack_.task->cost_weight(static_cast<int>(i));
     snapshot_.planning_hz = static_cast<double>(recent_.size());

@@ -32,6 +32,8 @@ struct LiveSnapshot {
   bool paused = false;
   double lambda = 0, sigma0 = 0;  ///< current temperature and first actuator's sigma
   int samples = 0, horizon = 0;
+  std::string algorithm;           ///< planner.algorithm of the running planner
+  int rollouts = 0;                ///< its rollouts per control step (samples x refinements)
   std::vector<double> weights;     ///< cost term weights
   std::vector<std::string> terms;  ///< cost term residual names
   double planning_hz = 0;          ///< iterations per second over the last second
@@ -68,8 +70,14 @@ class LiveSession {
   void ScaleSigma(double factor);
   void SetSamples(int samples);  ///< rebuilds the planner (plan carried over), 1 .. 100000
   void SetHorizon(int steps);    ///< rebuilds the planner, 2 .. kMaxHorizon
-  void TogglePause();            ///< the plant stops (the planner keeps planning)
-  void StepOnce();               ///< while paused: advance one planner period
+  /// Rebuilds the planner with another planner.algorithm (mppi, predictive_sampling, cem,
+  /// annealed_mppi), keeping samples, horizon, lambda, sigma and the plan; each algorithm's own
+  /// fields (planner.cem.*, planner.annealed.*) come from the config. An unknown name is rejected.
+  void SetAlgorithm(const std::string& name);
+  /// The next (delta 1) or previous (-1) algorithm in PlannerAlgorithmNames() order, wrapping.
+  void CycleAlgorithm(int delta);
+  void TogglePause();  ///< the plant stops (the planner keeps planning)
+  void StepOnce();     ///< while paused: advance one planner period
 
   LiveSnapshot Snapshot() const;
   /// Blocks until every command queued before the call has been applied (for tests and scripts).
