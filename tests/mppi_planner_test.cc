@@ -150,18 +150,6 @@ TEST(MppiPlannerTest, SampleZeroIsTheNoiseFreeNominal) {
     EXPECT_GT(std::abs(planner.sample_knots(n)[0] - 0.2), 1e-9);
 }
 
-// Cost of holding the slider's servo target at u for `steps` steps from rest at 0.
-double ConstantControlCost(const mjModel* m, double u, double target, int steps) {
-  DataPtr d(mj_makeData(m));
-  double cost = 0;
-  for (int k = 0; k < steps; ++k) {
-    d->ctrl[0] = u;
-    mj_step(m, d.get());
-    cost += (d->qpos[0] - target) * (d->qpos[0] - target);
-  }
-  return cost;
-}
-
 TEST(MppiPlannerTest, ReducesCostOnTheSliderBelowTheBestConstantPlan) {
   // Open-loop optimisation from a fixed state. Constant plans are a subset of cubic splines, so
   // MPPI should at least match the best of them (found by a fine grid search), and it must beat the
@@ -179,7 +167,7 @@ TEST(MppiPlannerTest, ReducesCostOnTheSliderBelowTheBestConstantPlan) {
   for (int i = 0; i < 60; ++i) planner.Iterate(&q, &v, 0.0);
   double best_constant = 1e300, best_u = 0;
   for (double u = -1; u <= 1; u += 0.005) {
-    const double cost = ConstantControlCost(m.get(), u, target, c.horizon);
+    const double cost = testing::SliderConstantCost(m.get(), u, target, c.horizon);
     if (cost < best_constant) best_constant = cost, best_u = u;
   }
   ASSERT_LT(best_u, 0.95);

@@ -36,22 +36,10 @@ MppiConfig SliderConfig(PlannerAlgorithm a) {
   return c;
 }
 
-// Cost of holding the slider's servo target at u for `steps` steps from rest at 0.
-double ConstantControlCost(const mjModel* m, double u, double target, int steps) {
-  DataPtr d(mj_makeData(m));
-  double cost = 0;
-  for (int k = 0; k < steps; ++k) {
-    d->ctrl[0] = u;
-    mj_step(m, d.get());
-    cost += (d->qpos[0] - target) * (d->qpos[0] - target);
-  }
-  return cost;
-}
-
 double BestConstantCost(const mjModel* m, double target, int steps) {
   double best = 1e300;
   for (double u = -1; u <= 1; u += 0.005)
-    best = std::min(best, ConstantControlCost(m, u, target, steps));
+    best = std::min(best, testing::SliderConstantCost(m, u, target, steps));
   return best;
 }
 

@@ -69,4 +69,15 @@ Go1Fixture::Go1Fixture() {
   qvel[0] = 0.1;
 }
 
+double SliderConstantCost(const mjModel* m, double u, double target, int steps) {
+  DataPtr d(mj_makeData(m));
+  double cost = 0;
+  for (int k = 0; k < steps; ++k) {
+    d->ctrl[0] = u;
+    mj_step(m, d.get());
+    cost += (d->qpos[0] - target) * (d->qpos[0] - target);
+  }
+  return cost;
+}
+
 }  // namespace wbmppi::testing

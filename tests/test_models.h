@@ -28,6 +28,10 @@ struct Go1Fixture {
   Go1Fixture();
 };
 
+/// SliderTask's cost of holding the slider's servo target at u for `steps` steps from rest at 0
+/// (the oracle the planners' cost is compared with).
+double SliderConstantCost(const mjModel* m, double u, double target, int steps);
+
 /// Cost (x - target)^2 per step for the slider's position.
 class SliderTask : public Task {
  public:
