@@ -5,6 +5,7 @@
 #
 #   bash scripts/compare_logs.sh OLD_COMMIT [NEW_COMMIT]   NEW defaults to the working tree's build/
 #   bash scripts/compare_logs.sh --run DIR                   only run the cases with build/wbmppi
+#                                                            (or $WBMPPI_BIN, e.g. an installed one)
 #   bash scripts/compare_logs.sh --dirs OLD_RUNS NEW_RUNS    compare two folders made by --run
 #
 # WBMPPI_COMPARE_SETS (space-separated key=value) is appended to every run (both builds), e.g.
@@ -76,7 +77,7 @@ EOF
 }
 
 if [ "${1:-}" = "--run" ]; then
-  run_cases "$ROOT/build/wbmppi" "$2" "$ROOT"
+  run_cases "${WBMPPI_BIN:-$ROOT/build/wbmppi}" "$2" "$ROOT"
   exit 0
 fi
 if [ "${1:-}" = "--dirs" ]; then

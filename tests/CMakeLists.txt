@@ -51,6 +51,7 @@ wbmppi_add_test(live_session_test LABELS integration SOURCES live_session_test.c
                 LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE)
 add_dependencies(live_session_test wbmppi_cli)
 wbmppi_add_test(mujoco_plant_test LABELS unit SOURCES mujoco_plant_test.cc)
+wbmppi_add_test(perturbation_test LABELS unit SOURCES perturbation_test.cc)
 
 # Install into a temporary prefix, build examples/cpp against the installed package, run it and the
 # installed command outside the source tree.

@@ -38,8 +38,8 @@ std::vector<std::string> JointColumns(const mjModel* m, bool velocity) {
 
 }  // namespace
 
-RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
-    : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate) {
+RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate, bool applied)
+    : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate), applied_(applied) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw IoError("cannot open log file '" + path + "' for writing");
   header_ = "time,phase,goal_x,goal_y,goal_z";
@@ -51,6 +51,11 @@ RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate)
   }
   header_ += ",cost_nominal,cost_best,planning_ms";
   if (estimate_) header_ += ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz";
+  if (applied_)
+    for (int i = 0; i < m->nu; ++i) {
+      const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
+      header_ += std::string(",applied_") + (n ? n : std::to_string(i).c_str());
+    }
   std::fprintf(file_, "%s\n", header_.c_str());
   std::fflush(file_);
   line_.reserve(4096);
@@ -79,6 +84,8 @@ void RunLog::Write(const LogRow& r) {
   Append(",%.4f", r.planning_ms);
   if (estimate_)
     for (int i = 0; i < 10; ++i) Append(",%.6g", r.estimate ? r.estimate[i] : NAN);
+  if (applied_)
+    for (int i = 0; i < nu_; ++i) Append(",%.6g", r.applied ? r.applied[i] : NAN);
   std::fputs(line_.c_str(), file_);
   std::fputc('\n', file_);
   std::fflush(file_);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/loop/observation_delay.h"
 #include "wbmppi/loop/pacer.h"
 #include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/plant/scene.h"
@@ -268,6 +269,9 @@ void LiveSession::PlantLoop() {
   // A stalled loop (a paused process, a slow frame) restarts its schedule instead of racing.
   WallClock clock(dt, 0.05);
   long step = 0, tick = 0;
+  // The planner sees the plant's state plant.perturb.state_delay_s late.
+  const int delay = DelaySteps(config_.plant.perturb.state_delay_s, dt, "state_delay_s");
+  ObservationDelay observed(delay, m->nq, m->nv, d->qpos, d->qvel);
   while (!done_) {
     bool run = true;
     {
@@ -285,8 +289,9 @@ void LiveSession::PlantLoop() {
       TripleBuffer<StateSample>& states = planner_thread_->states();
       StateSample& x = states.back();
       x.time = d->time;
-      std::copy(d->qpos, d->qpos + m->nq, x.qpos.begin());
-      std::copy(d->qvel, d->qvel + m->nv, x.qvel.begin());
+      observed.Push(d->qpos, d->qvel);
+      std::copy(observed.qpos(), observed.qpos() + m->nq, x.qpos.begin());
+      std::copy(observed.qvel(), observed.qvel() + m->nv, x.qvel.begin());
       states.Publish();
       if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
         std::lock_guard<std::mutex> lock(mutex_);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "wbmppi/eval/run_monitor.h"
+#include "wbmppi/loop/observation_delay.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/wall_clock.h"
 
@@ -28,9 +29,15 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   s.threads = stack_.planner->threads();
   s.rollouts_per_step = stack_.planner->rollouts_per_iteration();
 
-  // The planner sees the estimate with the estimator in the loop, else the plant's truth.
-  auto planner_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
-  auto planner_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
+  // The planner sees the estimate with the estimator in the loop, else the plant's truth, either
+  // plant.perturb.state_delay_s late.
+  auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
+  auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
+  const int delay =
+      DelaySteps(config_.plant.perturb.state_delay_s, plant_.timestep(), "state_delay_s");
+  ObservationDelay observed(delay, m->nq, m->nv, source_qpos(), source_qvel());
+  auto planner_qpos = [&] { return delay ? observed.qpos() : source_qpos(); };
+  auto planner_qvel = [&] { return delay ? observed.qvel() : source_qvel(); };
   StateSample initial;
   initial.time = d->time;
   initial.qpos.assign(planner_qpos(), planner_qpos() + m->nq);
@@ -62,7 +69,9 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
       next_log += period;
       if (log) {
         if (estimation_) estimation_->TrunkState(est);
-        log->Write(MakeLogRow(d, p, u.data(), estimation_ ? est : nullptr));
+        LogRow row = MakeLogRow(d, p, u.data(), estimation_ ? est : nullptr);
+        row.applied = plant_.next_applied_ctrl();
+        log->Write(row);
       }
       const bool fell = monitor.Update(plant_, p.phase, p.completed);
       if (progress)
@@ -72,6 +81,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
     }
     plant_.Step(p.plan);
     if (estimation_) estimation_->AfterStep(m, d);
+    if (delay) observed.Push(source_qpos(), source_qvel());
     StateSample& x = states.back();
     x.time = d->time;
     std::copy(planner_qpos(), planner_qpos() + m->nq, x.qpos.begin());

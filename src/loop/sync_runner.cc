@@ -7,6 +7,7 @@
 
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/control_step.h"
+#include "wbmppi/loop/observation_delay.h"
 
 namespace wbmppi {
 
@@ -50,14 +51,21 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     next_cost += cost_dt;
   };
 
+  // The planner sees the estimate or the truth, plant.perturb.state_delay_s late.
+  const int delay =
+      DelaySteps(config_.plant.perturb.state_delay_s, plant_.timestep(), "state_delay_s");
+  auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
+  auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
+  ObservationDelay observed(delay, plant_.model()->nq, plant_.model()->nv, source_qpos(),
+                            source_qvel());
   for (long it = 0;; ++it) {
     if (t_start + it * period >= t_start + rs.duration_s - 1e-9) break;
     if (stop && stop->load()) {
       monitor.summary().interrupted = true;
       break;
     }
-    const double* qpos = estimation_ ? estimation_->qpos() : d->qpos;
-    const double* qvel = estimation_ ? estimation_->qvel() : d->qvel;
+    const double* qpos = delay ? observed.qpos() : source_qpos();
+    const double* qvel = delay ? observed.qvel() : source_qvel();
     const auto t0 = std::chrono::steady_clock::now();
     PlanStep(*stack_.task, *stack_.planner, qpos, qvel, d->time, &step);
     iteration_start = d->time;
@@ -68,13 +76,16 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     if (log) {
       double est[10];
       if (estimation_) estimation_->TrunkState(est);
-      log->Write(MakeLogRow(d, step, u.data(), estimation_ ? est : nullptr));
+      LogRow row = MakeLogRow(d, step, u.data(), estimation_ ? est : nullptr);
+      row.applied = plant_.next_applied_ctrl();
+      log->Write(row);
     }
     const double t_next = t_start + (it + 1) * period;
     while (d->time < t_next - 1e-9) {
       plant_.Step(step.plan);
       if (d->time >= next_cost - 1e-9 && d->time < t_start + rs.duration_s - 1e-9) add_cost();
       if (estimation_) estimation_->AfterStep(plant_.model(), d);
+      if (delay) observed.Push(source_qpos(), source_qvel());
     }
     const bool fell = monitor.Update(plant_, step.phase, step.completed);
     if ((fell && rs.stop_on_fall) || monitor.Done()) break;

@@ -14,11 +14,22 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
                                                                           : 0.0) {
   model_ = LoadScene(config.model.plant, "plant", config.scene);
   const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
+  // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
+  robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+  ApplyPerturbation(model_.get(), robot_.root_body, config.plant.perturb, "plant");
   data_ = DataPtr(mj_makeData(model_.get()));
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
   mj_forward(model_.get(), data_.get());
-  // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
-  robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+  delay_steps_ =
+      DelaySteps(config.plant.perturb.actuation_delay_s, timestep(), "actuation_delay_s");
+  DelaySteps(config.plant.perturb.state_delay_s, timestep(), "state_delay_s");  // validates
+  if (delay_steps_ > 0) {
+    const int nu = model_->nu;
+    ring_.resize(static_cast<std::size_t>(delay_steps_) * nu);
+    for (int k = 0; k < delay_steps_; ++k)
+      std::copy(data_->ctrl, data_->ctrl + nu, ring_.begin() + k * nu);
+    command_.resize(nu);
+  }
   if (config.plant.engine == PlantEngine::kOde)
     ode_ = std::make_unique<OdeWorld>(model_.get(), data_.get(), config.plant.ode);
   if (push_.enabled) {
@@ -38,7 +49,18 @@ void MujocoPlant::Step(const Plan& plan) {
     t = plan.start_time() + std::max(0.0, k) * hold_dt_;
   }
   plan.Evaluate(t, data_->ctrl);
+  Delay();
   Advance();
+}
+
+void MujocoPlant::Delay() {
+  if (delay_steps_ == 0) return;
+  const int nu = model_->nu;
+  double* slot = ring_.data() + ring_pos_ * nu;
+  std::copy(data_->ctrl, data_->ctrl + nu, command_.begin());
+  std::copy(slot, slot + nu, data_->ctrl);
+  std::copy(command_.begin(), command_.end(), slot);
+  ring_pos_ = (ring_pos_ + 1) % delay_steps_;
 }
 
 void MujocoPlant::StepPd(const PdCommand& c) {
@@ -53,6 +75,7 @@ void MujocoPlant::StepPd(const PdCommand& c) {
     d->ctrl[i] = c.q_des[i];
     d->qfrc_applied[dof] = c.kd[i] * c.qd_des[i] + c.tau_ff[i];
   }
+  Delay();  // the position targets; gains and feed-forward act at once
   Advance();
 }
 

@@ -70,7 +70,11 @@ struct OdeWorld::Impl {
     // MuJoCo's parent-child filter (not for the world body).
     if ((b1 != 0 && b2 != 0) && (m->body_parentid[b1] == b2 || m->body_parentid[b2] == b1)) return;
     const int n = dCollide(o1, o2, config.max_contacts, &scratch[0].geom, sizeof(dContact));
-    const double mu = std::max(m->geom_friction[3 * g1], m->geom_friction[3 * g2]);
+    // MuJoCo's rule: the geom of higher priority imposes its friction, else the larger one.
+    const int p1 = m->geom_priority[g1], p2 = m->geom_priority[g2];
+    const double mu = p1 > p2   ? m->geom_friction[3 * g1]
+                      : p2 > p1 ? m->geom_friction[3 * g2]
+                                : std::max(m->geom_friction[3 * g1], m->geom_friction[3 * g2]);
     for (int i = 0; i < n; ++i) {
       dContact& c = scratch[i];
       c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;

@@ -10,6 +10,7 @@
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/plant/ode_world.h"
+#include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/render/video_config.h"
 #include "wbmppi/robot/robot_description.h"
@@ -61,6 +62,7 @@ struct PlantConfig {
   /// rollout_hold by measurement (docs/ABLATIONS.md, "Control timing"): the plant then runs what
   /// the rollouts simulated; spline is the paper code's.
   ControlTiming control_timing = ControlTiming::kRolloutHold;
+  PerturbConfig perturb;  ///< how the plant differs from its model file (nothing by default)
 };
 
 template <class V>
@@ -68,6 +70,7 @@ void Visit(V& v, PlantConfig& c) {
   v.Enum("engine", c.engine, PlantEngineNames());
   v.Struct("ode", c.ode);
   v.Enum("control_timing", c.control_timing, ControlTimingNames());
+  v.Struct("perturb", c.perturb);
 }
 
 /// A horizontal push on a body of the plant: force [N] applied from start_s for duration_s.

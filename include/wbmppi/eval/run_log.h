@@ -24,6 +24,9 @@ struct LogRow {
   double planning_ms = 0;
   const double* estimate =
       nullptr;  ///< est. trunk x y z qw qx qy qz vx vy vz (logs with an estimator)
+  /// nu, the ctrl the actuators apply from `time` on (logs with an actuation delay: the command
+  /// given the delay earlier).
+  const double* applied = nullptr;
 };
 
 /// CSV with a header naming every column (time, phase, goal, qpos by joint, qvel by joint, ctrl by
@@ -33,7 +36,9 @@ class RunLog {
  public:
   /// Opens `path` for writing; throws ConfigError if it cannot.
   /// @param estimate add the estimator's trunk pose and velocity columns (est_*) beside the truth.
-  RunLog(const std::string& path, const mjModel* model, bool estimate = false);
+  /// @param applied add the applied ctrl columns (applied_<actuator>) after all others.
+  RunLog(const std::string& path, const mjModel* model, bool estimate = false,
+         bool applied = false);
   ~RunLog();
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
@@ -54,7 +59,7 @@ class RunLog {
   std::string header_, line_;
   std::function<void(const std::string&)> observer_;
   int nq_ = 0, nv_ = 0, nu_ = 0;
-  bool estimate_ = false;
+  bool estimate_ = false, applied_ = false;
 };
 
 }  // namespace wbmppi

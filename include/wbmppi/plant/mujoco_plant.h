@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
@@ -18,6 +19,8 @@ namespace wbmppi {
 /// applies the plan evaluated at the plant's time as joint targets, the configured push when
 /// active, and advances one plant timestep, with MuJoCo or, with plant.engine: ode, with ODE
 /// (OdeWorld), whose state is mirrored into data() so every reader sees the same layout.
+/// plant.perturb changes the plant model (payload, gains, friction, ...: ApplyPerturbation) and
+/// delays the actuators' commands (actuation_delay_s); its state_delay_s is the loops' business.
 class MujocoPlant {
  public:
   /// Loads config.model.plant, resets to config.model.keyframe. Throws ConfigError.
@@ -35,6 +38,13 @@ class MujocoPlant {
   /// Joint torque [N m] of actuator i in the last step (forces are computed at the step's start
   /// state): actuator force plus the joint's passive (damping) and applied forces.
   double JointTorque(int i) const;
+  /// The ctrl the actuators apply in the next step [nu]: with an actuation delay of n steps the
+  /// command given n steps earlier (the keyframe's ctrl before then), else data()->ctrl.
+  const double* next_applied_ctrl() const {
+    return delay_steps_ > 0 ? ring_.data() + ring_pos_ * model_->nu : data_->ctrl;
+  }
+  /// Actuation delay in plant steps (plant.perturb.actuation_delay_s / timestep).
+  int actuation_delay_steps() const { return delay_steps_; }
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -57,6 +67,7 @@ class MujocoPlant {
   double trunk_upright() const { return data_->xmat[9 * robot_.root_body + 8]; }
 
  private:
+  void Delay();    // the command in data_->ctrl goes into the ring; the delayed one comes out
   void Advance();  // push, then mj_step
   ModelPtr model_;
   DataPtr data_;
@@ -68,6 +79,10 @@ class MujocoPlant {
   std::string first_warning_;
   void CountWarnings();
   int push_body_ = -1;
+  int delay_steps_ = 0;
+  std::vector<double> ring_;  // delay_steps_ x nu commands, oldest at ring_pos_
+  std::vector<double> command_;
+  int ring_pos_ = 0;
 };
 
 }  // namespace wbmppi
