@@ -6,6 +6,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/planner_benchmark.h"
 #include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
 
@@ -38,6 +39,13 @@ int BenchCommand(const BenchOptions& o) {
   ModelPtr model = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(model.get(), config.model.planner_solver);
   const WalkTaskConfig task_config = TrotTask(config.task);
+  std::vector<ModelPtr> robust;  // planner.robust's randomised models
+  std::vector<const mjModel*> robust_ptrs;
+  if (config.planner.robust.models > 1) {
+    const int root = RobotDescription::FromModel(model.get(), config.robot, "planner").root_body;
+    robust = MakeRobustModels(model.get(), root, config.planner.robust);
+    for (const ModelPtr& m : robust) robust_ptrs.push_back(m.get());
+  }
 
   std::vector<MppiConfig> grid;
   if (o.table) {
@@ -59,7 +67,7 @@ int BenchCommand(const BenchOptions& o) {
                 "p99_ms", "raw_steps/s", "plan_steps/s", "effic");
   for (const MppiConfig& c : grid) {
     WalkTask task(model.get(), task_config, c.horizon);
-    const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations);
+    const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations, 5, robust_ptrs);
     if (o.json) {
       std::printf("%s\n", ToJson(r).c_str());
       std::fflush(stdout);

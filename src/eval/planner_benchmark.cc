@@ -25,11 +25,12 @@ double Ms(Clock::time_point a, Clock::time_point b) {
 }  // namespace
 
 BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfig& config,
-                               int iterations, int warmup) {
-  std::unique_ptr<Planner> owned = MakePlanner(model, config, task);
+                               int iterations, int warmup,
+                               const std::vector<const mjModel*>& rollout_models) {
+  std::unique_ptr<Planner> owned = MakePlanner(model, config, task, rollout_models);
   const SamplingPlanner& planner = dynamic_cast<const SamplingPlanner&>(*owned);
   const mjModel* m = planner.model();  // timestep = config.dt
-  // Rounds of N rollouts per iteration (refinements of cem and annealed_mppi).
+  // Rounds of N rollouts per iteration (refinements of cem and annealed_mppi, robust models).
   const int rounds = owned->rollouts_per_iteration() / config.samples;
   DataPtr start(mj_makeData(m));
   if (m->nkey > 0) mj_resetDataKeyframe(m, start.get(), 0);

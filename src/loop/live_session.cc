@@ -199,7 +199,7 @@ void LiveSession::Rebuild(MppiConfig c) {
   if (stack_.planner->temperature() > 0) c.lambda = stack_.planner->temperature();
   std::unique_ptr<Planner> next;
   try {
-    next = MakePlanner(stack_.model.get(), c, stack_.task->cost());
+    next = MakePlanner(stack_.model.get(), c, stack_.task->cost(), stack_.rollout_model_ptrs());
   } catch (const ConfigError& e) {
     return Reject(e.what());
   }

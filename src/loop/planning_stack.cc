@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
 
@@ -26,8 +27,18 @@ PlanningStack BuildPlanningStack(const RunConfig& config, int max_horizon) {
   s.model = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(s.model.get(), config.model.planner_solver);
   s.task = MakeTaskProgram(s.model.get(), config, std::max(max_horizon, config.planner.horizon));
-  s.planner = MakePlanner(s.model.get(), config.planner, s.task->cost());
+  if (config.planner.robust.models > 1) {
+    const int root = RobotDescription::FromModel(s.model.get(), config.robot, "planner").root_body;
+    s.rollout_models = MakeRobustModels(s.model.get(), root, config.planner.robust);
+  }
+  s.planner = MakePlanner(s.model.get(), config.planner, s.task->cost(), s.rollout_model_ptrs());
   return s;
+}
+
+std::vector<const mjModel*> PlanningStack::rollout_model_ptrs() const {
+  std::vector<const mjModel*> out;
+  for (const ModelPtr& m : rollout_models) out.push_back(m.get());
+  return out;
 }
 
 PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,

@@ -7,7 +7,9 @@
 
 namespace wbmppi {
 
-std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task) {
+namespace {
+
+std::unique_ptr<SamplingPlanner> Make(const mjModel* model, const MppiConfig& config, Task& task) {
   switch (config.algorithm) {
     case PlannerAlgorithm::kPredictiveSampling:
       return std::make_unique<PredictiveSampling>(model, config, task);
@@ -19,6 +21,15 @@ std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& con
       break;
   }
   return std::make_unique<MppiPlanner>(model, config, task);
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task,
+                                     const std::vector<const mjModel*>& rollout_models) {
+  std::unique_ptr<SamplingPlanner> p = Make(model, config, task);
+  if (!rollout_models.empty()) p->SetRolloutModels(rollout_models);
+  return p;
 }
 
 }  // namespace wbmppi

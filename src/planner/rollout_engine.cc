@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "wbmppi/config/config_error.h"
@@ -99,6 +100,7 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
 }
 
 RolloutEngine::~RolloutEngine() {
+  for (mjModel* m : variants_) mj_deleteModel(m);
   for (mjData* d : worker_data_) mj_deleteData(d);
   mj_deleteData(start_);
   mj_deleteModel(model_);
@@ -153,16 +155,90 @@ void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, c
   task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
 }
 
-void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
-                             const double* noise_std) {
-  auto body = [this, nominal, iteration, noise_std](int worker, int n) {
-    RolloutSample(worker, n, nominal, iteration, noise_std);
-  };
-  pool_.ParallelFor(config_.samples, body);
+void RolloutEngine::SetRolloutModels(const std::vector<const mjModel*>& models) {
+  for (mjModel* m : variants_) mj_deleteModel(m);
+  variants_.clear();
+  for (const mjModel* m : models) {
+    if (!m || m->nq != model_->nq || m->nv != model_->nv || m->nu != model_->nu ||
+        m->nbody != model_->nbody || m->ngeom != model_->ngeom || m->nsensor != model_->nsensor)
+      throw ConfigError("planner.robust: a rollout model's structure differs from the planner's");
+    mjModel* c = mj_copyModel(nullptr, m);
+    c->opt.timestep = config_.dt;
+    variants_.push_back(c);
+  }
+  const std::size_t cells = static_cast<std::size_t>(config_.samples) * variants_.size();
+  model_costs_.assign(cells, 0.0);
+  model_diverged_.assign(cells, 0);
+  aggregate_scratch_.assign(variants_.size(), 0.0);
 }
 
-void RolloutEngine::RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration,
-                                  const double* noise_std) {
+void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
+                             const double* noise_std) {
+  if (variants_.empty()) {  // the nominal model alone: one pass per sample
+    auto body = [this, nominal, iteration, noise_std](int worker, int n) {
+      MakeSample(n, nominal, iteration, noise_std);
+      Simulate(worker, n, model_, &costs_[n], &diverged_[n]);
+    };
+    pool_.ParallelFor(config_.samples, body);
+    return;
+  }
+  auto make = [this, nominal, iteration, noise_std](int, int n) {
+    MakeSample(n, nominal, iteration, noise_std);
+  };
+  pool_.ParallelFor(config_.samples, make);
+  const int models = static_cast<int>(variants_.size());
+  if (config_.robust.mode == RobustMode::kSpread) {
+    auto run = [this, models](int worker, int n) {
+      Simulate(worker, n, variants_[n % models], &costs_[n], &diverged_[n]);
+    };
+    pool_.ParallelFor(config_.samples, run);
+    return;
+  }
+  auto run = [this, models](int worker, int i) {
+    Simulate(worker, i / models, variants_[i % models], &model_costs_[i], &model_diverged_[i]);
+  };
+  pool_.ParallelFor(config_.samples * models, run);
+  Aggregate();
+}
+
+void RolloutEngine::Aggregate() {
+  const int models = static_cast<int>(variants_.size());
+  const RobustConfig& r = config_.robust;
+  for (int n = 0; n < config_.samples; ++n) {
+    const double* c = &model_costs_[static_cast<std::size_t>(n) * models];
+    const char* bad = &model_diverged_[static_cast<std::size_t>(n) * models];
+    diverged_[n] = 0;
+    for (int m = 0; m < models; ++m) diverged_[n] |= bad[m];
+    if (diverged_[n]) {
+      costs_[n] = config_.divergence_cost;
+      continue;
+    }
+    double out = 0;
+    switch (r.aggregate) {
+      case RobustAggregate::kMean:
+        for (int m = 0; m < models; ++m) out += c[m];
+        out /= models;
+        break;
+      case RobustAggregate::kWorst:
+        out = *std::max_element(c, c + models);
+        break;
+      case RobustAggregate::kCvar: {  // mean of the worst ceil(alpha M)
+        const int k =
+            std::clamp(static_cast<int>(std::ceil(r.cvar_alpha * models - 1e-9)), 1, models);
+        std::copy(c, c + models, aggregate_scratch_.begin());
+        std::partial_sort(aggregate_scratch_.begin(), aggregate_scratch_.begin() + k,
+                          aggregate_scratch_.end(), std::greater<double>());
+        for (int m = 0; m < k; ++m) out += aggregate_scratch_[m];
+        out /= k;
+        break;
+      }
+    }
+    costs_[n] = out;
+  }
+}
+
+void RolloutEngine::MakeSample(int n, const double* nominal, std::uint64_t iteration,
+                               const double* noise_std) {
   const int t = config_.horizon;
   double* knots = &sample_knots_[static_cast<std::size_t>(n) * knots_ * nu_];
   NoiseStream noise(config_.seed, iteration, static_cast<std::uint64_t>(n));
@@ -185,25 +261,30 @@ void RolloutEngine::RolloutSample(int worker, int n, const double* nominal, std:
       u[i] = std::clamp(u[i], model_->actuator_ctrlrange[2 * i],
                         model_->actuator_ctrlrange[2 * i + 1]);
   }
+}
 
+void RolloutEngine::Simulate(int worker, int n, const mjModel* m, double* cost_out,
+                             char* diverged) {
+  const int t = config_.horizon;
+  const double* ctrl = &sample_ctrl_[static_cast<std::size_t>(n) * t * nu_];
   mjData* d = worker_data_[worker];
-  CopyState(model_, start_, d);
+  CopyState(m, start_, d);
   double cost = 0;
-  diverged_[n] = 0;
+  *diverged = 0;
   for (int k = 0; k < t; ++k) {
     mju_copy(d->ctrl, ctrl + k * nu_, nu_);
-    mj_step(model_, d);
-    if (Diverged(model_, d)) {
-      diverged_[n] = 1;
+    mj_step(m, d);
+    if (Diverged(m, d)) {
+      *diverged = 1;
       break;
     }
-    cost += task_.StageCost(model_, d, k + 1);
+    cost += task_.StageCost(m, d, k + 1);
   }
-  if (diverged_[n] || !std::isfinite(cost)) {
-    diverged_[n] = 1;
+  if (*diverged || !std::isfinite(cost)) {
+    *diverged = 1;
     cost = config_.divergence_cost;
   }
-  costs_[n] = cost;
+  *cost_out = cost;
 }
 
 }  // namespace wbmppi

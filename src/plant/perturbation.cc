@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -116,6 +117,41 @@ void ApplyPerturbation(mjModel* m, int root_body, const PerturbConfig& p, const 
   }
   DataPtr d(mj_makeData(m));
   mj_setConst(m, d.get());
+}
+
+std::vector<PerturbConfig> DrawPerturbations(const RobustConfig& r) {
+  // SplitMix64 over (seed, model, quantity): portable, unlike <random>'s distributions.
+  auto uniform = [&](int model, int quantity) {
+    std::uint64_t z = r.seed + 0x9e3779b97f4a7c15ULL * (1 + 16 * static_cast<std::uint64_t>(model) +
+                                                        static_cast<std::uint64_t>(quantity));
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  };
+  auto draw = [&](const std::vector<double>& range, int model, int quantity) {
+    return range[0] + (range[1] - range[0]) * uniform(model, quantity);
+  };
+  std::vector<PerturbConfig> out(r.models);
+  for (int m = r.include_nominal ? 1 : 0; m < r.models; ++m) {
+    PerturbConfig& p = out[m];
+    p.payload_kg = draw(r.payload_kg, m, 0);
+    p.mass_scale = draw(r.mass_scale, m, 1);
+    p.kp_scale = draw(r.kp_scale, m, 2);
+    p.damping_scale = draw(r.damping_scale, m, 3);
+    p.floor_friction = r.floor_friction[0] < 0 ? -1.0 : draw(r.floor_friction, m, 4);
+  }
+  return out;
+}
+
+std::vector<ModelPtr> MakeRobustModels(const mjModel* model, int root_body,
+                                       const RobustConfig& robust) {
+  std::vector<ModelPtr> out;
+  for (const PerturbConfig& p : DrawPerturbations(robust)) {
+    out.emplace_back(mj_copyModel(nullptr, model));
+    ApplyPerturbation(out.back().get(), root_body, p, "planner");
+  }
+  return out;
 }
 
 int DelaySteps(double delay_s, double dt, const char* field) {

@@ -29,9 +29,10 @@ struct BenchmarkResult {
 /// raw (rollouts x T): the last round's sample controls from the same start state, once per round,
 /// on a pool of the same size, with no planner around them (no sampling, interpolation, cost or
 /// update). Medians of both give the efficiency; interleaving exposes both to the same machine
-/// load.
+/// load. `rollout_models`: planner.robust's randomised models (MakePlanner), empty for none.
 BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfig& config,
-                               int iterations, int warmup = 5);
+                               int iterations, int warmup = 5,
+                               const std::vector<const mjModel*>& rollout_models = {});
 
 /// One JSON object (a single line) with every field of the result.
 std::string ToJson(const BenchmarkResult& result);

@@ -4,6 +4,7 @@
 /// RunConfig. The one place that builds them, for every front end.
 
 #include <memory>
+#include <vector>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/planner.h"
@@ -17,6 +18,10 @@ struct PlanningStack {
   ModelPtr model;  ///< planner model: scene applied, solver overrides applied
   std::unique_ptr<TaskProgram> task;
   std::unique_ptr<Planner> planner;  ///< plan reset to the plant's initial controls
+  /// planner.robust's M randomised planner models (empty when planner.robust.models is 1).
+  std::vector<ModelPtr> rollout_models;
+  /// Pointers to rollout_models, as MakePlanner takes them.
+  std::vector<const mjModel*> rollout_model_ptrs() const;
 };
 
 /// The task program a config selects, over the planner model. @param max_horizon the longest

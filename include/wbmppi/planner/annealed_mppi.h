@@ -23,7 +23,7 @@ class AnnealedMppi : public SamplingPlanner {
   bool SetTemperature(double lambda) override;
   double temperature() const override { return config_.lambda; }
   int rollouts_per_iteration() const override {
-    return engine_.samples() * config_.annealed.iterations;
+    return engine_.samples() * engine_.rollouts_per_sample() * config_.annealed.iterations;
   }
   /// The nominal's cost in the first refinement (the warm-started plan), and the lowest cost of
   /// any sample of the step.

@@ -26,7 +26,9 @@ class CemPlanner : public SamplingPlanner {
 
   const Plan& Iterate(const double* qpos, const double* qvel, double time) override;
   bool ScaleNoise(double factor) override;
-  int rollouts_per_iteration() const override { return engine_.samples() * config_.cem.iterations; }
+  int rollouts_per_iteration() const override {
+    return engine_.samples() * engine_.rollouts_per_sample() * config_.cem.iterations;
+  }
   double nominal_cost() const override { return nominal_cost_; }
   double best_cost() const override { return best_cost_; }
 

@@ -71,8 +71,69 @@ void Visit(V& v, AnnealedConfig& c) {
   v.Double("horizon_rate", c.horizon_rate, 0.0, 100.0);
 }
 
+enum class RobustMode {
+  kEach,    ///< every sample rolled out in every model, its costs aggregated (N x M rollouts)
+  kSpread,  ///< sample n rolled out in model n mod M only (N rollouts)
+};
+enum class RobustAggregate { kMean, kWorst, kCvar };
+
+inline const EnumNames<RobustMode>& RobustModeNames() {
+  static const EnumNames<RobustMode> names = {{"each", RobustMode::kEach},
+                                              {"spread", RobustMode::kSpread}};
+  return names;
+}
+
+inline const EnumNames<RobustAggregate>& RobustAggregateNames() {
+  static const EnumNames<RobustAggregate> names = {{"mean", RobustAggregate::kMean},
+                                                   {"worst", RobustAggregate::kWorst},
+                                                   {"cvar", RobustAggregate::kCvar}};
+  return names;
+}
+
+/// Domain-randomised rollouts (planner.robust): M planner models drawn once, seeded, from the
+/// ranges below (each [low, high], drawn uniformly; the plant.perturb quantity of the same name),
+/// model 0 the nominal one when include_nominal. models 1 is off (the nominal model alone).
+struct RobustConfig {
+  int models = 1;  ///< M
+  RobustMode mode = RobustMode::kEach;
+  RobustAggregate aggregate = RobustAggregate::kMean;
+  double cvar_alpha = 0.5;  ///< cvar: the mean of the worst ceil(alpha M) costs, (0, 1]
+  bool include_nominal = true;
+  std::uint64_t seed = 7;                       ///< model draw seed
+  std::vector<double> payload_kg = {0.0, 0.0};  ///< on the root body's centre of mass [kg]
+  std::vector<double> mass_scale = {1.0, 1.0};  ///< every body
+  std::vector<double> kp_scale = {1.0, 1.0};    ///< every actuator's gain
+  std::vector<double> damping_scale = {1.0, 1.0};
+  std::vector<double> floor_friction = {-1.0, -1.0};  ///< negative: unchanged
+};
+
+template <class V>
+void Visit(V& v, RobustConfig& c) {
+  v.Int("models", c.models, 1, 64);
+  v.Enum("mode", c.mode, RobustModeNames());
+  v.Enum("aggregate", c.aggregate, RobustAggregateNames());
+  v.Double("cvar_alpha", c.cvar_alpha, 1e-9, 1.0);
+  v.Bool("include_nominal", c.include_nominal);
+  v.UInt64("seed", c.seed);
+  v.Doubles("payload_kg", c.payload_kg, 2, 2, 0.0, 50.0);
+  v.Doubles("mass_scale", c.mass_scale, 2, 2, 0.2, 5.0);
+  v.Doubles("kp_scale", c.kp_scale, 2, 2, 0.1, 5.0);
+  v.Doubles("damping_scale", c.damping_scale, 2, 2, 0.0, 10.0);
+  v.Doubles("floor_friction", c.floor_friction, 2, 2, -1.0, 5.0);
+  for (const auto& [name, r] :
+       {std::pair<const char*, const std::vector<double>*>{"payload_kg", &c.payload_kg},
+        {"mass_scale", &c.mass_scale},
+        {"kp_scale", &c.kp_scale},
+        {"damping_scale", &c.damping_scale},
+        {"floor_friction", &c.floor_friction}})
+    if (r->size() == 2 && (*r)[0] > (*r)[1]) v.Fail(name, "range [low, high] needs low <= high");
+  if (c.floor_friction.size() == 2 && (c.floor_friction[0] < 0) != (c.floor_friction[1] < 0))
+    v.Fail("floor_friction", "both ends negative (unchanged) or both in [0, 5]");
+}
+
 struct MppiConfig {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kMppi;
+  RobustConfig robust;
   CemConfig cem;
   AnnealedConfig annealed;
   int samples = 30;  ///< N, rollouts per iteration (sample 0 is the noise-free nominal)
@@ -112,6 +173,7 @@ void Visit(V& v, MppiConfig& c) {
   v.Enum("algorithm", c.algorithm, PlannerAlgorithmNames());
   v.Struct("cem", c.cem);
   v.Struct("annealed", c.annealed);
+  v.Struct("robust", c.robust);
   v.Int("samples", c.samples, 1, 100000);
   v.Int("horizon", c.horizon, 2, 10000);
   v.Double("dt", c.dt, 1e-4, 0.1);

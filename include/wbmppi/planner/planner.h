@@ -61,7 +61,10 @@ class Planner {
 };
 
 /// The planner a sampling config selects, over `model` (copied) scoring with `task` (must outlive
-/// it). Throws ConfigError.
-std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task);
+/// it). `rollout_models` (same structure as `model`): domain-randomised rollouts in them, as
+/// config.robust says (RolloutEngine::SetRolloutModels); empty: in `model` alone. Throws
+/// ConfigError.
+std::unique_ptr<Planner> MakePlanner(const mjModel* model, const MppiConfig& config, Task& task,
+                                     const std::vector<const mjModel*>& rollout_models = {});
 
 }  // namespace wbmppi

@@ -73,6 +73,21 @@ class RolloutEngine {
   /// its own noise std; nullptr uses sigma() at every knot.
   void Rollouts(const double* nominal, std::uint64_t iteration, const double* noise_std = nullptr);
 
+  /// Domain randomisation (planner.robust): rollouts run in these M models instead of model()
+  /// (each copied, timestep set to dt; same structure as model()), in config.robust.mode: each
+  /// sample in every model with its costs aggregated by config.robust.aggregate (a sample that
+  /// diverges in any model is diverged), or sample n in model n mod M. Setup only, not between
+  /// iterations of another thread. Throws ConfigError if a model's structure differs.
+  void SetRolloutModels(const std::vector<const mjModel*>& models);
+  /// M (1 without SetRolloutModels).
+  int rollout_models() const { return variants_.empty() ? 1 : static_cast<int>(variants_.size()); }
+  /// Rollouts per sample: M in mode each, else 1.
+  int rollouts_per_sample() const {
+    return config_.robust.mode == RobustMode::kEach ? rollout_models() : 1;
+  }
+  /// Cost of sample n in model m of the last Rollouts() (mode each with M > 1 only).
+  double model_cost(int n, int m) const { return model_costs_[n * rollout_models() + m]; }
+
   /// Per-sample data of the last Rollouts() (size N): total cost and divergence flag.
   const std::vector<double>& sample_costs() const { return costs_; }
   const std::vector<char>& sample_diverged() const { return diverged_; }
@@ -83,8 +98,11 @@ class RolloutEngine {
   const mjData* start_state() const { return start_; }
 
  private:
-  void RolloutSample(int worker, int n, const double* nominal, std::uint64_t iteration,
-                     const double* noise_std);
+  // Sample n's knots and controls.
+  void MakeSample(int n, const double* nominal, std::uint64_t iteration, const double* noise_std);
+  // Rolls sample n out in model m from the start state; its cost and divergence flag.
+  void Simulate(int worker, int n, const mjModel* m, double* cost, char* diverged);
+  void Aggregate();  // model_costs_ -> costs_ (mode each)
 
   MppiConfig config_;
   Task& task_;
@@ -102,6 +120,10 @@ class RolloutEngine {
   std::vector<double> sample_ctrl_;   // N x T x nu
   std::vector<double> costs_;
   std::vector<char> diverged_;
+  std::vector<mjModel*> variants_;   // M robust rollout models (owned), empty when off
+  std::vector<double> model_costs_;  // N x M (mode each)
+  std::vector<char> model_diverged_;
+  std::vector<double> aggregate_scratch_;  // M
 };
 
 }  // namespace wbmppi

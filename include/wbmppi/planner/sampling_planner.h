@@ -31,13 +31,20 @@ class SamplingPlanner : public Planner {
   const Plan& plan() const override { return plan_; }
   double nominal_cost() const override { return engine_.sample_costs()[0]; }
   double best_cost() const override;
-  int rollouts_per_iteration() const override { return engine_.samples(); }
+  int rollouts_per_iteration() const override {
+    return engine_.samples() * engine_.rollouts_per_sample();
+  }
   int threads() const override { return engine_.threads(); }
   std::uint64_t iteration() const override { return iteration_; }
   bool SetTemperature(double) override { return false; }
   bool ScaleNoise(double factor) override;
   double temperature() const override { return 0; }
   const std::vector<double>& noise_scale() const override { return engine_.sigma(); }
+
+  /// Domain-randomised rollouts in these models (RolloutEngine::SetRolloutModels). Setup only.
+  void SetRolloutModels(const std::vector<const mjModel*>& models) {
+    engine_.SetRolloutModels(models);
+  }
 
   const MppiConfig& config() const { return config_; }
   const mjModel* model() const { return engine_.model(); }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/plant/mujoco_model.h"
 
 namespace wbmppi {
@@ -61,6 +62,15 @@ bool ChangesModel(const PerturbConfig& p);
 /// ConfigError naming the field when the model cannot take it (a friction for a scene without
 /// ground geoms or without a box).
 void ApplyPerturbation(mjModel* m, int root_body, const PerturbConfig& p, const char* what);
+
+/// The M perturbations of planner.robust, drawn uniformly from its ranges with its seed (the same
+/// seed gives the same draws on every machine); the first is no perturbation when
+/// include_nominal. Payloads sit at the root body's origin.
+std::vector<PerturbConfig> DrawPerturbations(const RobustConfig& robust);
+
+/// Copies of `model` perturbed by DrawPerturbations(robust) (root body `root_body`).
+std::vector<ModelPtr> MakeRobustModels(const mjModel* model, int root_body,
+                                       const RobustConfig& robust);
 
 /// A delay of `delay_s` in steps of `dt`; throws ConfigError naming `field` unless it is a
 /// whole number of steps (within 1e-9 s).
