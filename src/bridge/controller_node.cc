@@ -234,8 +234,10 @@ struct ControllerNode::Impl {
         phase = p.phase;
         completed = p.completed;
         PdCommand c;
+        const CompensationConfig& comp = config.planner.compensation;
+        const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
         if (p.epoch == epoch)
-          p.plan.Evaluate(sample.time + (now - last_state_wall), c.q_des.data());
+          p.plan.Evaluate(sample.time + (now - last_state_wall) + lead, c.q_des.data());
         else
           std::copy(q_init.begin(), q_init.end(), c.q_des.begin());
         c.kp.fill(bc.controller.kp);
@@ -270,6 +272,9 @@ struct ControllerNode::Impl {
     init.q_init = q_init;
     planner =
         std::make_unique<PlannerThread>(*stack.planner, *stack.task, config.planner.rate_hz, init);
+    // Delay compensation: the node has no plant clock, so only the given latency and actuation
+    // delay are predicted over; commands go out actuation_delay_s early.
+    planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     wall0 = Clock::now();
     planner->Start();
 

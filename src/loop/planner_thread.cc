@@ -28,6 +28,11 @@ PlannerThread::~PlannerThread() {
   if (thread_.joinable()) thread_.join();
 }
 
+void PlannerThread::set_compensation(const CompensationConfig& c, const mjModel* model, double dt) {
+  compensation_ = c;
+  predictor_ = c.enabled ? std::make_unique<StatePredictor>(model, dt) : nullptr;
+}
+
 void PlannerThread::Start() {
   if (thread_.joinable()) return;
   done_.store(false, std::memory_order_release);
@@ -70,15 +75,28 @@ void PlannerThread::Loop() {
       planned_epoch = x.epoch;
     }
     PlanSample& out = plans_.back();
-    PlanStep(task_, *planner_, x.qpos.data(), x.qvel.data(), x.time, &out);
+    if (predictor_) {  // plan from where the robot will be when this plan acts
+      const CompensationConfig& c = compensation_;
+      double ahead = c.latency_s + c.actuation_delay_s;
+      if (c.measure_latency && latency_mean_s_ > 0) ahead += latency_mean_s_;
+      predictor_->Predict(x.qpos.data(), x.qvel.data(), x.time, planner_->plan(), ahead);
+      ahead_s_.store(ahead, std::memory_order_relaxed);
+      PlanStep(task_, *planner_, predictor_->qpos(), predictor_->qvel(), x.time + ahead, &out);
+    } else {
+      PlanStep(task_, *planner_, x.qpos.data(), x.qvel.data(), x.time, &out);
+    }
     const Clock::time_point b = Clock::now();
     out.epoch = planned_epoch;
     out.planning_ms = std::chrono::duration<double, std::milli>(b - a).count();
     plans_.Publish();
     iterations_.fetch_add(1, std::memory_order_relaxed);
     if (iteration_ms_.size() < iteration_ms_.capacity()) iteration_ms_.push_back(out.planning_ms);
-    if (plant_clock_ && latency_ms_.size() < latency_ms_.capacity())
-      latency_ms_.push_back((plant_clock_() - x.time) * 1e3);
+    if (plant_clock_) {
+      const double latency = plant_clock_() - x.time;
+      if (latency_ms_.size() < latency_ms_.capacity()) latency_ms_.push_back(latency * 1e3);
+      const double s = compensation_.latency_smoothing;
+      latency_mean_s_ = latency_mean_s_ < 0 ? latency : s * latency_mean_s_ + (1 - s) * latency;
+    }
     if (pacer.Wait()) overruns_.fetch_add(1, std::memory_order_relaxed);
     running_s += std::chrono::duration<double>(Clock::now() - a).count();
     rate_hz_.store(running_s > 0 ? iterations_.load() / running_s : 0, std::memory_order_relaxed);

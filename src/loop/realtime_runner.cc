@@ -48,6 +48,9 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   // Latency: the state's time to the plan being available, both on the plant clock.
   PlannerThread planner(*stack_.planner, *stack_.task, config_.planner.rate_hz, initial,
                         [&] { return sim0 + clock.Elapsed(); });
+  const CompensationConfig& comp = config_.planner.compensation;
+  planner.set_compensation(comp, stack_.model.get(), config_.planner.dt);
+  const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
   TripleBuffer<StateSample>& states = planner.states();
   TripleBuffer<PlanSample>& plans = planner.plans();
   planner.Start();
@@ -79,7 +82,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
             Progress{d->time, p.phase, s.phases_total, s.final_position_error_m, p.planning_ms});
       if ((fell && rs.stop_on_fall) || monitor.Done()) break;
     }
-    plant_.Step(p.plan);
+    plant_.Step(p.plan, lead);
     if (estimation_) estimation_->AfterStep(m, d);
     if (delay) observed.Push(source_qpos(), source_qvel());
     StateSample& x = states.back();

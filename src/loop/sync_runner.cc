@@ -8,6 +8,7 @@
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/control_step.h"
 #include "wbmppi/loop/observation_delay.h"
+#include "wbmppi/loop/state_predictor.h"
 
 namespace wbmppi {
 
@@ -58,6 +59,13 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
   ObservationDelay observed(delay, plant_.model()->nq, plant_.model()->nv, source_qpos(),
                             source_qvel());
+  // Delay compensation: in lock step the planning latency is zero, so only the given latency and
+  // actuation delay are predicted over.
+  const CompensationConfig& comp = config_.planner.compensation;
+  std::unique_ptr<StatePredictor> predictor;
+  if (comp.enabled) predictor = std::make_unique<StatePredictor>(cm, config_.planner.dt);
+  const double ahead = comp.latency_s + comp.actuation_delay_s;
+  const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
   for (long it = 0;; ++it) {
     if (t_start + it * period >= t_start + rs.duration_s - 1e-9) break;
     if (stop && stop->load()) {
@@ -67,7 +75,13 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     const double* qpos = delay ? observed.qpos() : source_qpos();
     const double* qvel = delay ? observed.qvel() : source_qvel();
     const auto t0 = std::chrono::steady_clock::now();
-    PlanStep(*stack_.task, *stack_.planner, qpos, qvel, d->time, &step);
+    if (predictor) {
+      predictor->Predict(qpos, qvel, d->time, stack_.planner->plan(), ahead);
+      PlanStep(*stack_.task, *stack_.planner, predictor->qpos(), predictor->qvel(), d->time + ahead,
+               &step);
+    } else {
+      PlanStep(*stack_.task, *stack_.planner, qpos, qvel, d->time, &step);
+    }
     iteration_start = d->time;
     if (d->time >= next_cost - 1e-9) add_cost();
     step.planning_ms =
@@ -82,7 +96,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     }
     const double t_next = t_start + (it + 1) * period;
     while (d->time < t_next - 1e-9) {
-      plant_.Step(step.plan);
+      plant_.Step(step.plan, lead);
       if (d->time >= next_cost - 1e-9 && d->time < t_start + rs.duration_s - 1e-9) add_cost();
       if (estimation_) estimation_->AfterStep(plant_.model(), d);
       if (delay) observed.Push(source_qpos(), source_qvel());

@@ -42,8 +42,8 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
 
 MujocoPlant::~MujocoPlant() = default;
 
-void MujocoPlant::Step(const Plan& plan) {
-  double t = data_->time;
+void MujocoPlant::Step(const Plan& plan, double lead_s) {
+  double t = data_->time + lead_s;
   if (hold_dt_ > 0) {  // the start of the planner step this time falls in (rollout convention)
     const double k = std::floor((t - plan.start_time()) / hold_dt_ + kKnotTimeTolerance / hold_dt_);
     t = plan.start_time() + std::max(0.0, k) * hold_dt_;

@@ -5,11 +5,13 @@
 #include <atomic>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "wbmppi/loop/control_step.h"
+#include "wbmppi/loop/state_predictor.h"
 #include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/task/task_program.h"
@@ -37,6 +39,13 @@ class PlannerThread {
 
   /// Runs `hook` on the planner thread before every iteration. Set before Start().
   void set_between_iterations(std::function<void()> hook) { hook_ = std::move(hook); }
+  /// Delay compensation (planner.compensation, when enabled): each iteration plans from the state
+  /// predicted ahead over the given latency and actuation delay, plus the running mean of the
+  /// measured latency if measure_latency and a plant clock is set. `model` is the planner model
+  /// (copied), `dt` its step. Set before Start().
+  void set_compensation(const CompensationConfig& c, const mjModel* model, double dt);
+  /// The latency the last iteration predicted over [s] (0 without compensation).
+  double predicted_ahead_s() const { return ahead_s_.load(std::memory_order_relaxed); }
   /// Replaces the planner (from the hook only: e.g. a rebuilt planner with another horizon).
   void set_planner(Planner& planner) { planner_ = &planner; }
 
@@ -75,6 +84,10 @@ class PlannerThread {
   std::atomic<long> iterations_{0}, overruns_{0};
   std::atomic<double> rate_hz_{0};
   std::vector<double> iteration_ms_, latency_ms_;
+  CompensationConfig compensation_;
+  std::unique_ptr<StatePredictor> predictor_;
+  double latency_mean_s_ = -1;  // running mean of the measured latency (-1: none yet)
+  std::atomic<double> ahead_s_{0};
 };
 
 }  // namespace wbmppi

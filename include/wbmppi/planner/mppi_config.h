@@ -131,9 +131,33 @@ void Visit(V& v, RobustConfig& c) {
     v.Fail("floor_friction", "both ends negative (unchanged) or both in [0, 5]");
 }
 
+/// Delay compensation (planner.compensation, used by the loops, not the planner): each iteration
+/// plans from the state predicted `latency` ahead by rolling the planner model forward under the
+/// plan being executed, latency = latency_s + actuation_delay_s (+ the measured state-to-plan
+/// latency in real time, when measure_latency); and the plant side sends every command
+/// actuation_delay_s early (the plan evaluated that much ahead), so that the control planned for
+/// time s reaches the motors at s.
+struct CompensationConfig {
+  bool enabled = false;
+  bool measure_latency = true;     ///< add the running mean of the measured planning latency
+  double latency_s = 0;            ///< a given latency [s], 0 .. 0.5
+  double actuation_delay_s = 0;    ///< the actuators' known delay [s], 0 .. 0.5
+  double latency_smoothing = 0.9;  ///< measured latency: new = s old + (1 - s) sample, [0, 1)
+};
+
+template <class V>
+void Visit(V& v, CompensationConfig& c) {
+  v.Bool("enabled", c.enabled);
+  v.Bool("measure_latency", c.measure_latency);
+  v.Double("latency_s", c.latency_s, 0.0, 0.5);
+  v.Double("actuation_delay_s", c.actuation_delay_s, 0.0, 0.5);
+  v.Double("latency_smoothing", c.latency_smoothing, 0.0, 0.999);
+}
+
 struct MppiConfig {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kMppi;
   RobustConfig robust;
+  CompensationConfig compensation;
   CemConfig cem;
   AnnealedConfig annealed;
   int samples = 30;  ///< N, rollouts per iteration (sample 0 is the noise-free nominal)
@@ -174,6 +198,7 @@ void Visit(V& v, MppiConfig& c) {
   v.Struct("cem", c.cem);
   v.Struct("annealed", c.annealed);
   v.Struct("robust", c.robust);
+  v.Struct("compensation", c.compensation);
   v.Int("samples", c.samples, 1, 100000);
   v.Int("horizon", c.horizon, 2, 10000);
   v.Double("dt", c.dt, 1e-4, 0.1);

@@ -28,8 +28,9 @@ class MujocoPlant {
   ~MujocoPlant();
 
   /// One plant step with the plan's controls (plant.control_timing: at the plant's time, or held
-  /// per planner step as the rollouts saw them).
-  void Step(const Plan& plan);
+  /// per planner step as the rollouts saw them). `lead_s` > 0 sends the command the plan gives
+  /// for lead_s later (delay compensation of a known actuation delay).
+  void Step(const Plan& plan, double lead_s = 0);
   /// One plant step with PD targets and their own gains, as the robot's motor drivers apply them:
   /// actuator j's stiffness becomes kp_j (its force range still clips that part), joint damping
   /// kd_j (integrated implicitly, like the model's own damping), and kd_j qd_des_j + tau_ff_j is
