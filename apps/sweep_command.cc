@@ -68,6 +68,7 @@ int WriteCsv(const SweepSpec& spec, const std::vector<SweepRun>& runs, const fs:
   const bool tasks = spec.configs.size() > 1;
   if (tasks) csv << "task,";
   if (!spec.variants.empty()) csv << "variant,";
+  if (!spec.levels.empty()) csv << "level,";
   for (const auto& [key, values] : spec.grid) csv << key << ",";
   csv << "seed,plant,cost,success,fell,planning_ms_mean,time_to_goal_s\n";
   int rows = 0;
@@ -102,6 +103,9 @@ void WriteMeta(const SweepSpec& spec, const fs::path& out) {
   nlohmann::ordered_json variants;
   for (const auto& [name, sets] : spec.variants) variants[name] = sets;
   if (!spec.variants.empty()) j["variants"] = variants;
+  nlohmann::ordered_json levels;
+  for (const auto& [name, sets] : spec.levels) levels[name] = sets;
+  if (!spec.levels.empty()) j["levels"] = levels;
   j["tasks"] = nlohmann::json::array();
   for (const auto& [task, config] : spec.configs) j["tasks"].push_back(task);
   j["seeds"] = spec.seeds;

@@ -103,6 +103,51 @@ def bars(ax, rows, key, path, order, title):
     ax.legend()
 
 
+def transfer(ax, rows, meta, path):
+    """Levels (e.g. plant perturbations) x variants (e.g. planners): successes per task."""
+    levels = list(meta.get("levels", {})) or sorted({r["level"] for r in rows})
+    variants = list(meta.get("variants", {})) or sorted({r["variant"] for r in rows})
+    tasks = []
+    for r in rows:
+        r.setdefault("task", "task")
+        if r["task"] not in tasks:
+            tasks.append(r["task"])
+    print(f"# {path}: successes / trials, median time to goal [s], median closed-loop cost")
+    print("| task | level | " + " | ".join(variants) + " |")
+    print("|---|---|" + "---|" * len(variants))
+    totals = {v: [] for v in variants}
+    for t in tasks:
+        for lv in levels:
+            cells = []
+            for v in variants:
+                sel = [r for r in rows if r["task"] == t and r["level"] == lv and r["variant"] == v]
+                ok = sum(int(r["success"]) for r in sel)
+                ttg = [float(r["time_to_goal_s"]) for r in sel if r.get("time_to_goal_s")]
+                cost = [float(r["cost"]) for r in sel]
+                med_t = f"{statistics.median(ttg):.2f}" if ttg else "-"
+                med_c = f"{statistics.median(cost):.3g}" if cost else "-"
+                cells.append(f"{ok}/{len(sel)}, {med_t}, {med_c}")
+            print(f"| {t} | {lv} | " + " | ".join(cells) + " |")
+    width = 0.8 / max(1, len(variants))
+    for i, v in enumerate(variants):
+        ok, n = [], []
+        for lv in levels:
+            sel = [r for r in rows if r["level"] == lv and r["variant"] == v]
+            ok.append(sum(int(r["success"]) for r in sel))
+            n.append(len(sel))
+        xs = [j + (i - (len(variants) - 1) / 2) * width for j in range(len(levels))]
+        ax.bar(xs, [o / m if m else 0 for o, m in zip(ok, n)], width, label=v)
+        for x, o, m in zip(xs, ok, n):
+            ax.annotate(f"{o}/{m}", (x, o / m if m else 0), ha="center", va="bottom", fontsize=7,
+                        rotation=90)
+    ax.set_xticks(range(len(levels)))
+    ax.set_xticklabels(levels, rotation=30, ha="right")
+    ax.set_ylim(0, 1.25)
+    ax.set_ylabel(f"success rate over {', '.join(tasks)}")
+    ax.set_title("transfer: plant perturbation x planner")
+    ax.legend()
+
+
 def curve(ax, rows, keys, meta, path):
     key, others = keys[0], keys[1:]  # x axis: the first key; one line per plant and other values
     print(f"# {path}: closed-loop cost against {key}, mean +- std (n), success rate")
@@ -154,6 +199,8 @@ def main():
         ax = axes[i // cols][i % cols]
         if keys == ["planner.interpolation"]:
             bars(ax, rows, keys[0], path, INTERPOLATION_ORDER, "interpolation (Fig. 5)")
+        elif keys == ["variant", "level"]:
+            transfer(ax, rows, meta, path)
         elif keys == ["variant"]:
             order = list(meta.get("variants", {})) or sorted({r["variant"] for r in rows})
             bars(ax, rows, keys[0], path, order, "planners at an equal rollout budget")

@@ -123,6 +123,38 @@ TEST(SweepSpecTest, VariantsAndPerTaskOverridesExpandInOrder) {
   }
 }
 
+TEST(SweepSpecTest, LevelsAreASecondNamedDimensionAfterTheVariants) {
+  // The transfer table's shape: variants (planners) x levels (plant perturbations, one of them
+  // empty: the nominal plant), each level's overrides after the variant's.
+  const fs::path d = Dir("levels");
+  const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
+  std::ofstream(d / "s.yaml") << "configs: {walk: " << cfg << "}\nseeds: 2\n"
+                              << "variants:\n  plain: [planner.robust.models=1]\n"
+                              << "  robust: [planner.robust.models=3]\n"
+                              << "levels:\n  nominal: []\n"
+                              << "  heavy: [plant.perturb.payload_kg=1.5]\n";
+  const std::vector<SweepRun> runs = ExpandSweep(LoadSweep((d / "s.yaml").string()));
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u);  // variants x levels x seeds
+  std::set<std::string> ids;
+  for (const SweepRun& r : runs) ids.insert(r.id);
+  EXPECT_EQ(ids.size(), runs.size());
+  EXPECT_EQ(runs[2].values, (std::vector<std::pair<std::string, std::string>>{{"variant", "plain"},
+                                                                              {"level", "heavy"}}));
+  EXPECT_EQ(runs[6].sets,
+            (std::vector<std::string>{"plant.engine=mujoco", "planner.robust.models=3",
+                                      "plant.perturb.payload_kg=1.5"}));
+  EXPECT_EQ(runs[0].sets.size(), 2u);  // the empty level adds nothing
+  std::ofstream(d / "bad.yaml") << "configs: {walk: " << cfg
+                                << "}\nlevels: {slippery: [plant.perturb.floor_friction=9]}\n";
+  try {
+    LoadSweep((d / "bad.yaml").string());
+    FAIL() << "no error for a bad level";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.perturb.floor_friction"), std::string::npos)
+        << e.what();
+  }
+}
+
 int Cli(const std::string& args) {
   const int status = std::system((std::string(WBMPPI_CLI) + " " + args).c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

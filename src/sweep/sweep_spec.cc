@@ -57,12 +57,13 @@ SweepSpec LoadSweep(const std::string& path) {
     throw ConfigError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw ConfigError(path + ": expected a map with configs, grid, ...");
-  static const std::set<std::string> kKeys = {"configs", "seeds",    "seed0", "set",
-                                              "plants",  "variants", "grid"};
+  static const std::set<std::string> kKeys = {"configs", "seeds",    "seed0",  "set",
+                                              "plants",  "variants", "levels", "grid"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!kKeys.count(k))
-      Fail(s, k, "unknown field (allowed: configs, seeds, seed0, set, plants, variants, grid)");
+      Fail(s, k,
+           "unknown field (allowed: configs, seeds, seed0, set, plants, variants, levels, grid)");
   }
   const fs::path base = fs::absolute(path).parent_path();
 
@@ -118,21 +119,30 @@ SweepSpec LoadSweep(const std::string& path) {
       s.plants.push_back(p);
     }
   }
-  if (const YAML::Node variants = root["variants"]) {
-    if (!variants.IsMap() || variants.size() == 0)
-      Fail(s, "variants", "expected a map name -> list of key.path=value");
-    for (const auto& kv : variants) {
+  // Named override lists: variants (column `variant`) and levels (column `level`). A level may be
+  // an empty list (e.g. `nominal: []`); a variant may not.
+  for (const char* field : {"variants", "levels"}) {
+    const YAML::Node named = root[field];
+    if (!named) continue;
+    const std::string f = field;
+    if (!named.IsMap() || named.size() == 0)
+      Fail(s, f, "expected a map name -> list of key.path=value");
+    for (const auto& kv : named) {
       const std::string name = kv.first.as<std::string>();
-      std::vector<std::string> sets = Overrides(s, kv.second, "variants." + name);
-      if (sets.empty()) Fail(s, "variants." + name, "expected a non-empty list of key.path=value");
-      s.variants.emplace_back(name, sets);
+      std::vector<std::string> sets = Overrides(s, kv.second, f + "." + name);
+      if (f == "variants") {
+        if (sets.empty()) Fail(s, f + "." + name, "expected a non-empty list of key.path=value");
+        s.variants.emplace_back(name, sets);
+      } else {
+        s.levels.emplace_back(name, sets);
+      }
     }
   }
   const YAML::Node grid = root["grid"];
   if (grid && (!grid.IsMap() || grid.size() == 0))
     Fail(s, "grid", "expected a map config key -> list of values");
-  if (!grid && s.variants.empty())
-    Fail(s, "grid", "required (or variants): a map config key -> list of values");
+  if (!grid && s.variants.empty() && s.levels.empty())
+    Fail(s, "grid", "required (or variants or levels): a map config key -> list of values");
   if (grid)
     for (const auto& kv : grid) {
       const std::string key = kv.first.as<std::string>();
@@ -168,6 +178,11 @@ SweepSpec LoadSweep(const std::string& path) {
         sets.insert(sets.end(), overrides.begin(), overrides.end());
         LoadRunConfig(config, sets);
       }
+      for (const auto& [name, overrides] : s.levels) {
+        std::vector<std::string> sets = common;
+        sets.insert(sets.end(), overrides.begin(), overrides.end());
+        LoadRunConfig(config, sets);
+      }
       for (const auto& [key, values] : s.grid)
         for (const std::string& v : values) {
           std::vector<std::string> sets = common;
@@ -186,9 +201,11 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& s) {
   std::vector<std::size_t> index(s.grid.size(), 0);
   // Variants are swept as a leading dimension; without any, one empty variant.
   const std::size_t variants = std::max<std::size_t>(1, s.variants.size());
+  const std::size_t levels = std::max<std::size_t>(1, s.levels.size());
   for (std::size_t c = 0; c < s.configs.size(); ++c)
     for (const std::string& plant : s.plants)
-      for (std::size_t v = 0; v < variants; ++v) {
+      for (std::size_t vl = 0; vl < variants * levels; ++vl) {
+        const std::size_t v = vl / levels, l = vl % levels;
         const auto& [task, config] = s.configs[c];
         std::fill(index.begin(), index.end(), 0);
         for (;;) {
@@ -207,6 +224,12 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& s) {
               r.values.emplace_back("variant", name);
               r.sets.insert(r.sets.end(), overrides.begin(), overrides.end());
               r.id += "__variant=" + Safe(name);
+            }
+            if (!s.levels.empty()) {
+              const auto& [name, overrides] = s.levels[l];
+              r.values.emplace_back("level", name);
+              r.sets.insert(r.sets.end(), overrides.begin(), overrides.end());
+              r.id += "__level=" + Safe(name);
             }
             for (std::size_t g = 0; g < s.grid.size(); ++g) {
               const auto& [key, values] = s.grid[g];

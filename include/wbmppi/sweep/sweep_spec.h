@@ -13,9 +13,10 @@ namespace wbmppi {
 /// the sweep file), each either a path or {config: path, set: [overrides of this task only]};
 /// `seeds` and `seed0` give the seeds seed0 .. seed0 + seeds - 1, `set` lists overrides applied to
 /// every run, `plants` the plant engines (plant.engine), `variants` maps names to override lists
-/// (swept as one column `variant`, e.g. planners at equal rollout budgets), and `grid` maps config
-/// key paths to value lists. The product of variants and grid values is swept; at least one of the
-/// two is required.
+/// (swept as one column `variant`, e.g. planners at equal rollout budgets), `levels` likewise
+/// (column `level`, e.g. plant perturbations; a level's list may be empty), and `grid` maps config
+/// key paths to value lists. The product of variants, levels and grid values is swept; at least
+/// one of the three is required.
 struct SweepSpec {
   std::string path;                                          ///< the sweep file
   std::vector<std::pair<std::string, std::string>> configs;  ///< (task, absolute config path)
@@ -25,13 +26,15 @@ struct SweepSpec {
   std::vector<std::string> sets;
   std::vector<std::string> plants = {"mujoco"};
   std::vector<std::pair<std::string, std::vector<std::string>>> variants;  ///< (name, overrides)
+  std::vector<std::pair<std::string, std::vector<std::string>>> levels;    ///< (name, overrides)
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;      ///< (key, values)
 };
 
 /// One run of a sweep.
 struct SweepRun {
   std::string task, config, plant;
-  /// (key, value): ("variant", name) first if the sweep has variants, then the grid's keys in order
+  /// (key, value): ("variant", name) first if the sweep has variants, ("level", name) if it has
+  /// levels, then the grid's keys in order
   std::vector<std::pair<std::string, std::string>> values;
   std::uint64_t seed = 0;
   std::string id;                 ///< unique folder name, stable across reruns
@@ -43,7 +46,7 @@ struct SweepRun {
 /// runs). Throws ConfigError naming the file and the field.
 SweepSpec LoadSweep(const std::string& path);
 
-/// The runs in a fixed order: task, plant, variant, grid values (last key fastest), seed.
+/// The runs in a fixed order: task, plant, variant, level, grid values (last key fastest), seed.
 std::vector<SweepRun> ExpandSweep(const SweepSpec& spec);
 
 /// The base config's resolved value of `key` (e.g. "planner.rate_hz") as YAML text.
