@@ -274,7 +274,9 @@ struct ControllerNode::Impl {
         std::make_unique<PlannerThread>(*stack.planner, *stack.task, config.planner.rate_hz, init);
     // Delay compensation: the node has no plant clock, so only the given latency and actuation
     // delay are predicted over; commands go out actuation_delay_s early.
-    planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
+    const CompensationConfig& comp = config.planner.compensation;
+    planner->set_compensation(comp, stack.model.get(),
+                              comp.max_step_s > 0 ? comp.max_step_s : config.planner.dt);
     wall0 = Clock::now();
     planner->Start();
 

@@ -49,7 +49,8 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   PlannerThread planner(*stack_.planner, *stack_.task, config_.planner.rate_hz, initial,
                         [&] { return sim0 + clock.Elapsed(); });
   const CompensationConfig& comp = config_.planner.compensation;
-  planner.set_compensation(comp, stack_.model.get(), config_.planner.dt);
+  planner.set_compensation(comp, stack_.model.get(),
+                           comp.max_step_s > 0 ? comp.max_step_s : config_.planner.dt);
   const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
   TripleBuffer<StateSample>& states = planner.states();
   TripleBuffer<PlanSample>& plans = planner.plans();

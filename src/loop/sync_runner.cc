@@ -63,7 +63,9 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   // actuation delay are predicted over.
   const CompensationConfig& comp = config_.planner.compensation;
   std::unique_ptr<StatePredictor> predictor;
-  if (comp.enabled) predictor = std::make_unique<StatePredictor>(cm, config_.planner.dt);
+  if (comp.enabled)
+    predictor = std::make_unique<StatePredictor>(
+        cm, comp.max_step_s > 0 ? comp.max_step_s : config_.planner.dt);
   const double ahead = comp.latency_s + comp.actuation_delay_s;
   const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
   for (long it = 0;; ++it) {

@@ -143,6 +143,7 @@ struct CompensationConfig {
   double latency_s = 0;            ///< a given latency [s], 0 .. 0.5
   double actuation_delay_s = 0;    ///< the actuators' known delay [s], 0 .. 0.5
   double latency_smoothing = 0.9;  ///< measured latency: new = s old + (1 - s) sample, [0, 1)
+  double max_step_s = 0;           ///< the prediction's longest step [s]; 0: the planner's dt
 };
 
 template <class V>
@@ -152,6 +153,7 @@ void Visit(V& v, CompensationConfig& c) {
   v.Double("latency_s", c.latency_s, 0.0, 0.5);
   v.Double("actuation_delay_s", c.actuation_delay_s, 0.0, 0.5);
   v.Double("latency_smoothing", c.latency_smoothing, 0.0, 0.999);
+  v.Double("max_step_s", c.max_step_s, 0.0, 0.1);
 }
 
 struct MppiConfig {
