@@ -230,6 +230,7 @@ int ViewCommand(const ViewOptions& o) {
   Gui gui;
   g_gui = &gui;
   ModelPtr model = LoadScene(config.model.plant, "plant", config.scene);
+  ApplySolver(model.get(), config.model.plant_solver);
   DataPtr data(mj_makeData(model.get()));
   gui.model = model.get();
   gui.data = data.get();

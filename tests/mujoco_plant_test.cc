@@ -2,14 +2,23 @@
 #include "wbmppi/plant/mujoco_plant.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_log.h"
+#include "wbmppi/loop/sync_runner.h"
 #include "wbmppi/planner/interpolation.h"
 
 namespace wbmppi {
 namespace {
+
+namespace fs = std::filesystem;
 
 const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
 
@@ -59,6 +68,57 @@ TEST(MujocoPlantTest, DampingCommandAppliesNoServoTorque) {
   for (int i = 0; i < 12; ++i) EXPECT_EQ(p.data()->actuator_force[i], 0.0) << i;
   // The torque of that step (forces are computed at its start state) is only the damping.
   EXPECT_NEAR(p.JointTorque(2), -3.0 * qd, 1e-9);
+}
+
+TEST(MujocoPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
+  // configs/walk_one_model.yaml: models/go1/flat.xml (no <option>) for both models, physics from
+  // model.planner_solver / model.plant_solver. Same options, same plant trajectory and the same
+  // plans as configs/walk.yaml's two files.
+  const RunConfig two = LoadRunConfig(kWalk, {"run.duration_s=0.3"});
+  const RunConfig one = LoadRunConfig(
+      std::string(WBMPPI_SOURCE_DIR) + "/configs/walk_one_model.yaml", {"run.duration_s=0.3"});
+  EXPECT_EQ(one.model.planner, one.model.plant);
+  SyncRunner a(two), b(one);
+  const mjOption& pa = a.plant_model()->opt;
+  const mjOption& pb = b.plant_model()->opt;
+  EXPECT_EQ(pa.timestep, pb.timestep);
+  EXPECT_EQ(pa.cone, pb.cone);
+  EXPECT_EQ(pa.impratio, pb.impratio);
+  EXPECT_EQ(pa.solver, pb.solver);
+  EXPECT_EQ(pa.iterations, pb.iterations);
+  EXPECT_EQ(pa.tolerance, pb.tolerance);
+  const fs::path dir = fs::temp_directory_path() / ("wbmppi_one_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    RunLog la((dir / "a.csv").string(), a.plant_model()),
+        lb((dir / "b.csv").string(), b.plant_model());
+    a.Run(&la);
+    b.Run(&lb);
+  }
+  std::ifstream fa(dir / "a.csv"), fb(dir / "b.csv");
+  std::string x, y;
+  std::getline(fa, x);
+  std::getline(fb, y);
+  EXPECT_EQ(x, y);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> header = split(x);
+  const auto skip = std::find(header.begin(), header.end(), "planning_ms") - header.begin();
+  ASSERT_LT(skip, static_cast<long>(header.size()));
+  int rows = 0;
+  while (std::getline(fa, x) && std::getline(fb, y)) {  // all but the wall-clock planning_ms
+    std::vector<std::string> cx = split(x), cy = split(y);
+    cx.erase(cx.begin() + skip);
+    cy.erase(cy.begin() + skip);
+    EXPECT_EQ(cx, cy) << "row " << rows;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 30);
+  fs::remove_all(dir);
 }
 
 }  // namespace

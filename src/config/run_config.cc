@@ -105,6 +105,10 @@ RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>&
   reader.Finish();
 
   const fs::path base = fs::path(path).parent_path();
+  if (!config.model.file.empty()) {  // one MJCF for both
+    config.model.file = Resolve(config.model.file, base);
+    config.model.planner = config.model.plant = config.model.file;
+  }
   config.model.planner = Resolve(config.model.planner, base);
   config.model.plant = Resolve(config.model.plant, base);
   return config;

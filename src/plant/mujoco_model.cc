@@ -27,6 +27,13 @@ ModelPtr LoadModel(const std::string& path, const std::string& what) {
 }
 
 void ApplySolver(mjModel* m, const SolverConfig& s) {
+  if (s.timestep > 0) m->opt.timestep = s.timestep;
+  if (s.cone == ConeOption::kPyramidal) m->opt.cone = mjCONE_PYRAMIDAL;
+  if (s.cone == ConeOption::kElliptic) m->opt.cone = mjCONE_ELLIPTIC;
+  if (s.impratio > 0) m->opt.impratio = s.impratio;
+  if (s.solver == SolverOption::kPgs) m->opt.solver = mjSOL_PGS;
+  if (s.solver == SolverOption::kCg) m->opt.solver = mjSOL_CG;
+  if (s.solver == SolverOption::kNewton) m->opt.solver = mjSOL_NEWTON;
   if (s.iterations > 0) m->opt.iterations = s.iterations;
   if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
   if (!s.frictionloss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;

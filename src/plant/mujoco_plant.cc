@@ -13,6 +13,7 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
       hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner.dt
                                                                           : 0.0) {
   model_ = LoadScene(config.model.plant, "plant", config.scene);
+  ApplySolver(model_.get(), config.model.plant_solver);
   const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
   // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
   robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);

@@ -20,18 +20,24 @@ namespace wbmppi {
 
 /// Planner and plant MJCF files. Relative paths are resolved against the config file's folder.
 struct ModelConfig {
+  /// One MJCF for both models (their physics then set by planner_solver and plant_solver); when
+  /// given it replaces `planner` and `plant`.
+  std::string file;
   std::string planner = "../models/go1/flat_planner.xml";
   std::string plant = "../models/go1/flat_plant.xml";
   std::string keyframe = "home";  ///< initial state of the plant and initial plan controls
   SolverConfig planner_solver;    ///< overrides for the planner model only
+  SolverConfig plant_solver;      ///< overrides for the plant model only
 };
 
 template <class V>
 void Visit(V& v, ModelConfig& c) {
+  v.String("file", c.file);
   v.String("planner", c.planner);
   v.String("plant", c.plant);
   v.String("keyframe", c.keyframe);
   v.Struct("planner_solver", c.planner_solver);
+  v.Struct("plant_solver", c.plant_solver);
 }
 
 enum class PlantEngine { kMujoco, kOde };

@@ -22,7 +22,32 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Solver settings that override a model's own (planner fidelity trades, measured in
 /// docs/PERFORMANCE.md).
+enum class ConeOption { kKeep, kPyramidal, kElliptic };
+enum class SolverOption { kKeep, kPgs, kCg, kNewton };
+
+inline const EnumNames<ConeOption>& ConeOptionNames() {
+  static const EnumNames<ConeOption> names = {{"keep", ConeOption::kKeep},
+                                              {"pyramidal", ConeOption::kPyramidal},
+                                              {"elliptic", ConeOption::kElliptic}};
+  return names;
+}
+
+inline const EnumNames<SolverOption>& SolverOptionNames() {
+  static const EnumNames<SolverOption> names = {{"keep", SolverOption::kKeep},
+                                                {"pgs", SolverOption::kPgs},
+                                                {"cg", SolverOption::kCg},
+                                                {"newton", SolverOption::kNewton}};
+  return names;
+}
+
+/// Physics option overrides applied to a compiled model (`model.planner_solver`,
+/// `model.plant_solver`), so that one MJCF can serve as both the planner and the plant model. Every
+/// default keeps the model's own value.
 struct SolverConfig {
+  double timestep = 0;  ///< [s]; 0 keeps the model's
+  ConeOption cone = ConeOption::kKeep;
+  double impratio = 0;  ///< frictional-to-normal impedance ratio; 0 keeps the model's
+  SolverOption solver = SolverOption::kKeep;
   int iterations = 0;        ///< constraint solver iterations; 0 keeps the model's
   double tolerance = 0;      ///< solver tolerance; 0 keeps the model's
   bool frictionloss = true;  ///< false disables joint dry friction (mjDSBL_FRICTIONLOSS)
@@ -30,9 +55,14 @@ struct SolverConfig {
 
 template <class V>
 void Visit(V& v, SolverConfig& c) {
+  v.Double("timestep", c.timestep, 0.0, 0.1);
+  v.Enum("cone", c.cone, ConeOptionNames());
+  v.Double("impratio", c.impratio, 0.0, 1000.0);
+  v.Enum("solver", c.solver, SolverOptionNames());
   v.Int("iterations", c.iterations, 0, 1000);
   v.Double("tolerance", c.tolerance, 0.0, 1.0);
   v.Bool("frictionloss", c.frictionloss);
+  if (c.impratio > 0 && c.impratio < 1) v.Fail("impratio", "0 (keep) or in [1, 1000]");
 }
 
 /// Makes MuJoCo's process-wide warning handler (mju_user_warning) silent, once per process; the
