@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/loop/sync_runner.h"
@@ -119,6 +120,27 @@ TEST(MujocoPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
   }
   EXPECT_EQ(rows, 30);
   fs::remove_all(dir);
+}
+
+TEST(MujocoPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {
+  auto message = [](const std::string& set) {
+    try {
+      MujocoPlant p(LoadRunConfig(kWalk, {set}));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string root = message("robot.root_body=torso");
+  EXPECT_NE(root.find("flat_plant.xml"), std::string::npos) << root;
+  EXPECT_NE(root.find("robot.root_body"), std::string::npos) << root;
+  EXPECT_NE(root.find("free bodies: trunk"), std::string::npos) << root;
+  const std::string feet = message("robot.feet=[FR_foot, FL_foot, RR_foot, RL_fot]");
+  EXPECT_NE(feet.find("robot.feet"), std::string::npos) << feet;
+  EXPECT_NE(feet.find("RL_foot"), std::string::npos) << feet;  // what the model does have
+  const std::string key = message("model.keyframe=crouch");
+  EXPECT_NE(key.find("model.keyframe"), std::string::npos) << key;
+  EXPECT_NE(key.find("keyframes: home"), std::string::npos) << key;
 }
 
 }  // namespace

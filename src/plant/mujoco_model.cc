@@ -41,7 +41,15 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
 
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {
   const int id = mj_name2id(m, mjOBJ_KEY, name.c_str());
-  if (id < 0) throw ConfigError(what + " model has no keyframe '" + name + "'");
+  if (id < 0) {
+    std::string names;
+    for (int k = 0; k < m->nkey; ++k) {
+      const char* n = mj_id2name(m, mjOBJ_KEY, k);
+      names += (k ? ", " : "") + std::string(n ? n : "(unnamed)");
+    }
+    throw ConfigError("field 'model.keyframe': " + what + " model has no keyframe '" + name +
+                      "' (keyframes: " + (names.empty() ? "none" : names) + ")");
+  }
   return id;
 }
 

@@ -14,9 +14,14 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
                                                                           : 0.0) {
   model_ = LoadScene(config.model.plant, "plant", config.scene);
   ApplySolver(model_.get(), config.model.plant_solver);
-  const int key = KeyframeId(model_.get(), config.model.keyframe, "plant");
+  const int key =
+      KeyframeId(model_.get(), config.model.keyframe, "plant '" + config.model.plant + "'");
   // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
-  robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+  try {
+    robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+  } catch (const ConfigError& e) {  // name the model file the names were looked up in
+    throw ConfigError("model '" + config.model.plant + "': " + e.what());
+  }
   ApplyPerturbation(model_.get(), robot_.root_body, config.plant.perturb, "plant");
   data_ = DataPtr(mj_makeData(model_.get()));
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
