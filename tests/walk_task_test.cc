@@ -385,6 +385,34 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
   EXPECT_THROW(BoxTerms(m.get(), "FR_thigh", {0.0, 0.0}), ConfigError);  // a hinged body
 }
 
+// The generic residuals: upright is 0 standing, 1 on the side, 2 upside down (a rotation of the
+// root's quaternion); posture is 0 at the keyframe pose and the joint offset elsewhere.
+TEST(GenericResidualTest, UprightAndPostureAgainstKnownPoses) {
+  const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
+  ModelPtr m = LoadModel(dir + "flat_planner.xml", "planner");
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5);
+  LegTerms legs(m.get(), robot, GaitConfig{}, "home", 10);
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  double r[kLegJoints];
+  ASSERT_EQ(body.Residual(WalkResidual::kUpright, d.get(), r), 1);
+  EXPECT_NEAR(r[0], 0.0, 1e-12);
+  double* q = d->qpos + robot.root_qpos + 3;
+  const double h = std::sqrt(0.5);
+  q[0] = h, q[1] = h, q[2] = 0, q[3] = 0;  // 90 degrees about x: on its side
+  body.Residual(WalkResidual::kUpright, d.get(), r);
+  EXPECT_NEAR(r[0], 1.0, 1e-12);
+  q[0] = 0, q[1] = 0, q[2] = 1, q[3] = 0;  // 180 degrees about y: upside down
+  body.Residual(WalkResidual::kUpright, d.get(), r);
+  EXPECT_NEAR(r[0], 2.0, 1e-12);
+  ASSERT_EQ(legs.Residual(WalkResidual::kPosture, d.get(), 0, r), kLegJoints);
+  for (int i = 0; i < kLegJoints; ++i) EXPECT_NEAR(r[i], 0.0, 1e-12) << i;
+  d->qpos[robot.joint_qpos[4]] += 0.3;  // the second leg's thigh
+  legs.Residual(WalkResidual::kPosture, d.get(), 0, r);
+  for (int i = 0; i < kLegJoints; ++i) EXPECT_NEAR(r[i], i == 4 ? 0.3 : 0.0, 1e-12) << i;
+}
+
 // Gait fields left to the model are read from it: the Go1's 0.213 m links (its MJCF offsets), the
 // keyframe's standing angles, and the stance depth as the forward kinematics of that pose. Set
 // fields are kept; a missing keyframe or unresolved gait is a config error.

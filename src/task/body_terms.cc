@@ -51,6 +51,9 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       r[0] = 1 - std::abs(dot);
       return 1;
     }
+    case WalkResidual::kUpright:  // R_zz of the root's rotation, from its quaternion
+      r[0] = 2 * (q[1] * q[1] + q[2] * q[2]);
+      return 1;
     case WalkResidual::kForwardVelocity:
     case WalkResidual::kBodyVelocity: {
       double quat[4] = {q[0], q[1], q[2], q[3]};

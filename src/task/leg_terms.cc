@@ -68,6 +68,7 @@ LegTerms::LegTerms(const mjModel* m, const RobotDescription& robot, const GaitCo
     kd_[i] = robot.kd[i];
   }
   uref_.assign(max_horizon + 1, gait_.Stand());
+  stand_ = gait_.Stand();
 }
 
 JointTargets LegTerms::Reference(bool trot, double t, double v, const double* depth_offsets,
@@ -93,6 +94,9 @@ int LegTerms::Residual(WalkResidual kind, const mjData* d, int step, double* r) 
       return kLegJoints;
     case WalkResidual::kJointVelocity:
       for (int i = 0; i < kLegJoints; ++i) r[i] = d->qvel[joint_dof_[i]];
+      return kLegJoints;
+    case WalkResidual::kPosture:
+      for (int i = 0; i < kLegJoints; ++i) r[i] = d->qpos[joint_qpos_[i]] - stand_[i];
       return kLegJoints;
     case WalkResidual::kEffort:
       for (int i = 0; i < kLegJoints; ++i)

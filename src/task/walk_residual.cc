@@ -8,6 +8,7 @@ int ResidualSize(WalkResidual r) {
       return 3;
     case WalkResidual::kOrientation:
     case WalkResidual::kForwardVelocity:
+    case WalkResidual::kUpright:
       return 1;
     case WalkResidual::kBoxPosition:
       return 2;
@@ -19,6 +20,7 @@ int ResidualSize(WalkResidual r) {
     case WalkResidual::kControl:
     case WalkResidual::kJointVelocity:
     case WalkResidual::kEffort:
+    case WalkResidual::kPosture:
       return kLegJoints;
   }
   return 0;
@@ -30,11 +32,13 @@ TermSet TermSetOf(WalkResidual r) {
     case WalkResidual::kOrientation:
     case WalkResidual::kForwardVelocity:
     case WalkResidual::kBodyVelocity:
+    case WalkResidual::kUpright:
       return TermSet::kBody;
     case WalkResidual::kJointPosition:
     case WalkResidual::kControl:
     case WalkResidual::kJointVelocity:
     case WalkResidual::kEffort:
+    case WalkResidual::kPosture:
       return TermSet::kLegs;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kPushAlignment:

@@ -53,6 +53,7 @@ class LegTerms {
   std::array<double, kLegJoints> kp_{};
   std::array<double, kLegJoints> kd_{};
   std::vector<JointTargets> uref_;  // horizon + 1 entries
+  JointTargets stand_{};            // the standing pose (posture residual)
 };
 
 }  // namespace wbmppi

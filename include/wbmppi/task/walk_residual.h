@@ -25,6 +25,10 @@ enum class WalkResidual {
   kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
   kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
                    ///< direction (box -> target) (m); scaled by the phase's box_weight
+  kUpright,  ///< [1] 1 - (world z of the root body's z axis): 0 upright, 1 on its side, 2 upside
+             ///< down
+  kPosture,  ///< [kLegJoints] joint angles - the standing pose (task.gait.home, default the
+             ///< keyframe's) (rad)
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -38,7 +42,9 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"body_velocity", WalkResidual::kBodyVelocity},
       {"effort", WalkResidual::kEffort},
       {"box_position", WalkResidual::kBoxPosition},
-      {"push_alignment", WalkResidual::kPushAlignment}};
+      {"push_alignment", WalkResidual::kPushAlignment},
+      {"upright", WalkResidual::kUpright},
+      {"posture", WalkResidual::kPosture}};
   return names;
 }
 
