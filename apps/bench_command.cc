@@ -5,8 +5,8 @@
 #include "commands.h"
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/planner_benchmark.h"
+#include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/plant/mujoco_model.h"
-#include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
 
@@ -39,13 +39,8 @@ int BenchCommand(const BenchOptions& o) {
   ModelPtr model = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(model.get(), config.model.planner_solver);
   const WalkTaskConfig task_config = TrotTask(config.task);
-  std::vector<ModelPtr> robust;  // planner.robust's randomised models
-  std::vector<const mjModel*> robust_ptrs;
-  if (config.planner.robust.models > 1) {
-    const int root = RobotDescription::FromModel(model.get(), config.robot, "planner").root_body;
-    robust = MakeRobustModels(model.get(), root, config.planner.robust);
-    for (const ModelPtr& m : robust) robust_ptrs.push_back(m.get());
-  }
+  const std::vector<ModelPtr> robust = MakeRolloutModels(model.get(), config);
+  const std::vector<const mjModel*> robust_ptrs = ModelPointers(robust);
 
   std::vector<MppiConfig> grid;
   if (o.table) {

@@ -177,8 +177,9 @@ TEST(ViewerTest, WindowUnderXvfbTakesKeysThroughTheGuiHandler) {
   const fs::path d = fs::path("/tmp") / ("wbmppi_view_" + std::to_string(getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
-  std::ofstream(d / "keys.txt") << "# time key [shift]\n0.3 left\n0.4 left\n0.5 left\n"
-                                   "0.6 l shift\n0.7 =\n0.8 a\n0.9 tab\n1.0 -\n1.1 p\n1.2 p\n1.3 p\n";
+  std::ofstream(d / "keys.txt")
+      << "# time key [shift]\n0.3 left\n0.4 left\n0.5 left\n"
+         "0.6 l shift\n0.7 =\n0.8 a\n0.9 tab\n1.0 -\n1.1 p\n1.2 p\n1.3 p\n";
   const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(WBMPPI_CLI) +
                           " view " + kWalk + " --width 640 --height 480 --duration 2.5 --script " +
                           (d / "keys.txt").string() + " --screenshot " + (d / "shot.ppm").string() +

@@ -131,7 +131,7 @@ TEST(PerturbationTest, FloorFrictionSetsHowFarAPushedBoxSlides) {
 }
 
 TEST(PerturbationTest, ObjectFrictionIsTheFrictionOfEveryContactWithTheBox) {
-  // The box resting on the trunk: trunk geoms have 0.6, the box 0.1 (scene.box.robot_friction);
+  // The box resting on the trunk: trunk geoms have 0.6, the box 0.1 (scene.box.robot_friction),
   // MuJoCo's rule would give 0.6, the perturbation makes it 0.3.
   const MujocoPlant p(
       LoadRunConfig(kDir + "box_push_forward.yaml", {"plant.perturb.object_friction=0.3"}));

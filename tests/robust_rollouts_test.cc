@@ -1,5 +1,5 @@
-// planner.robust: randomised planner models drawn repeatably and different from each other;
-// aggregation of per-model costs (worst of identical models is the mean and the single model;
+// planner.robust: randomised planner models drawn repeatably and different from each other,
+// aggregation of per-model costs (worst of identical models is the mean and the single model,
 // worst >= cvar >= mean on different ones, against the per-model costs); the rollout count; and
 // the planner properties kept: same plan for any thread count, no allocation per iteration.
 #include <gtest/gtest.h>

@@ -234,8 +234,7 @@ struct ControllerNode::Impl {
         phase = p.phase;
         completed = p.completed;
         PdCommand c;
-        const CompensationConfig& comp = config.planner.compensation;
-        const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
+        const double lead = config.planner.compensation.command_lead_s();
         if (p.epoch == epoch)
           p.plan.Evaluate(sample.time + (now - last_state_wall) + lead, c.q_des.data());
         else
@@ -274,9 +273,7 @@ struct ControllerNode::Impl {
         std::make_unique<PlannerThread>(*stack.planner, *stack.task, config.planner.rate_hz, init);
     // Delay compensation: the node has no plant clock, so only the given latency and actuation
     // delay are predicted over; commands go out actuation_delay_s early.
-    const CompensationConfig& comp = config.planner.compensation;
-    planner->set_compensation(comp, stack.model.get(),
-                              comp.max_step_s > 0 ? comp.max_step_s : config.planner.dt);
+    planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     wall0 = Clock::now();
     planner->Start();
 

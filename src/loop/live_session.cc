@@ -270,7 +270,7 @@ void LiveSession::PlantLoop() {
   WallClock clock(dt, 0.05);
   long step = 0, tick = 0;
   // The planner sees the plant's state plant.perturb.state_delay_s late.
-  const int delay = DelaySteps(config_.plant.perturb.state_delay_s, dt, "state_delay_s");
+  const int delay = plant_.state_delay_steps();
   ObservationDelay observed(delay, m->nq, m->nv, d->qpos, d->qvel);
   while (!done_) {
     bool run = true;
@@ -289,9 +289,11 @@ void LiveSession::PlantLoop() {
       TripleBuffer<StateSample>& states = planner_thread_->states();
       StateSample& x = states.back();
       x.time = d->time;
-      observed.Push(d->qpos, d->qvel);
-      std::copy(observed.qpos(), observed.qpos() + m->nq, x.qpos.begin());
-      std::copy(observed.qvel(), observed.qvel() + m->nv, x.qvel.begin());
+      if (delay) observed.Push(d->qpos, d->qvel);
+      const double* qpos = delay ? observed.qpos() : d->qpos;
+      const double* qvel = delay ? observed.qvel() : d->qvel;
+      std::copy(qpos, qpos + m->nq, x.qpos.begin());
+      std::copy(qvel, qvel + m->nv, x.qvel.begin());
       states.Publish();
       if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
         std::lock_guard<std::mutex> lock(mutex_);

@@ -30,7 +30,7 @@ PlannerThread::~PlannerThread() {
 
 void PlannerThread::set_compensation(const CompensationConfig& c, const mjModel* model, double dt) {
   compensation_ = c;
-  predictor_ = c.enabled ? std::make_unique<StatePredictor>(model, dt) : nullptr;
+  predictor_ = c.enabled ? std::make_unique<StatePredictor>(model, c.step_s(dt)) : nullptr;
 }
 
 void PlannerThread::Start() {
@@ -77,7 +77,7 @@ void PlannerThread::Loop() {
     PlanSample& out = plans_.back();
     if (predictor_) {  // plan from where the robot will be when this plan acts
       const CompensationConfig& c = compensation_;
-      double ahead = c.latency_s + c.actuation_delay_s;
+      double ahead = c.given_ahead_s();
       if (c.measure_latency && latency_mean_s_ > 0) ahead += latency_mean_s_;
       predictor_->Predict(x.qpos.data(), x.qvel.data(), x.time, planner_->plan(), ahead);
       ahead_s_.store(ahead, std::memory_order_relaxed);

@@ -27,17 +27,20 @@ PlanningStack BuildPlanningStack(const RunConfig& config, int max_horizon) {
   s.model = LoadScene(config.model.planner, "planner", config.scene);
   ApplySolver(s.model.get(), config.model.planner_solver);
   s.task = MakeTaskProgram(s.model.get(), config, std::max(max_horizon, config.planner.horizon));
-  if (config.planner.robust.models > 1) {
-    const int root = RobotDescription::FromModel(s.model.get(), config.robot, "planner").root_body;
-    s.rollout_models = MakeRobustModels(s.model.get(), root, config.planner.robust);
-  }
+  s.rollout_models = MakeRolloutModels(s.model.get(), config);
   s.planner = MakePlanner(s.model.get(), config.planner, s.task->cost(), s.rollout_model_ptrs());
   return s;
 }
 
-std::vector<const mjModel*> PlanningStack::rollout_model_ptrs() const {
+std::vector<ModelPtr> MakeRolloutModels(const mjModel* planner_model, const RunConfig& config) {
+  if (config.planner.robust.models <= 1) return {};
+  const int root = RobotDescription::FromModel(planner_model, config.robot, "planner").root_body;
+  return MakeRobustModels(planner_model, root, config.planner.robust);
+}
+
+std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models) {
   std::vector<const mjModel*> out;
-  for (const ModelPtr& m : rollout_models) out.push_back(m.get());
+  for (const ModelPtr& m : models) out.push_back(m.get());
   return out;
 }
 

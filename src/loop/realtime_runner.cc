@@ -33,8 +33,7 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   // plant.perturb.state_delay_s late.
   auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
   auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
-  const int delay =
-      DelaySteps(config_.plant.perturb.state_delay_s, plant_.timestep(), "state_delay_s");
+  const int delay = plant_.state_delay_steps();
   ObservationDelay observed(delay, m->nq, m->nv, source_qpos(), source_qvel());
   auto planner_qpos = [&] { return delay ? observed.qpos() : source_qpos(); };
   auto planner_qvel = [&] { return delay ? observed.qvel() : source_qvel(); };
@@ -49,9 +48,8 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   PlannerThread planner(*stack_.planner, *stack_.task, config_.planner.rate_hz, initial,
                         [&] { return sim0 + clock.Elapsed(); });
   const CompensationConfig& comp = config_.planner.compensation;
-  planner.set_compensation(comp, stack_.model.get(),
-                           comp.max_step_s > 0 ? comp.max_step_s : config_.planner.dt);
-  const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
+  planner.set_compensation(comp, stack_.model.get(), config_.planner.dt);
+  const double lead = comp.command_lead_s();
   TripleBuffer<StateSample>& states = planner.states();
   TripleBuffer<PlanSample>& plans = planner.plans();
   planner.Start();

@@ -53,8 +53,7 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   };
 
   // The planner sees the estimate or the truth, plant.perturb.state_delay_s late.
-  const int delay =
-      DelaySteps(config_.plant.perturb.state_delay_s, plant_.timestep(), "state_delay_s");
+  const int delay = plant_.state_delay_steps();
   auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
   auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
   ObservationDelay observed(delay, plant_.model()->nq, plant_.model()->nv, source_qpos(),
@@ -64,10 +63,9 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   const CompensationConfig& comp = config_.planner.compensation;
   std::unique_ptr<StatePredictor> predictor;
   if (comp.enabled)
-    predictor = std::make_unique<StatePredictor>(
-        cm, comp.max_step_s > 0 ? comp.max_step_s : config_.planner.dt);
-  const double ahead = comp.latency_s + comp.actuation_delay_s;
-  const double lead = comp.enabled ? comp.actuation_delay_s : 0.0;
+    predictor = std::make_unique<StatePredictor>(cm, comp.step_s(config_.planner.dt));
+  const double ahead = comp.given_ahead_s();
+  const double lead = comp.command_lead_s();
   for (long it = 0;; ++it) {
     if (t_start + it * period >= t_start + rs.duration_s - 1e-9) break;
     if (stop && stop->load()) {

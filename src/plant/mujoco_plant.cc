@@ -28,7 +28,7 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
   mj_forward(model_.get(), data_.get());
   delay_steps_ =
       DelaySteps(config.plant.perturb.actuation_delay_s, timestep(), "actuation_delay_s");
-  DelaySteps(config.plant.perturb.state_delay_s, timestep(), "state_delay_s");  // validates
+  state_delay_steps_ = DelaySteps(config.plant.perturb.state_delay_s, timestep(), "state_delay_s");
   if (delay_steps_ > 0) {
     const int nu = model_->nu;
     ring_.resize(static_cast<std::size_t>(delay_steps_) * nu);

@@ -42,7 +42,7 @@ class PlannerThread {
   /// Delay compensation (planner.compensation, when enabled): each iteration plans from the state
   /// predicted ahead over the given latency and actuation delay, plus the running mean of the
   /// measured latency if measure_latency and a plant clock is set. `model` is the planner model
-  /// (copied), `dt` its step. Set before Start().
+  /// (copied), `dt` the planner's step. Set before Start().
   void set_compensation(const CompensationConfig& c, const mjModel* model, double dt);
   /// The latency the last iteration predicted over [s] (0 without compensation).
   double predicted_ahead_s() const { return ahead_s_.load(std::memory_order_relaxed); }

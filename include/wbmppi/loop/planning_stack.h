@@ -14,6 +14,12 @@
 
 namespace wbmppi {
 
+/// planner.robust's randomised copies of the planner model (none when planner.robust.models is 1).
+std::vector<ModelPtr> MakeRolloutModels(const mjModel* planner_model, const RunConfig& config);
+
+/// Raw pointers to `models`, as MakePlanner takes them.
+std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models);
+
 struct PlanningStack {
   ModelPtr model;  ///< planner model: scene applied, solver overrides applied
   std::unique_ptr<TaskProgram> task;
@@ -21,7 +27,7 @@ struct PlanningStack {
   /// planner.robust's M randomised planner models (empty when planner.robust.models is 1).
   std::vector<ModelPtr> rollout_models;
   /// Pointers to rollout_models, as MakePlanner takes them.
-  std::vector<const mjModel*> rollout_model_ptrs() const;
+  std::vector<const mjModel*> rollout_model_ptrs() const { return ModelPointers(rollout_models); }
 };
 
 /// The task program a config selects, over the planner model. @param max_horizon the longest

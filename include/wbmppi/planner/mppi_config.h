@@ -144,6 +144,13 @@ struct CompensationConfig {
   double actuation_delay_s = 0;    ///< the actuators' known delay [s], 0 .. 0.5
   double latency_smoothing = 0.9;  ///< measured latency: new = s old + (1 - s) sample, [0, 1)
   double max_step_s = 0;           ///< the prediction's longest step [s]; 0: the planner's dt
+
+  /// The latency predicted over without measurement [s] (0 when off).
+  double given_ahead_s() const { return enabled ? latency_s + actuation_delay_s : 0.0; }
+  /// How early commands are sent [s] (0 when off).
+  double command_lead_s() const { return enabled ? actuation_delay_s : 0.0; }
+  /// The prediction's step for a planner step of `dt` [s].
+  double step_s(double dt) const { return max_step_s > 0 ? max_step_s : dt; }
 };
 
 template <class V>

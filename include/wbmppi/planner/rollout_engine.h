@@ -73,8 +73,8 @@ class RolloutEngine {
   /// its own noise std; nullptr uses sigma() at every knot.
   void Rollouts(const double* nominal, std::uint64_t iteration, const double* noise_std = nullptr);
 
-  /// Domain randomisation (planner.robust): rollouts run in these M models instead of model()
-  /// (each copied, timestep set to dt; same structure as model()), in config.robust.mode: each
+  /// Domain randomisation (planner.robust): rollouts run in these M models instead of the
+  /// planner model (each copied, timestep set to dt, same structure), in config.robust.mode: each
   /// sample in every model with its costs aggregated by config.robust.aggregate (a sample that
   /// diverges in any model is diverged), or sample n in model n mod M. Setup only, not between
   /// iterations of another thread. Throws ConfigError if a model's structure differs.

@@ -46,6 +46,8 @@ class MujocoPlant {
   }
   /// Actuation delay in plant steps (plant.perturb.actuation_delay_s / timestep).
   int actuation_delay_steps() const { return delay_steps_; }
+  /// plant.perturb.state_delay_s in plant steps (the loops feed the planner that late).
+  int state_delay_steps() const { return state_delay_steps_; }
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -81,6 +83,7 @@ class MujocoPlant {
   void CountWarnings();
   int push_body_ = -1;
   int delay_steps_ = 0;
+  int state_delay_steps_ = 0;
   std::vector<double> ring_;  // delay_steps_ x nu commands, oldest at ring_pos_
   std::vector<double> command_;
   int ring_pos_ = 0;
