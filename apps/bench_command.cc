@@ -36,8 +36,7 @@ void PrintRow(const BenchmarkResult& r) {
 
 int BenchCommand(const BenchOptions& o) {
   RunConfig config = LoadRunConfig(o.config, o.sets);
-  ModelPtr model = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(model.get(), config.model.planner_solver);
+  ModelPtr model = LoadPlannerModel(config);
   const WalkTaskConfig task_config = TrotTask(config.task);
   const std::vector<ModelPtr> robust = MakeRolloutModels(model.get(), config);
   const std::vector<const mjModel*> robust_ptrs = ModelPointers(robust);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "wbmppi/plant/contact_pairs.h"
 #include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
@@ -22,10 +23,16 @@ ScoringTargets TaskScoring(const RunConfig& config) {
   return s;
 }
 
+ModelPtr LoadPlannerModel(const RunConfig& config) {
+  ModelPtr m = LoadSceneWithContacts(config.model.planner, "planner", config.scene,
+                                     config.model.planner_contacts);
+  ApplySolver(m.get(), config.model.planner_solver);
+  return m;
+}
+
 PlanningStack BuildPlanningStack(const RunConfig& config, int max_horizon) {
   PlanningStack s;
-  s.model = LoadScene(config.model.planner, "planner", config.scene);
-  ApplySolver(s.model.get(), config.model.planner_solver);
+  s.model = LoadPlannerModel(config);
   s.task = MakeTaskProgram(s.model.get(), config, std::max(max_horizon, config.planner.horizon));
   s.rollout_models = MakeRolloutModels(s.model.get(), config);
   s.planner = MakePlanner(s.model.get(), config.planner, s.task->cost(), s.rollout_model_ptrs());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/plant/contact_pairs.h"
 #include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
@@ -115,6 +116,7 @@ void ApplyPerturbation(mjModel* m, int root_body, const PerturbConfig& p, const 
       m->geom_priority[g] = top + 2;
     }
   }
+  RefreshDeclaredPairs(m);  // a planner model's declared contacts follow its geoms
   DataPtr d(mj_makeData(m));
   mj_setConst(m, d.get());
 }

@@ -9,6 +9,7 @@
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/planner/mppi_config.h"
+#include "wbmppi/plant/contact_pairs.h"
 #include "wbmppi/plant/ode_world.h"
 #include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
@@ -28,6 +29,8 @@ struct ModelConfig {
   std::string keyframe = "home";  ///< initial state of the plant and initial plan controls
   SolverConfig planner_solver;    ///< overrides for the planner model only
   SolverConfig plant_solver;      ///< overrides for the plant model only
+  /// The only contacts the planner model simulates (contact_pairs.h); empty: all of the model's.
+  std::vector<ContactPairConfig> planner_contacts;
 };
 
 template <class V>
@@ -38,6 +41,7 @@ void Visit(V& v, ModelConfig& c) {
   v.String("keyframe", c.keyframe);
   v.Struct("planner_solver", c.planner_solver);
   v.Struct("plant_solver", c.plant_solver);
+  v.List("planner_contacts", c.planner_contacts, 0);
 }
 
 enum class PlantEngine { kMujoco, kOde };

@@ -14,6 +14,10 @@
 
 namespace wbmppi {
 
+/// The planner model: scene applied, planner_contacts made its only contacts (contact_pairs.h),
+/// planner_solver applied.
+ModelPtr LoadPlannerModel(const RunConfig& config);
+
 /// planner.robust's randomised copies of the planner model (none when planner.robust.models is 1).
 std::vector<ModelPtr> MakeRolloutModels(const mjModel* planner_model, const RunConfig& config);
 
@@ -21,7 +25,7 @@ std::vector<ModelPtr> MakeRolloutModels(const mjModel* planner_model, const RunC
 std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models);
 
 struct PlanningStack {
-  ModelPtr model;  ///< planner model: scene applied, solver overrides applied
+  ModelPtr model;  ///< planner model (LoadPlannerModel)
   std::unique_ptr<TaskProgram> task;
   std::unique_ptr<Planner> planner;  ///< plan reset to the plant's initial controls
   /// planner.robust's M randomised planner models (empty when planner.robust.models is 1).
