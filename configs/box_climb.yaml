@@ -5,6 +5,8 @@ model:
   planner: ../models/go1/box_climb_planner.xml
   plant: ../models/go1/box_climb_plant.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box
 scene:
   box: {size: [1.0, 0.8, 0.24], position: [1.1, 0.0], yaw: 0.0, robot_friction: 0.8}
 planner:

@@ -4,6 +4,8 @@ model:
   planner: ../models/go1/rough_planner.xml
   plant: ../models/go1/rough_plant.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground and the terrain
 scene:
   terrain: {roughness: 0.05, bump_size: 0.25, flat_radius: 0.45, seed: 1}
 planner:

@@ -4,6 +4,8 @@ model:
   planner: ../models/go1/stairs_planner.xml
   plant: ../models/go1/stairs_plant.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground and the steps
 scene:
   stairs: {rise: 0.15, run: 0.20, start_x: 0.8, width: 1.2, landing: 1.0}
 planner:

@@ -4,6 +4,8 @@ model:
   planner: ../models/go1/flat_planner.xml
   plant: ../models/go1/flat_plant.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
   planner_solver:         # planner fidelity trade, measured in docs/PERFORMANCE.md (-22 % instructions)
     iterations: 3         # Newton iterations (model file: 4)
     frictionloss: false   # no joint dry friction in the planner model (the plant keeps its 0.2 N m)

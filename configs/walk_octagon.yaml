@@ -4,6 +4,8 @@ model:
   planner: ../models/go1/flat_planner.xml
   plant: ../models/go1/flat_plant.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
 planner:
   samples: 30
   horizon: 40

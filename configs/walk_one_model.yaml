@@ -4,6 +4,8 @@
 model:
   file: ../models/go1/flat.xml
   keyframe: home
+  planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
+    - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
   planner_solver:       # models/go1/planner_options.xml, then walk.yaml's fidelity trade
     cone: pyramidal
     solver: newton
