@@ -8,6 +8,8 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box; box-floor is the scene's own pair
+  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md): -23 % instructions, 10/10 kept
+    frictionloss: false   # no joint dry friction in the planner model (the plant keeps its 0.2 N m)
 scene:
   box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0,
        friction: 0.8, robot_friction: 0.1}  # box-floor 0.8 (what it was under the larger-of rule)

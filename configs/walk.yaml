@@ -6,8 +6,9 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
-  planner_solver:         # planner fidelity trade, measured in docs/PERFORMANCE.md (-22 % instructions)
-    iterations: 3         # Newton iterations (model file: 4)
+  planner_solver:         # planner fidelity trade, measured in docs/PERFORMANCE.md (the fidelity ladder)
+    solver: cg            # 4 conjugate-gradient iterations: 172 M instructions per iteration against
+    iterations: 4         # Newton 3's 194 M, walk 10/10 either way (model file: Newton, 4 iterations)
     frictionloss: false   # no joint dry friction in the planner model (the plant keeps its 0.2 N m)
 planner:
   samples: 30

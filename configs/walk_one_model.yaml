@@ -8,8 +8,8 @@ model:
     - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
   planner_solver:       # models/go1/planner_options.xml, then walk.yaml's fidelity trade
     cone: pyramidal
-    solver: newton
-    iterations: 3
+    solver: cg
+    iterations: 4
     tolerance: 1.0e-6
     frictionloss: false
   plant_solver:         # models/go1/plant_options.xml

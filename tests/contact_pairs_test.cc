@@ -133,8 +133,10 @@ TEST(ContactPairsTest, ThePlannerModelOfAConfigUsesItsDeclaration) {
   EXPECT_EQ(m->opt.collision, mjCOL_PAIR);
   EXPECT_EQ(m->npair, 17);  // the trunk and 4 x (hip, thigh, shin, foot) against the floor
   EXPECT_EQ(m->opt.iterations, config.model.planner_solver.iterations);
-  const RunConfig none = LoadRunConfig(kConfigs + "walk.yaml");
-  EXPECT_EQ(LoadPlannerModel(none)->npair, 0);
+  ModelPtr all =
+      LoadPlannerModel(LoadRunConfig(kConfigs + "walk.yaml", {"model.planner_contacts=[]"}));
+  EXPECT_EQ(all->npair, 0);  // no declaration: every contact, found dynamically
+  EXPECT_EQ(all->opt.collision, mjCOL_ALL);
 }
 
 std::string LoadError(const std::vector<ContactPairConfig>& declared) {
