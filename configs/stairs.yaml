@@ -6,6 +6,8 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground and the steps
+  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md): -21 % instructions, 10/10 kept
+    frictionloss: false   # no joint dry friction in the planner model (the plant keeps its 0.2 N m)
 scene:
   stairs: {rise: 0.15, run: 0.20, start_x: 0.8, width: 1.2, landing: 1.0}
 planner:

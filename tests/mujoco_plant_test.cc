@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
@@ -120,6 +121,36 @@ TEST(MujocoPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
   }
   EXPECT_EQ(rows, 30);
   fs::remove_all(dir);
+}
+
+TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
+  const std::string path = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml";
+  ModelPtr keep = LoadModel(path, "planner"), trade = LoadModel(path, "planner");
+  ApplySolver(keep.get(), SolverConfig{});
+  SolverConfig s;
+  s.solver = SolverOption::kCg;
+  s.iterations = 4;
+  s.frictionloss = false;
+  s.warmstart = false;
+  ApplySolver(trade.get(), s);
+  EXPECT_EQ(keep->opt.solver, mjSOL_NEWTON);  // the model file's
+  EXPECT_EQ(keep->opt.disableflags, 0);
+  EXPECT_EQ(trade->opt.solver, mjSOL_CG);
+  EXPECT_EQ(trade->opt.iterations, 4);
+  EXPECT_EQ(trade->opt.disableflags, mjDSBL_FRICTIONLOSS | mjDSBL_WARMSTART);
+  // Without the warm start, a standing robot's solve starts from scratch every step: the same
+  // state gives different contact forces after 4 CG iterations than with it.
+  ModelPtr warm = LoadModel(path, "planner");
+  s.warmstart = true;
+  ApplySolver(warm.get(), s);
+  DataPtr a(mj_makeData(warm.get())), b(mj_makeData(trade.get()));
+  for (auto [m, d] : {std::pair{warm.get(), a.get()}, std::pair{trade.get(), b.get()}}) {
+    mj_resetDataKeyframe(m, d, 0);
+    for (int k = 0; k < 50; ++k) mj_step(m, d);
+  }
+  double diff = 0;
+  for (int i = 0; i < warm->nv; ++i) diff += std::abs(a->qacc[i] - b->qacc[i]);
+  EXPECT_GT(diff, 0.0);
 }
 
 TEST(MujocoPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {

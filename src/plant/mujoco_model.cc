@@ -37,6 +37,7 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
   if (s.iterations > 0) m->opt.iterations = s.iterations;
   if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
   if (!s.frictionloss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;
+  if (!s.warmstart) m->opt.disableflags |= mjDSBL_WARMSTART;
 }
 
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {

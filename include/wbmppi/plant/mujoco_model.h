@@ -51,6 +51,9 @@ struct SolverConfig {
   int iterations = 0;        ///< constraint solver iterations; 0 keeps the model's
   double tolerance = 0;      ///< solver tolerance; 0 keeps the model's
   bool frictionloss = true;  ///< false disables joint dry friction (mjDSBL_FRICTIONLOSS)
+  /// false starts each step's constraint solve from the unconstrained accelerations instead of
+  /// also trying the last step's solution (mjDSBL_WARMSTART; saves MuJoCo one cost evaluation)
+  bool warmstart = true;
 };
 
 template <class V>
@@ -62,6 +65,7 @@ void Visit(V& v, SolverConfig& c) {
   v.Int("iterations", c.iterations, 0, 1000);
   v.Double("tolerance", c.tolerance, 0.0, 1.0);
   v.Bool("frictionloss", c.frictionloss);
+  v.Bool("warmstart", c.warmstart);
   if (c.impratio > 0 && c.impratio < 1) v.Fail("impratio", "0 (keep) or in [1, 1000]");
 }
 
