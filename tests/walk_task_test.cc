@@ -366,7 +366,7 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
   const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
   ModelPtr m = LoadModel(dir + "box_push_planner.xml", "planner");
   const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
-  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5);
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms());
   LegTerms legs(m.get(), robot, GaitConfig{}, "home", 10);
   BoxTerms box(m.get(), "box", {2.0, 0.0});
   DataPtr d(mj_makeData(m.get()));
@@ -391,7 +391,7 @@ TEST(GenericResidualTest, UprightAndPostureAgainstKnownPoses) {
   const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
   ModelPtr m = LoadModel(dir + "flat_planner.xml", "planner");
   const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
-  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5);
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms());
   LegTerms legs(m.get(), robot, GaitConfig{}, "home", 10);
   DataPtr d(mj_makeData(m.get()));
   mj_resetDataKeyframe(m.get(), d.get(), 0);
@@ -411,6 +411,37 @@ TEST(GenericResidualTest, UprightAndPostureAgainstKnownPoses) {
   d->qpos[robot.joint_qpos[4]] += 0.3;  // the second leg's thigh
   legs.Residual(WalkResidual::kPosture, d.get(), 0, r);
   for (int i = 0; i < kLegJoints; ++i) EXPECT_NEAR(r[i], i == 4 ? 0.3 : 0.0, 1e-12) << i;
+}
+
+// com_over_feet against its definition: the mass-weighted mean of the robot's body centres
+// (MuJoCo's xipos) minus the mean of the foot geoms' positions, horizontally; unchanged when the
+// whole robot moves, changed by a leg's swing.
+TEST(GenericResidualTest, ComOverFeetAgainstTheMassWeightedBodyCentres) {
+  const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
+  ModelPtr m = LoadModel(dir + "flat_planner.xml", "planner");
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms());
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  d->qpos[robot.joint_qpos[1]] += 0.4;  // the first leg's thigh swings forward
+  mj_forward(m.get(), d.get());
+  double com[2] = {0, 0}, mass = 0, feet[2] = {0, 0};
+  for (int b = 1; b < m->nbody; ++b) {
+    mass += m->body_mass[b];
+    for (int i = 0; i < 2; ++i) com[i] += m->body_mass[b] * d->xipos[3 * b + i];
+  }
+  for (const LegDescription& leg : robot.legs)
+    for (int i = 0; i < 2; ++i) feet[i] += d->geom_xpos[3 * leg.foot_geom + i] / robot.feet();
+  double r[2];
+  ASSERT_EQ(body.Residual(WalkResidual::kComOverFeet, d.get(), r), 2);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(r[i], com[i] / mass - feet[i], 1e-12) << i;
+  EXPECT_GT(std::abs(r[0]), 1e-3);  // the swung leg moved the centre of mass off the feet' centre
+  const double before[2] = {r[0], r[1]};
+  d->qpos[robot.root_qpos] += 0.7;  // the whole robot 0.7 m along x, 0.2 m along y
+  d->qpos[robot.root_qpos + 1] += 0.2;
+  mj_forward(m.get(), d.get());
+  body.Residual(WalkResidual::kComOverFeet, d.get(), r);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(r[i], before[i], 1e-12) << i;
 }
 
 // Gait fields left to the model are read from it: the Go1's 0.213 m links (its MJCF offsets), the

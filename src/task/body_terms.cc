@@ -69,6 +69,18 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       for (int i = 0; i < 3; ++i) r[2 + i] = v[3 + i];
       return 5;
     }
+    case WalkResidual::kComOverFeet: {
+      const double* com = d->subtree_com + 3 * root_body_;
+      double cx = 0, cy = 0;
+      for (int g : feet_) {
+        cx += d->geom_xpos[3 * g];
+        cy += d->geom_xpos[3 * g + 1];
+      }
+      const double n = static_cast<double>(feet_.size());
+      r[0] = com[0] - cx / n;
+      r[1] = com[1] - cy / n;
+      return 2;
+    }
     default:
       return 0;
   }

@@ -11,6 +11,7 @@ int ResidualSize(WalkResidual r) {
     case WalkResidual::kUpright:
       return 1;
     case WalkResidual::kBoxPosition:
+    case WalkResidual::kComOverFeet:
       return 2;
     case WalkResidual::kPushAlignment:
       return 1;
@@ -33,6 +34,7 @@ TermSet TermSetOf(WalkResidual r) {
     case WalkResidual::kForwardVelocity:
     case WalkResidual::kBodyVelocity:
     case WalkResidual::kUpright:
+    case WalkResidual::kComOverFeet:
       return TermSet::kBody;
     case WalkResidual::kJointPosition:
     case WalkResidual::kControl:

@@ -58,6 +58,12 @@ struct RobotDescription {
 
   int joints() const { return static_cast<int>(joint.size()); }
   int feet() const { return static_cast<int>(legs.size()); }
+  /// The legs' foot geoms, in leg order.
+  std::vector<int> foot_geoms() const {
+    std::vector<int> g;
+    for (const LegDescription& leg : legs) g.push_back(leg.foot_geom);
+    return g;
+  }
 
   /// Reads the description. Every actuator must drive a hinge or slide joint (position servos or
   /// torque motors). Throws ConfigError "<who>: ..." naming what the model lacks or has too many

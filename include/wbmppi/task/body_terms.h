@@ -7,6 +7,8 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <utility>
+#include <vector>
 
 #include "wbmppi/task/walk_residual.h"
 
@@ -19,11 +21,16 @@ class BodyTerms {
   /// @param root_qpos, root_dof addresses of the root's free joint in qpos and qvel.
   /// @param face_goal_distance yaw faces the goal while farther than this [m], else holds.
   /// @param max_pitch |pitch reference| limit [rad].
-  BodyTerms(int root_qpos, int root_dof, double face_goal_distance, double max_pitch)
+  /// @param root_body the robot's root body (its subtree's centre of mass).
+  /// @param feet foot geoms (com_over_feet).
+  BodyTerms(int root_qpos, int root_dof, double face_goal_distance, double max_pitch, int root_body,
+            std::vector<int> feet)
       : root_qpos_(root_qpos),
         root_dof_(root_dof),
         face_goal_distance_(face_goal_distance),
-        max_pitch_(max_pitch) {}
+        max_pitch_(max_pitch),
+        root_body_(root_body),
+        feet_(std::move(feet)) {}
 
   /// Prepares one iteration from the start state's qpos.
   /// @param goal trunk goal (world) [m]; @param speed commanded forward speed [m/s].
@@ -43,6 +50,8 @@ class BodyTerms {
  private:
   int root_qpos_, root_dof_;
   double face_goal_distance_, max_pitch_;
+  int root_body_;
+  std::vector<int> feet_;
   std::array<double, 3> goal_{};
   std::array<double, 4> quat_ref_{1, 0, 0, 0};
   double speed_ = 0;

@@ -29,6 +29,8 @@ enum class WalkResidual {
              ///< down
   kPosture,  ///< [kLegJoints] joint angles - the standing pose (task.gait.home, default the
              ///< keyframe's) (rad)
+  kComOverFeet,  ///< [2] robot centre of mass - centroid of the feet, horizontal (world, m); from
+                 ///< MuJoCo's last position pass (a rollout step's start state)
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -44,7 +46,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"box_position", WalkResidual::kBoxPosition},
       {"push_alignment", WalkResidual::kPushAlignment},
       {"upright", WalkResidual::kUpright},
-      {"posture", WalkResidual::kPosture}};
+      {"posture", WalkResidual::kPosture},
+      {"com_over_feet", WalkResidual::kComOverFeet}};
   return names;
 }
 
