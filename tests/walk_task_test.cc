@@ -6,6 +6,7 @@
 
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/goal_sequence.h"
@@ -376,9 +377,11 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
   box.Prepare(1.0);
   for (const auto& [name, kind] : WalkResidualNames()) {
     double r[kLegJoints];
-    const int sizes[3] = {body.Residual(kind, d.get(), r), legs.Residual(kind, d.get(), 3, r),
-                          box.Residual(kind, d.get(), d->qpos + robot.root_qpos, r)};
-    for (int set = 0; set < 3; ++set)
+    const double target[3] = {0, 0, 0};
+    const int sizes[4] = {body.Residual(kind, d.get(), r), legs.Residual(kind, d.get(), 3, r),
+                          box.Residual(kind, d.get(), d->qpos + robot.root_qpos, r),
+                          SiteResidual(kind, 0, target, d.get(), r)};
+    for (int set = 0; set < 4; ++set)
       EXPECT_EQ(sizes[set], set == static_cast<int>(TermSetOf(kind)) ? ResidualSize(kind) : 0)
           << name << " in term set " << set;
   }
@@ -442,6 +445,63 @@ TEST(GenericResidualTest, ComOverFeetAgainstTheMassWeightedBodyCentres) {
   mj_forward(m.get(), d.get());
   body.Residual(WalkResidual::kComOverFeet, d.get(), r);
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(r[i], before[i], 1e-12) << i;
+}
+
+// Site residuals measure the named site against the term's target (the Go1's imu site sits at the
+// trunk's origin), in the task's cost; a missing site or a wrong target size is rejected by name.
+TEST(GenericResidualTest, SiteHeightAndPositionOfANamedSite) {
+  const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
+  ModelPtr m = LoadModel(dir + "flat_planner.xml", "planner");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  d->qpos[0] = 0.3;
+  mj_forward(m.get(), d.get());
+  const int imu = mj_name2id(m.get(), mjOBJ_SITE, "imu");
+  ASSERT_GE(imu, 0);
+  double r[3];
+  const double height[1] = {0.2}, at[3] = {1.0, -0.5, 0.0};
+  ASSERT_EQ(SiteResidual(WalkResidual::kSiteHeight, imu, height, d.get(), r), 1);
+  EXPECT_NEAR(r[0], d->qpos[2] - 0.2, 1e-12);  // the trunk's height, 0.27 m at the keyframe
+  ASSERT_EQ(SiteResidual(WalkResidual::kSitePosition, imu, at, d.get(), r), 3);
+  EXPECT_NEAR(r[0], 0.3 - 1.0, 1e-12);
+  EXPECT_NEAR(r[1], 0.0 + 0.5, 1e-12);
+  EXPECT_NEAR(r[2], d->qpos[2], 1e-12);
+  // In a task: the stage cost grows by weight x (height - target)^2 for a site_height term.
+  WalkTaskConfig config;
+  WalkTask plain(m.get(), config, 10, RobotConfig{}, "home");
+  WalkCostTerm term;
+  term.residual = WalkResidual::kSiteHeight;
+  term.weight = 7.0;
+  term.site = "imu";
+  term.target = {0.2};
+  config.costs.push_back(term);
+  WalkTask with_site(m.get(), config, 10, RobotConfig{}, "home");
+  plain.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
+  with_site.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
+  const double dz = d->site_xpos[3 * imu + 2] - 0.2;
+  EXPECT_NEAR(with_site.StageCost(m.get(), d.get(), 0) - plain.StageCost(m.get(), d.get(), 0),
+              7.0 * dz * dz, 1e-9);
+  config.costs.back().site = "nose";
+  try {
+    WalkTask bad(m.get(), config, 10, RobotConfig{}, "home");
+    ADD_FAILURE() << "a missing site was accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("task.costs[" + std::to_string(config.costs.size() - 1) + "].site"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("no site 'nose' (sites: imu)"), std::string::npos) << msg;
+  }
+  // The config rejects a site term without its target, and a site on a non-site residual.
+  EXPECT_THROW(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                             {"task.costs=[{residual: site_height, site: imu}]"}),
+               ConfigError);
+  EXPECT_THROW(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                             {"task.costs=[{residual: upright, site: imu}]"}),
+               ConfigError);
+  EXPECT_NO_THROW(
+      LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                    {"task.costs=[{residual: site_height, site: imu, target: [0.27]}]"}));
 }
 
 // Gait fields left to the model are read from it: the Go1's 0.213 m links (its MJCF offsets), the

@@ -9,7 +9,10 @@ int ResidualSize(WalkResidual r) {
     case WalkResidual::kOrientation:
     case WalkResidual::kForwardVelocity:
     case WalkResidual::kUpright:
+    case WalkResidual::kSiteHeight:
       return 1;
+    case WalkResidual::kSitePosition:
+      return 3;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kComOverFeet:
       return 2;
@@ -45,8 +48,24 @@ TermSet TermSetOf(WalkResidual r) {
     case WalkResidual::kBoxPosition:
     case WalkResidual::kPushAlignment:
       return TermSet::kBox;
+    case WalkResidual::kSiteHeight:
+    case WalkResidual::kSitePosition:
+      return TermSet::kSite;
   }
   return TermSet::kBody;
+}
+
+int SiteResidual(WalkResidual kind, int site, const double* target, const mjData* d, double* r) {
+  const double* p = d->site_xpos + 3 * site;
+  if (kind == WalkResidual::kSiteHeight) {
+    r[0] = p[2] - target[0];
+    return 1;
+  }
+  if (kind == WalkResidual::kSitePosition) {
+    for (int i = 0; i < 3; ++i) r[i] = p[i] - target[i];
+    return 3;
+  }
+  return 0;
 }
 
 }  // namespace wbmppi

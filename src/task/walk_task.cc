@@ -64,6 +64,24 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
   if (UsesBoxTerms(config) || goals_.uses_box())
     box_.emplace(m, config.box_body,
                  std::array<double, 2>{config.box_target[0], config.box_target[1]});
+  for (size_t i = 0; i < config.costs.size(); ++i) {
+    const WalkCostTerm& t = config.costs[i];
+    int site = -1;
+    if (TermSetOf(t.residual) == TermSet::kSite) {
+      site = mj_name2id(m, mjOBJ_SITE, t.site.c_str());
+      if (site < 0) {
+        std::string sites;
+        for (int s = 0; s < m->nsite; ++s) {
+          const char* n = mj_id2name(m, mjOBJ_SITE, s);
+          if (n && *n) sites += (sites.empty() ? "" : ", ") + std::string(n);
+        }
+        throw ConfigError("field 'task.costs[" + std::to_string(i) +
+                          "].site': the model has no site '" + t.site +
+                          "' (sites: " + (sites.empty() ? "none" : sites) + ")");
+      }
+    }
+    term_site_.push_back(site);
+  }
   if (config.gait.terrain_aware) {
     // The upper leg of each leg: the second body below the root (hip, then thigh).
     std::array<int, kLegs> thigh{};
@@ -139,6 +157,8 @@ int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) 
       return legs_.Residual(kind, d, step, r);
     case TermSet::kBox:
       return box_->Residual(kind, d, d->qpos + root_qpos_, r);
+    case TermSet::kSite:
+      return 0;  // StageCost evaluates site terms with their site and target
   }
   return 0;
 }
@@ -146,8 +166,11 @@ int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) 
 double WalkTask::StageCost(const mjModel*, const mjData* d, int step) const {
   double r[kLegJoints];
   double cost = 0;
-  for (const WalkCostTerm& term : config_.costs) {
-    const int n = Residual(term.residual, d, step, r);
+  for (size_t i = 0; i < config_.costs.size(); ++i) {
+    const WalkCostTerm& term = config_.costs[i];
+    const int n = term_site_[i] >= 0
+                      ? SiteResidual(term.residual, term_site_[i], term.target.data(), d, r)
+                      : Residual(term.residual, d, step, r);
     cost += term.weight * ApplyNorm(term.norm, r, term.scale.empty() ? nullptr : term.scale.data(),
                                     n, term.delta);
   }

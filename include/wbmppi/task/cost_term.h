@@ -31,8 +31,10 @@ struct CostTermConfig {
   Residual residual{};
   Norm norm = Norm::kQuadratic;
   double weight = 1.0;
-  std::vector<double> scale;  ///< empty = all ones; otherwise one per residual dimension
-  double delta = 0.1;         ///< smooth_l1 transition [residual units]
+  std::vector<double> scale;   ///< empty = all ones; otherwise one per residual dimension
+  double delta = 0.1;          ///< smooth_l1 transition [residual units]
+  std::string site;            ///< site residuals: the MJCF site they measure
+  std::vector<double> target;  ///< site residuals: target height (1) or position (3), world [m]
 };
 
 }  // namespace wbmppi

@@ -4,6 +4,8 @@
 /// belongs to one term set: body (root pose and velocity), legs (joints against the gait
 /// reference) or box (the pushed or climbed object).
 
+#include <mujoco/mujoco.h>
+
 #include <string>
 #include <vector>
 
@@ -29,8 +31,10 @@ enum class WalkResidual {
              ///< down
   kPosture,  ///< [kLegJoints] joint angles - the standing pose (task.gait.home, default the
              ///< keyframe's) (rad)
-  kComOverFeet,  ///< [2] robot centre of mass - centroid of the feet, horizontal (world, m); from
-                 ///< MuJoCo's last position pass (a rollout step's start state)
+  kComOverFeet,   ///< [2] robot centre of mass - centroid of the feet, horizontal (world, m); from
+                  ///< MuJoCo's last position pass (a rollout step's start state)
+  kSiteHeight,    ///< [1] the term's `site` height - `target[0]` (world z, m); last position pass
+  kSitePosition,  ///< [3] the term's `site` position - `target` (world, m); last position pass
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -47,16 +51,22 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"push_alignment", WalkResidual::kPushAlignment},
       {"upright", WalkResidual::kUpright},
       {"posture", WalkResidual::kPosture},
-      {"com_over_feet", WalkResidual::kComOverFeet}};
+      {"com_over_feet", WalkResidual::kComOverFeet},
+      {"site_height", WalkResidual::kSiteHeight},
+      {"site_position", WalkResidual::kSitePosition}};
   return names;
 }
 
 /// Dimension of a residual.
 int ResidualSize(WalkResidual r);
 
-/// The term set that evaluates a residual.
-enum class TermSet { kBody, kLegs, kBox };
+/// The term set that evaluates a residual (kSite: SiteResidual, with the term's site and target).
+enum class TermSet { kBody, kLegs, kBox, kSite };
 TermSet TermSetOf(WalkResidual r);
+
+/// A site residual (TermSetOf(kind) == TermSet::kSite) of site `site` against `target` (1 or 3
+/// values); returns its size, 0 for other residuals.
+int SiteResidual(WalkResidual kind, int site, const double* target, const mjData* d, double* r);
 
 using WalkCostTerm = CostTermConfig<WalkResidual>;
 
@@ -67,7 +77,16 @@ void Visit(V& v, WalkCostTerm& c) {
   v.Double("weight", c.weight, 0.0, 1e12);
   v.Doubles("scale", c.scale, 0, kLegJoints, 0.0, 1e12);
   v.Double("delta", c.delta, 1e-9, 1e6);
+  v.String("site", c.site);
+  v.Doubles("target", c.target, 0, 3, -1e4, 1e4);
   const int n = ResidualSize(c.residual);
+  const bool site = TermSetOf(c.residual) == TermSet::kSite;
+  if (site && c.site.empty()) v.Fail("site", "is required by this residual (an MJCF site name)");
+  if (!site && !c.site.empty()) v.Fail("site", "applies only to site_height and site_position");
+  const size_t targets = c.residual == WalkResidual::kSiteHeight ? 1 : site ? 3 : 0;
+  if (c.target.size() != targets)
+    v.Fail("target", "has " + std::to_string(c.target.size()) + " entries; allowed " +
+                         std::to_string(targets) + " for this residual");
   if (!c.scale.empty() && static_cast<int>(c.scale.size()) != n)
     v.Fail("scale", "has " + std::to_string(c.scale.size()) + " entries; allowed 0 or " +
                         std::to_string(n) + " for this residual");
