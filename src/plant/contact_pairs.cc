@@ -182,7 +182,7 @@ void WriteSlot(mjModel* m, int p, const PairSlot& s) {
 std::vector<GeomPair> SelectContactPairs(const mjModel* m,
                                          const std::vector<ContactPairConfig>& declared,
                                          const std::string& what, const std::string& field) {
-  std::set<std::pair<int, int>> chosen;  // (geom in the lower body, geom in the higher body)
+  std::set<std::pair<int, int>> chosen;  // geom in the lower body, geom in the higher one
   for (size_t i = 0; i < declared.size(); ++i) {
     const std::string where = field + "[" + std::to_string(i) + "]";
     std::vector<int> a, b;
@@ -265,7 +265,7 @@ ModelPtr LoadSceneWithContacts(const std::string& path, const std::string& what,
   std::vector<PairSlot> own, placeholder;
   for (int p = 0; p < m->npair; ++p)
     (IsDeclared(m.get(), p) ? placeholder : own).push_back(ReadSlot(m.get(), p));
-  std::vector<std::pair<PairSlot, bool>> slots;  // (slot, declared)
+  std::vector<std::pair<PairSlot, bool>> slots;  // slot and whether it is declared
   for (const PairSlot& s : own) slots.push_back({s, false});
   for (size_t i = 0; i < pairs.size(); ++i) {
     PairSlot s = placeholder[i];

@@ -25,7 +25,7 @@ std::vector<ModelPtr> MakeRolloutModels(const mjModel* planner_model, const RunC
 std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models);
 
 struct PlanningStack {
-  ModelPtr model;  ///< planner model (LoadPlannerModel)
+  ModelPtr model;  ///< planner model, from LoadPlannerModel
   std::unique_ptr<TaskProgram> task;
   std::unique_ptr<Planner> planner;  ///< plan reset to the plant's initial controls
   /// planner.robust's M randomised planner models (empty when planner.robust.models is 1).

@@ -46,17 +46,18 @@ struct GeomPair {
 };
 
 /// The declared geom pairs that MuJoCo's dynamic filters let collide in `m` (contype/conaffinity,
-/// same weld body, parent filter, excluded body pairs), each once, in MuJoCo's dynamic order;
-/// pairs that one of the model's own `<pair>`s already covers are left out. Throws ConfigError
+/// same weld body, parent filter, excluded body pairs), each once, in MuJoCo's dynamic order.
+/// Pairs that one of the model's own `<pair>`s already covers are left out. Throws ConfigError
 /// naming `field`, the `what` model and what it has, for a name that is neither a geom nor a body,
 /// and for a declared pair that selects no collidable geom pair.
 std::vector<GeomPair> SelectContactPairs(const mjModel* m,
                                          const std::vector<ContactPairConfig>& declared,
                                          const std::string& what, const std::string& field);
 
-/// Loads the MJCF at `path`, applies the scene, and makes the declared pairs (SelectContactPairs)
-/// and the model's own `<pair>`s its only contacts (predefined-pair mode). Same bodies, geoms and
-/// ids as LoadScene(path); `declared` empty: exactly LoadScene(path).
+/// Loads the MJCF at `path`, applies the scene, and makes the declared pairs, as
+/// SelectContactPairs finds them, and the model's own `<pair>`s its only contacts, in MuJoCo's
+/// predefined-pair mode. Same bodies, geoms and ids as LoadScene(path); with `declared` empty,
+/// exactly LoadScene(path).
 ModelPtr LoadSceneWithContacts(const std::string& path, const std::string& what,
                                const SceneConfig& scene,
                                const std::vector<ContactPairConfig>& declared);

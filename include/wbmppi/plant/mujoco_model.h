@@ -52,7 +52,7 @@ struct SolverConfig {
   double tolerance = 0;      ///< solver tolerance; 0 keeps the model's
   bool frictionloss = true;  ///< false disables joint dry friction (mjDSBL_FRICTIONLOSS)
   /// false starts each step's constraint solve from the unconstrained accelerations instead of
-  /// also trying the last step's solution (mjDSBL_WARMSTART; saves MuJoCo one cost evaluation)
+  /// also trying the last step's solution: mjDSBL_WARMSTART, which saves MuJoCo one evaluation
   bool warmstart = true;
 };
 

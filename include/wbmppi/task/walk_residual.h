@@ -32,7 +32,7 @@ enum class WalkResidual {
   kPosture,  ///< [kLegJoints] joint angles - the standing pose (task.gait.home, default the
              ///< keyframe's) (rad)
   kComOverFeet,   ///< [2] robot centre of mass - centroid of the feet, horizontal (world, m); from
-                  ///< MuJoCo's last position pass (a rollout step's start state)
+                  ///< MuJoCo's last position pass, i.e. a rollout step's start state
   kSiteHeight,    ///< [1] the term's `site` height - `target[0]` (world z, m); last position pass
   kSitePosition,  ///< [3] the term's `site` position - `target` (world, m); last position pass
 };
