@@ -16,16 +16,6 @@ namespace {
 // Name prefix of the pairs LoadSceneWithContacts adds (the model's own pairs keep their names).
 constexpr const char* kDeclaredPrefix = "wbmppi_contact_";
 
-std::string Names(const mjModel* m, mjtObj type, int n) {
-  std::string out;
-  for (int i = 0; i < n; ++i) {
-    const char* name = mj_id2name(m, type, i);
-    if (!name || !*name) continue;
-    out += (out.empty() ? "" : ", ") + std::string(name);
-  }
-  return out.empty() ? "none" : out;
-}
-
 bool InSubtree(const mjModel* m, int body, int root) {
   for (int b = body; b > 0; b = m->body_parentid[b])
     if (b == root) return true;
@@ -42,7 +32,7 @@ std::vector<int> Select(const mjModel* m, const std::string& selector, const std
     const int root = mj_name2id(m, mjOBJ_BODY, body.c_str());
     if (root < 0)
       throw ConfigError(field + ": " + what + " model has no body '" + body +
-                        "' (bodies: " + Names(m, mjOBJ_BODY, m->nbody) + ")");
+                        "' (bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
     for (int g = 0; g < m->ngeom; ++g)
       if (InSubtree(m, m->geom_bodyid[g], root)) geoms.push_back(g);
     return geoms;
@@ -52,8 +42,8 @@ std::vector<int> Select(const mjModel* m, const std::string& selector, const std
   const int body = mj_name2id(m, mjOBJ_BODY, selector.c_str());
   if (body < 0)
     throw ConfigError(field + ": " + what + " model has no geom or body '" + selector +
-                      "' (geoms: " + Names(m, mjOBJ_GEOM, m->ngeom) +
-                      "; bodies: " + Names(m, mjOBJ_BODY, m->nbody) + "; or subtree:BODY)");
+                      "' (geoms: " + ObjectNames(m, mjOBJ_GEOM, m->ngeom) +
+                      "; bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + "; or subtree:BODY)");
   for (int g = 0; g < m->body_geomnum[body]; ++g) geoms.push_back(m->body_geomadr[body] + g);
   return geoms;
 }
@@ -79,10 +69,14 @@ bool DynamicallyCollides(const mjModel* m, int g1, int g2) {
   return true;
 }
 
+bool IsDeclared(const mjModel* m, int p) {
+  const char* name = mj_id2name(m, mjOBJ_PAIR, p);
+  return name && !std::strncmp(name, kDeclaredPrefix, std::strlen(kDeclaredPrefix));
+}
+
 bool CoveredByOwnPair(const mjModel* m, int g1, int g2) {
   for (int p = 0; p < m->npair; ++p) {
-    const char* name = mj_id2name(m, mjOBJ_PAIR, p);
-    if (name && !std::strncmp(name, kDeclaredPrefix, std::strlen(kDeclaredPrefix))) continue;
+    if (IsDeclared(m, p)) continue;
     if ((m->pair_geom1[p] == g1 && m->pair_geom2[p] == g2) ||
         (m->pair_geom1[p] == g2 && m->pair_geom2[p] == g1))
       return true;
@@ -93,11 +87,6 @@ bool CoveredByOwnPair(const mjModel* m, int g1, int g2) {
 int Signature(const mjModel* m, int g1, int g2) {
   const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
   return ((std::min(b1, b2) + 1) << 16) + std::max(b1, b2) + 1;
-}
-
-bool IsDeclared(const mjModel* m, int p) {
-  const char* name = mj_id2name(m, mjOBJ_PAIR, p);
-  return name && !std::strncmp(name, kDeclaredPrefix, std::strlen(kDeclaredPrefix));
 }
 
 // Pair p's contact parameters as MuJoCo combines them for a dynamic contact of its two geoms

@@ -42,16 +42,19 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
 
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {
   const int id = mj_name2id(m, mjOBJ_KEY, name.c_str());
-  if (id < 0) {
-    std::string names;
-    for (int k = 0; k < m->nkey; ++k) {
-      const char* n = mj_id2name(m, mjOBJ_KEY, k);
-      names += (k ? ", " : "") + std::string(n ? n : "(unnamed)");
-    }
+  if (id < 0)
     throw ConfigError("field 'model.keyframe': " + what + " model has no keyframe '" + name +
-                      "' (keyframes: " + (names.empty() ? "none" : names) + ")");
-  }
+                      "' (keyframes: " + ObjectNames(m, mjOBJ_KEY, m->nkey) + ")");
   return id;
+}
+
+std::string ObjectNames(const mjModel* m, mjtObj type, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) {
+    const char* name = mj_id2name(m, type, i);
+    if (name && *name) out += (out.empty() ? "" : ", ") + std::string(name);
+  }
+  return out.empty() ? "none" : out;
 }
 
 void CheckCompatible(const mjModel* a, const mjModel* b) {

@@ -81,6 +81,10 @@ void ApplySolver(mjModel* m, const SolverConfig& solver);
 /// Loads an MJCF file. Throws ConfigError "<what> model '<path>': <MuJoCo's message>" on failure.
 ModelPtr LoadModel(const std::string& path, const std::string& what);
 
+/// The names of a model's objects of `type` (the first `n`), comma separated, unnamed ones left
+/// out; "none" if there are none. For error messages that list what a model has.
+std::string ObjectNames(const mjModel* m, mjtObj type, int n);
+
 /// Index of keyframe `name`; throws ConfigError naming the model if there is none.
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what);
 
