@@ -15,4 +15,4 @@ valgrind --tool=callgrind --callgrind-out-file="$out/cg.out" \
   "$bin" bench --config "$config" --threads 1 --iterations 15 "$@" > "$out/log.txt" 2>&1 ||
   { cat "$out/log.txt"; exit 1; }
 total=$(grep -m1 'Collected' "$out/log.txt" | awk '{print $4}' | tr -d ,)
-awk -v t="$total" -v c="$config" 'BEGIN { printf "%s: %.1f M instructions per planning iteration\n", c, t / 20e6 }'
+awk -v t="$total" -v c="$config" 'BEGIN { printf "%s: %.2f M instructions per planning iteration\n", c, t / 20e6 }'

@@ -199,10 +199,15 @@ TEST_F(BridgeTest, KilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
   const Result r = RunPair("walk.yaml", {"run.duration_s=4", "run.stop_on_fall=false"}, {}, 2.5);
   ASSERT_EQ(r.robot_exit, 0);
   ASSERT_FALSE(r.robot["watchdog_trip_s"].is_null()) << r.robot.dump(2);
-  const double trip = r.robot["watchdog_trip_s"], last = r.robot["last_target_s"];
-  // Watchdog 0.05 s, checked every plant step (0.002 s) on the plant's wall clock.
-  EXPECT_GT(trip - last, 0.05 - 1e-9);
-  EXPECT_LE(trip - last, 0.05 + 0.002 + 1e-6);
+  // Watchdog 0.05 s on the node's wall clock, checked every plant step: it trips at the first
+  // check more than 0.05 s after the last feed, and not at the check before. Stated on the
+  // watchdog's own clock, this holds however late the plant thread is scheduled.
+  const double feed = r.robot["trip_feed_wall_s"], trip_wall = r.robot["trip_wall_s"],
+               before = r.robot["check_before_trip_wall_s"];
+  EXPECT_GT(trip_wall - feed, 0.05);
+  EXPECT_LE(before - feed, 0.05);
+  EXPECT_LT(before, trip_wall);
+  const double trip = r.robot["watchdog_trip_s"];
   EXPECT_EQ(r.robot["steps_kp_after_trip"], 0);
   // Every plant step from the trip to the end was in damping.
   const long steps = r.robot["steps"], damping = r.robot["damping_steps"];

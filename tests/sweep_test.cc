@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
 #include "wbmppi/sweep/sweep_spec.h"
 
 namespace wbmppi {
@@ -258,6 +259,26 @@ TEST(PlotCommandTest, DrawsAPngFromSweepResults) {
       << ss.str();
   EXPECT_NE(Cli("plot " + (d / "absent.csv").string() + " --out " + png.string() + " 2>/dev/null"),
             0);
+}
+
+// Every shipped sweep file loads, and every run it expands to resolves to a valid config (its
+// overrides name real fields within their ranges), so a sweep cannot fail hours into its runs.
+TEST(SweepSpecTest, EveryShippedSweepExpandsToValidConfigs) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(WBMPPI_SOURCE_DIR "/sweeps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const SweepSpec spec = LoadSweep(entry.path().string());
+    std::set<std::string> checked;
+    for (const SweepRun& run : ExpandSweep(spec)) {
+      std::string key = run.config;
+      for (const std::string& s : run.sets) key += "\n" + s;
+      if (!checked.insert(key).second) continue;  // the seeds of one cell share their config
+      EXPECT_NO_THROW(LoadRunConfig(run.config, run.sets)) << entry.path() << ": " << run.id;
+    }
+    EXPECT_FALSE(checked.empty()) << entry.path();
+  }
+  EXPECT_GE(files, 8);
 }
 
 }  // namespace

@@ -39,6 +39,9 @@ std::string ToJson(const RobotReport& r) {
   j["steps_kp_after_trip"] = r.steps_kp_after_trip;
   j["watchdog_trip_s"] = Opt(r.watchdog_trip_s);
   j["last_target_s"] = Opt(r.last_target_s);
+  j["trip_feed_wall_s"] = Opt(r.trip_feed_wall_s);
+  j["trip_wall_s"] = Opt(r.trip_wall_s);
+  j["check_before_trip_wall_s"] = Opt(r.check_before_trip_wall_s);
   j["first_damping_command_s"] = Opt(r.first_damping_command_s);
   j["stiff_after_damping"] = r.stiff_after_damping;
   j["states_sent"] = r.states_sent;
@@ -204,11 +207,16 @@ struct SimRobotNode::Impl {
       }
       clock.WaitForStep(k);
       Drain();
-      if (!tripped && watchdog.Expired(Wall())) {
+      const double wall = Wall();
+      if (!tripped && watchdog.Expired(wall)) {
         tripped = true;
         report->watchdog_trip_s = d->time;
         report->last_target_s = last_target_time;
+        report->trip_feed_wall_s = watchdog.last();
+        report->trip_wall_s = wall;
+        report->check_before_trip_wall_s = last_check_wall;
       }
+      last_check_wall = wall;
       PdCommand c = tripped ? DampingCommand(config.bridge.safety.damping_kd) : command;
       clamp.Apply(&c);
       double q[kMaxJoints], qd[kMaxJoints];
@@ -263,6 +271,7 @@ struct SimRobotNode::Impl {
   PdCommand command;
   bool have_command = false, tripped = false;
   double last_target_time = 0;
+  double last_check_wall = 0;  // the watchdog's previous check (Wall())
   int phase = 0, completed = 0;
   long corrupt_count = 0;
   bool mocap_corruption_pending = false;

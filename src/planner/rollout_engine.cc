@@ -26,10 +26,15 @@ void CopyState(const mjModel* m, const mjData* src, mjData* dst) {
   for (int i = 0; i < mjNWARNING; ++i) dst->warning[i].number = 0;
 }
 
+// MuJoCo's own checks of a step: a bad acceleration in it, or a bad position or velocity that
+// the step before left (mj_step checks qpos and qvel, NaN or beyond 1e10, before it steps).
+bool Warned(const mjData* d) {
+  return d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
+         d->warning[mjWARN_BADQVEL].number > 0;
+}
+
 bool Diverged(const mjModel* m, const mjData* d) {
-  if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
-      d->warning[mjWARN_BADQVEL].number > 0)
-    return true;
+  if (Warned(d)) return true;
   for (int i = 0; i < m->nq; ++i)
     if (!std::isfinite(d->qpos[i])) return true;
   for (int i = 0; i < m->nv; ++i)
@@ -87,7 +92,13 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
   model_ = mj_copyModel(nullptr, model);
   model_->opt.timestep = config.dt;
   start_ = mj_makeData(model_);
-  for (int w = 0; w < pool_.size(); ++w) worker_data_.push_back(mj_makeData(model_));
+  for (int w = 0; w < pool_.size(); ++w) {
+    worker_data_.push_back(mj_makeData(model_));
+    primed_data_.push_back(mj_makeData(model_));
+  }
+  primed_epoch_.assign(primed_data_.size(), 0);
+  state_size_ = static_cast<std::size_t>(model_->nq + model_->nv + model_->na);
+  primed_state_.assign(primed_data_.size() * state_size_, 0.0);
 
   const int t = config.horizon;
   step_weights_.assign(static_cast<std::size_t>(t) * knots_, 0.0);
@@ -102,6 +113,7 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
 RolloutEngine::~RolloutEngine() {
   for (mjModel* m : variants_) mj_deleteModel(m);
   for (mjData* d : worker_data_) mj_deleteData(d);
+  for (mjData* d : primed_data_) mj_deleteData(d);
   mj_deleteData(start_);
   mj_deleteModel(model_);
 }
@@ -152,6 +164,7 @@ void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, c
   // Every rollout warm-starts its solver from the start state's own acceleration: no hidden state
   // carries over from earlier iterations.
   mju_copy(start_->qacc_warmstart, start_->qacc, model_->nv);
+  ++epoch_;  // every primed data is stale now
   task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
 }
 
@@ -166,6 +179,14 @@ void RolloutEngine::SetRolloutModels(const std::vector<const mjModel*>& models) 
     c->opt.timestep = config_.dt;
     variants_.push_back(c);
   }
+  for (mjData* d : primed_data_) mj_deleteData(d);
+  primed_data_.clear();
+  for (int w = 0; w < pool_.size(); ++w)
+    for (int j = 0; j < rollout_models(); ++j)
+      primed_data_.push_back(mj_makeData(variants_.empty() ? model_ : variants_[j]));
+  primed_epoch_.assign(primed_data_.size(), 0);
+  state_size_ = static_cast<std::size_t>(model_->nq + model_->nv + model_->na);
+  primed_state_.assign(primed_data_.size() * state_size_, 0.0);
   const std::size_t cells = static_cast<std::size_t>(config_.samples) * variants_.size();
   model_costs_.assign(cells, 0.0);
   model_diverged_.assign(cells, 0);
@@ -177,7 +198,7 @@ void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
   if (variants_.empty()) {  // the nominal model alone: one pass per sample
     auto body = [this, nominal, iteration, noise_std](int worker, int n) {
       MakeSample(n, nominal, iteration, noise_std);
-      Simulate(worker, n, model_, &costs_[n], &diverged_[n]);
+      Simulate(worker, n, -1, &costs_[n], &diverged_[n]);
     };
     pool_.ParallelFor(config_.samples, body);
     return;
@@ -189,13 +210,13 @@ void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
   const int models = static_cast<int>(variants_.size());
   if (config_.robust.mode == RobustMode::kSpread) {
     auto run = [this, models](int worker, int n) {
-      Simulate(worker, n, variants_[n % models], &costs_[n], &diverged_[n]);
+      Simulate(worker, n, n % models, &costs_[n], &diverged_[n]);
     };
     pool_.ParallelFor(config_.samples, run);
     return;
   }
   auto run = [this, models](int worker, int i) {
-    Simulate(worker, i / models, variants_[i % models], &model_costs_[i], &model_diverged_[i]);
+    Simulate(worker, i / models, i % models, &model_costs_[i], &model_diverged_[i]);
   };
   pool_.ParallelFor(config_.samples * models, run);
   Aggregate();
@@ -263,18 +284,69 @@ void RolloutEngine::MakeSample(int n, const double* nominal, std::uint64_t itera
   }
 }
 
-void RolloutEngine::Simulate(int worker, int n, const mjModel* m, double* cost_out,
-                             char* diverged) {
+bool RolloutEngine::SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl) {
+  const std::size_t slot = static_cast<std::size_t>(worker) * rollout_models() +
+                           static_cast<std::size_t>(std::max(model, 0));
+  mjData* p = primed_data_[slot];
+  if (primed_epoch_[slot] != epoch_) {
+    // The position and velocity stages of the start state (they do not depend on ctrl).
+    CopyState(m, start_, p);
+    mj_step1(m, p);
+    if (p->warning[mjWARN_BADQPOS].number > 0 || p->warning[mjWARN_BADQVEL].number > 0)
+      return false;  // MuJoCo reset p: step from scratch, which flags the divergence
+    // The state as mj_step1 left it: it normalises quaternions in qpos in place, so this is
+    // the state mj_step would integrate from (the start state's bits may differ in the last
+    // place).
+    double* saved = &primed_state_[slot * state_size_];
+    mju_copy(saved, p->qpos, m->nq);
+    mju_copy(saved + m->nq, p->qvel, m->nv);
+    mju_copy(saved + m->nq + m->nv, p->act, m->na);
+    primed_epoch_[slot] = epoch_;
+  } else {
+    // mj_step2 only integrated the state and wrote its own outputs: put the state back.
+    const double* saved = &primed_state_[slot * state_size_];
+    p->time = start_->time;
+    mju_copy(p->qpos, saved, m->nq);
+    mju_copy(p->qvel, saved + m->nq, m->nv);
+    mju_copy(p->act, saved + m->nq + m->nv, m->na);
+    mju_copy(p->qacc_warmstart, start_->qacc_warmstart, m->nv);
+    for (int i = 0; i < mjNWARNING; ++i) p->warning[i].number = 0;
+  }
+  mju_copy(p->ctrl, ctrl, nu_);
+  mj_step2(m, p);
+  // A bad acceleration made MuJoCo reset p: prime it again for the next rollout.
+  if (p->warning[mjWARN_BADQACC].number > 0) primed_epoch_[slot] = 0;
+  return true;
+}
+
+void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, char* diverged) {
+  const mjModel* m = model < 0 ? model_ : variants_[model];
   const int t = config_.horizon;
   const double* ctrl = &sample_ctrl_[static_cast<std::size_t>(n) * t * nu_];
   mjData* d = worker_data_[worker];
-  CopyState(m, start_, d);
   double cost = 0;
   *diverged = 0;
-  for (int k = 0; k < t; ++k) {
+  int k = 0;
+  if (config_.share_first_step && t > 0 && SharedFirstStep(worker, model, m, ctrl)) {
+    // Step 1 ran on the primed data, which now holds exactly what mj_step on d would have left.
+    const mjData* p = primed_data_[static_cast<std::size_t>(worker) * rollout_models() +
+                                   static_cast<std::size_t>(std::max(model, 0))];
+    if (Diverged(m, p)) {
+      *diverged = 1;
+    } else {
+      cost += task_.StageCost(m, p, 1);
+      CopyState(m, p, d);
+      k = 1;
+    }
+  } else {
+    CopyState(m, start_, d);
+  }
+  for (; k < t && !*diverged; ++k) {
     mju_copy(d->ctrl, ctrl + k * nu_, nu_);
     mj_step(m, d);
-    if (Diverged(m, d)) {
+    // A non-finite state after step k < T makes step k + 1 raise MuJoCo's warning, so the state
+    // itself is scanned only after the last step: the same rollouts are flagged either way.
+    if (k + 1 < t ? Warned(d) : Diverged(m, d)) {
       *diverged = 1;
       break;
     }

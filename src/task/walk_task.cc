@@ -95,6 +95,7 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
       }
     }
     term_site_.push_back(site);
+    term_set_.push_back(TermSetOf(t.residual));
   }
   if (config.gait.terrain_aware) {
     // The upper leg of each leg: the second body below the root (hip, then thigh).
@@ -183,9 +184,21 @@ double WalkTask::StageCost(const mjModel*, const mjData* d, int step) const {
   double cost = 0;
   for (size_t i = 0; i < config_.costs.size(); ++i) {
     const WalkCostTerm& term = config_.costs[i];
-    const int n = term_site_[i] >= 0
-                      ? SiteResidual(term.residual, term_site_[i], term.target.data(), d, r)
-                      : Residual(term.residual, d, step, r);
+    int n = 0;
+    switch (term_set_[i]) {
+      case TermSet::kBody:
+        n = body_.Residual(term.residual, d, r);
+        break;
+      case TermSet::kLegs:
+        n = legs_.Residual(term.residual, d, step, r);
+        break;
+      case TermSet::kBox:
+        n = box_->Residual(term.residual, d, d->qpos + root_qpos_, r);
+        break;
+      case TermSet::kSite:
+        n = SiteResidual(term.residual, term_site_[i], term.target.data(), d, r);
+        break;
+    }
     cost += term.weight * ApplyNorm(term.norm, r, term.scale.empty() ? nullptr : term.scale.data(),
                                     n, term.delta);
   }

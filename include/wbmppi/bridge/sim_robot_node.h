@@ -25,6 +25,10 @@ struct RobotReport {
   long steps_kp_after_trip = 0;  ///< plant steps with kp > 0 after the watchdog tripped (must be 0)
   std::optional<double> watchdog_trip_s;  ///< plant time the command watchdog tripped
   std::optional<double> last_target_s;    ///< plant time of the last valid targets before the trip
+  /// The watchdog's own clock (the node's wall clock since the start, s): the last feed before
+  /// the trip, the check that tripped, and the check before it. The watchdog trips at the first
+  /// check more than its timeout after the feed, however late the plant thread runs.
+  std::optional<double> trip_feed_wall_s, trip_wall_s, check_before_trip_wall_s;
   std::optional<double> first_damping_command_s;  ///< first valid targets with kp 0 everywhere
   long stiff_after_damping = 0;                   ///< valid targets with kp > 0 received after that
   long states_sent = 0, states_dropped = 0;

@@ -185,6 +185,11 @@ struct MppiConfig {
   std::uint64_t seed = 42;  ///< noise seed
   double divergence_cost =
       1e12;  ///< cost given to a rollout that diverges (finite, never weighted)
+  /// Every rollout's first step starts from the same state, so its position and velocity stages
+  /// (kinematics, collision, inertia, constraint set-up) are computed once per worker and rollout
+  /// model and reused: bit-identical results, about 1 % fewer instructions at T 40. false: every
+  /// rollout steps from scratch (for checking).
+  bool share_first_step = true;
 };
 
 inline const EnumNames<Interpolation>& InterpolationNames() {
@@ -220,6 +225,7 @@ void Visit(V& v, MppiConfig& c) {
   v.Int("threads", c.threads, 0, 1024);
   v.UInt64("seed", c.seed);
   v.Double("divergence_cost", c.divergence_cost, 1.0, 1e300);
+  v.Bool("share_first_step", c.share_first_step);
   // Cross-field rules.
   if ((c.interpolation == Interpolation::kCubic || c.interpolation == Interpolation::kLinear) &&
       c.knots < 2)

@@ -100,8 +100,12 @@ class RolloutEngine {
  private:
   // Sample n's knots and controls.
   void MakeSample(int n, const double* nominal, std::uint64_t iteration, const double* noise_std);
-  // Rolls sample n out in model m from the start state; its cost and divergence flag.
-  void Simulate(int worker, int n, const mjModel* m, double* cost, char* diverged);
+  // Rolls sample n out in rollout model `model` (-1: the planner model, else variants_[model])
+  // from the start state; its cost and divergence flag.
+  void Simulate(int worker, int n, int model, double* cost, char* diverged);
+  // The first step of a rollout on the worker's primed data of that model (share_first_step):
+  // false when the primed data cannot be used (the caller then steps from scratch).
+  bool SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl);
   void Aggregate();  // model_costs_ -> costs_ (mode each)
 
   MppiConfig config_;
@@ -115,6 +119,13 @@ class RolloutEngine {
   ThreadPool pool_;
   mjData* start_ = nullptr;
   std::vector<mjData*> worker_data_;
+  // share_first_step: per worker and rollout model, a data whose position and velocity stages
+  // hold the start state's (mj_step1 once per Begin), and the Begin epoch they were computed in.
+  std::vector<mjData*> primed_data_;
+  std::vector<std::uint64_t> primed_epoch_;
+  std::vector<double> primed_state_;  // per slot: qpos, qvel, act after mj_step1
+  std::size_t state_size_ = 0;        // nq + nv + na
+  std::uint64_t epoch_ = 1;           // primed_epoch_ 0: never primed
   std::vector<double> shifted_;       // K x nu, warm-start scratch
   std::vector<double> sample_knots_;  // N x K x nu
   std::vector<double> sample_ctrl_;   // N x T x nu

@@ -146,6 +146,7 @@ class WalkTask : public Task, public TaskProgram {
   std::optional<BoxTerms> box_;          // only if a term or a phase uses the box
   std::optional<TerrainProbe> terrain_;  // only with gait.terrain_aware
   std::vector<int> term_site_;           // per cost term: its site id, -1 for non-site residuals
+  std::vector<TermSet> term_set_;        // per cost term: TermSetOf(residual)
   double trunk_pitch_ = 0;               // measured trunk pitch at the iteration start [rad]
 };
 
