@@ -284,7 +284,8 @@ void RolloutEngine::MakeSample(int n, const double* nominal, std::uint64_t itera
   }
 }
 
-bool RolloutEngine::SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl) {
+const mjData* RolloutEngine::SharedFirstStep(int worker, int model, const mjModel* m,
+                                             const double* ctrl) {
   const std::size_t slot = static_cast<std::size_t>(worker) * rollout_models() +
                            static_cast<std::size_t>(std::max(model, 0));
   mjData* p = primed_data_[slot];
@@ -293,7 +294,7 @@ bool RolloutEngine::SharedFirstStep(int worker, int model, const mjModel* m, con
     CopyState(m, start_, p);
     mj_step1(m, p);
     if (p->warning[mjWARN_BADQPOS].number > 0 || p->warning[mjWARN_BADQVEL].number > 0)
-      return false;  // MuJoCo reset p: step from scratch, which flags the divergence
+      return nullptr;  // MuJoCo reset p: step from scratch, which flags the divergence
     // The state as mj_step1 left it: it normalises quaternions in qpos in place, so this is
     // the state mj_step would integrate from (the start state's bits may differ in the last
     // place).
@@ -316,7 +317,7 @@ bool RolloutEngine::SharedFirstStep(int worker, int model, const mjModel* m, con
   mj_step2(m, p);
   // A bad acceleration made MuJoCo reset p: prime it again for the next rollout.
   if (p->warning[mjWARN_BADQACC].number > 0) primed_epoch_[slot] = 0;
-  return true;
+  return p;
 }
 
 void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, char* diverged) {
@@ -327,10 +328,10 @@ void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, cha
   double cost = 0;
   *diverged = 0;
   int k = 0;
-  if (config_.share_first_step && t > 0 && SharedFirstStep(worker, model, m, ctrl)) {
+  const mjData* p =
+      config_.share_first_step && t > 0 ? SharedFirstStep(worker, model, m, ctrl) : nullptr;
+  if (p) {
     // Step 1 ran on the primed data, which now holds exactly what mj_step on d would have left.
-    const mjData* p = primed_data_[static_cast<std::size_t>(worker) * rollout_models() +
-                                   static_cast<std::size_t>(std::max(model, 0))];
     if (Diverged(m, p)) {
       *diverged = 1;
     } else {

@@ -104,8 +104,9 @@ class RolloutEngine {
   // from the start state; its cost and divergence flag.
   void Simulate(int worker, int n, int model, double* cost, char* diverged);
   // The first step of a rollout on the worker's primed data of that model (share_first_step):
-  // false when the primed data cannot be used (the caller then steps from scratch).
-  bool SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl);
+  // that data after the step, or nullptr when it cannot be used (the caller then steps from
+  // scratch).
+  const mjData* SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl);
   void Aggregate();  // model_costs_ -> costs_ (mode each)
 
   MppiConfig config_;
