@@ -138,6 +138,8 @@ TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
   EXPECT_EQ(trade->opt.solver, mjSOL_CG);
   EXPECT_EQ(trade->opt.iterations, 4);
   EXPECT_EQ(trade->opt.disableflags, mjDSBL_FRICTIONLOSS | mjDSBL_WARMSTART);
+  EXPECT_EQ(keep->opt.jacobian, mjJAC_AUTO);  // the model file's (MuJoCo's default)
+  EXPECT_EQ(trade->opt.jacobian, mjJAC_AUTO);
   // Without the warm start, a standing robot's solve starts from scratch every step: the same
   // state gives different contact forces after 4 CG iterations than with it.
   ModelPtr warm = LoadModel(path, "planner");
@@ -151,6 +153,31 @@ TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
   double diff = 0;
   for (int i = 0; i < warm->nv; ++i) diff += std::abs(a->qacc[i] - b->qacc[i]);
   EXPECT_GT(diff, 0.0);
+}
+
+TEST(MujocoPlantTest, SparseAndDenseJacobiansSimulateTheSameMotion) {
+  // The layout changes only the order of the arithmetic: the robot and box of the push scene,
+  // dropped from their keyframe and stepped 1 s on the planner's 4-iteration Newton solve, end
+  // in the same state to far below anything the task can see (1e-9 m, 1e-9 rad).
+  const std::string path = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/box_push_planner.xml";
+  ModelPtr dense = LoadModel(path, "planner"), sparse = LoadModel(path, "planner");
+  SolverConfig s;
+  s.jacobian = JacobianOption::kDense;
+  ApplySolver(dense.get(), s);
+  s.jacobian = JacobianOption::kSparse;
+  ApplySolver(sparse.get(), s);
+  ASSERT_EQ(dense->opt.jacobian, mjJAC_DENSE);
+  ASSERT_EQ(sparse->opt.jacobian, mjJAC_SPARSE);
+  DataPtr a(mj_makeData(dense.get())), b(mj_makeData(sparse.get()));
+  for (auto [m, d] : {std::pair{dense.get(), a.get()}, std::pair{sparse.get(), b.get()}}) {
+    mj_resetDataKeyframe(m, d, 0);
+    d->qpos[2] += 0.05;  // a drop onto the feet: contacts open and close
+    for (int k = 0; k < 100; ++k) mj_step(m, d);
+    EXPECT_GT(d->ncon, 4) << "feet and the box on the floor";
+  }
+  double diff = 0;
+  for (int i = 0; i < dense->nq; ++i) diff = std::max(diff, std::abs(a->qpos[i] - b->qpos[i]));
+  EXPECT_LT(diff, 1e-9);
 }
 
 TEST(MujocoPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {

@@ -79,6 +79,9 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
   if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
   if (!s.frictionloss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;
   if (!s.warmstart) m->opt.disableflags |= mjDSBL_WARMSTART;
+  if (s.jacobian == JacobianOption::kDense) m->opt.jacobian = mjJAC_DENSE;
+  if (s.jacobian == JacobianOption::kSparse) m->opt.jacobian = mjJAC_SPARSE;
+  if (s.jacobian == JacobianOption::kAuto) m->opt.jacobian = mjJAC_AUTO;
 }
 
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what) {

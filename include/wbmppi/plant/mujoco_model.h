@@ -25,6 +25,8 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 /// docs/PERFORMANCE.md).
 enum class ConeOption { kKeep, kPyramidal, kElliptic };
 enum class SolverOption { kKeep, kPgs, kCg, kNewton };
+/// MuJoCo's constraint Jacobian layout (mjOption::jacobian): auto is dense below 60 dofs.
+enum class JacobianOption { kKeep, kDense, kSparse, kAuto };
 
 inline const EnumNames<ConeOption>& ConeOptionNames() {
   static const EnumNames<ConeOption> names = {{"keep", ConeOption::kKeep},
@@ -38,6 +40,14 @@ inline const EnumNames<SolverOption>& SolverOptionNames() {
                                                 {"pgs", SolverOption::kPgs},
                                                 {"cg", SolverOption::kCg},
                                                 {"newton", SolverOption::kNewton}};
+  return names;
+}
+
+inline const EnumNames<JacobianOption>& JacobianOptionNames() {
+  static const EnumNames<JacobianOption> names = {{"keep", JacobianOption::kKeep},
+                                                  {"dense", JacobianOption::kDense},
+                                                  {"sparse", JacobianOption::kSparse},
+                                                  {"auto", JacobianOption::kAuto}};
   return names;
 }
 
@@ -55,6 +65,9 @@ struct SolverConfig {
   /// false starts each step's constraint solve from the unconstrained accelerations instead of
   /// also trying the last step's solution: mjDSBL_WARMSTART, which saves MuJoCo one evaluation
   bool warmstart = true;
+  /// Constraint Jacobian and Hessian layout; sparse pays where contacts touch few of the dofs
+  /// (several free bodies: the box scenes), dense where they touch most (docs/PERFORMANCE.md)
+  JacobianOption jacobian = JacobianOption::kKeep;
 };
 
 template <class V>
@@ -67,6 +80,7 @@ void Visit(V& v, SolverConfig& c) {
   v.Double("tolerance", c.tolerance, 0.0, 1.0);
   v.Bool("frictionloss", c.frictionloss);
   v.Bool("warmstart", c.warmstart);
+  v.Enum("jacobian", c.jacobian, JacobianOptionNames());
   if (c.impratio > 0 && c.impratio < 1) v.Fail("impratio", "0 (keep) or in [1, 1000]");
 }
 
