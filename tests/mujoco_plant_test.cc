@@ -137,7 +137,13 @@ TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
   EXPECT_EQ(keep->opt.disableflags, 0);
   EXPECT_EQ(trade->opt.solver, mjSOL_CG);
   EXPECT_EQ(trade->opt.iterations, 4);
-  EXPECT_EQ(trade->opt.disableflags, mjDSBL_FRICTIONLOSS | mjDSBL_WARMSTART);
+  EXPECT_EQ(trade->opt.disableflags, mjDSBL_WARMSTART);
+  for (int i = 0; i < keep->nv; ++i) {  // frictionloss false zeroes the joints' dry friction
+    EXPECT_EQ(trade->dof_frictionloss[i], 0) << "dof " << i;
+    if (i >= 6) {
+      EXPECT_GT(keep->dof_frictionloss[i], 0) << "dof " << i;  // the model file's
+    }
+  }
   EXPECT_EQ(keep->opt.jacobian, mjJAC_AUTO);  // the model file's (MuJoCo's default)
   EXPECT_EQ(trade->opt.jacobian, mjJAC_AUTO);
   // Without the warm start, a standing robot's solve starts from scratch every step: the same

@@ -78,6 +78,71 @@ TEST(SceneTest, BoxFrictionIsTheBoxFloorFrictionExactly) {
   EXPECT_NEAR(SlideDistance(0.05), x, 0.1 * x);
 }
 
+TEST(SceneTest, PlanarBoxTakesPoseMassAndItsFloorFrictionOnItsJoints) {
+  ModelPtr m = Load("box_push_planar");
+  SceneConfig s;
+  s.box.size = {0.4, 0.4, 0.2};
+  s.box.mass = 2.0;
+  s.box.position = {1.2, -0.5};
+  s.box.yaw = 0.3;
+  s.box.friction = 0.6;
+  ApplyScene(m.get(), s);
+  EXPECT_EQ(FindSceneContents(m.get()).box_kind, BoxKind::kPlanar);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  EXPECT_DOUBLE_EQ(m->body_mass[body], 2.0);
+  EXPECT_DOUBLE_EQ(m->body_pos[3 * body + 2], 0.1);  // resting at its height
+  const int j = m->body_jntadr[body];
+  ASSERT_EQ(m->body_jntnum[body], 3);
+  const int adr = m->jnt_qposadr[j];
+  // Joints referenced at the world's origin (qpos = world x, y, yaw); the keyframe has the pose.
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(m->qpos0[adr + k], 0.0);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 0], 1.2);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 1], -0.5);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 2], 0.3);
+  // Coulomb's limit mu m g on each slide; on the hinge the same force at the mean distance of a
+  // square's points from its centre, a (sqrt 2 + ln(1 + sqrt 2)) / 6 = 0.3826 a.
+  const double weight = 0.6 * 2.0 * 9.81;
+  const double arm = 0.4 * (std::sqrt(2.0) + std::log(1 + std::sqrt(2.0))) / 6;
+  const int dof = m->jnt_dofadr[j];
+  EXPECT_NEAR(m->dof_frictionloss[dof + 0], weight, 1e-12);
+  EXPECT_NEAR(m->dof_frictionloss[dof + 1], weight, 1e-12);
+  EXPECT_NEAR(m->dof_frictionloss[dof + 2], weight * arm, 1e-5 * weight * arm);
+  // The planner's frictionloss: false removes the robot's joint friction, not the box's.
+  SolverConfig trade;
+  trade.frictionloss = false;
+  ApplySolver(m.get(), trade);
+  EXPECT_NEAR(m->dof_frictionloss[dof], weight, 1e-12);
+  EXPECT_EQ(m->dof_frictionloss[6], 0.0);  // the robot's first leg joint
+}
+
+// The planar box launched at v0 = 1 m/s along x, or spun at w0 = 6 rad/s about z, comes to rest as
+// Coulomb friction says: after v0^2 / (2 mu g), or w0^2 / (2 alpha) with alpha = mu m g r / I_zz
+// (0.34 s and 0.16 s: 34 and 16 of the planner model's 10 ms steps).
+TEST(SceneTest, PlanarBoxSlidesAndTurnsToRestAsCoulombFrictionSays) {
+  ModelPtr m = Load("box_push_planar");
+  SceneConfig s;
+  s.box.friction = 0.3;
+  ApplyScene(m.get(), s);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  const int dof = m->jnt_dofadr[m->body_jntadr[body]];
+  const double g = 9.81, a = 0.36;
+  const double r = a * (std::sqrt(2.0) + std::log(1 + std::sqrt(2.0))) / 6;
+  const double alpha = 0.3 * 3.5 * g * r / (3.5 * (a * a + a * a) / 12);
+  for (int axis : {0, 2}) {
+    DataPtr d(mj_makeData(m.get()));
+    mj_resetDataKeyframe(m.get(), d.get(), 0);
+    const double speed = axis == 0 ? 1.0 : 6.0;
+    d->qvel[dof + axis] = speed;
+    const double start = d->qpos[adr + axis];
+    for (int i = 0; i < 150; ++i) mj_step(m.get(), d.get());  // 1.5 s, longer than either stop
+    const double expected = speed * speed / (2 * (axis == 0 ? 0.3 * g : alpha));
+    // MuJoCo's soft dry friction lets it creep a little after it stops: 10 % as for the free box.
+    EXPECT_NEAR(d->qpos[adr + axis] - start, expected, 0.1 * expected) << "axis " << axis;
+    EXPECT_LT(std::abs(d->qvel[dof + axis]), 0.02) << "axis " << axis;
+  }
+}
+
 TEST(SceneTest, StaticBoxRestsOnTheFloor) {
   ModelPtr m = Load("box_climb");
   SceneConfig s;

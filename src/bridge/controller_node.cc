@@ -94,7 +94,8 @@ struct ControllerNode::Impl {
     for (int i = 0; i < 4; ++i) qpos[layout.root_qpos + 3 + i] = mocap.mocap_quat[i];
     for (int j = 0; j < layout.joints(); ++j) qpos[layout.joint_qpos[j]] = sample.q[j];
     if (layout.object_qpos >= 0)
-      for (int i = 0; i < 3; ++i) qpos[layout.object_qpos + i] = mocap.box_position[i];
+      for (int i = 0; i < layout.object_coords; ++i)
+        qpos[layout.object_qpos + i] = mocap.box_position[i];
     estimator.Reset(qpos.data());
     have_estimate = true;
   }

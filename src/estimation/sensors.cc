@@ -20,7 +20,7 @@ void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* o
   auto& h = history_[steps_ % kHistory];
   for (int i = 0; i < 7; ++i) h[i] = p[i];
   for (int i = 0; i < 3; ++i)
-    h[7 + i] = layout_.object_qpos >= 0 ? d->qpos[layout_.object_qpos + i] : 0.0;
+    h[7 + i] = i < layout_.object_coords ? d->qpos[layout_.object_qpos + i] : 0.0;
   const long lag = std::min<long>(kHistory - 1, std::lround(c.mocap_latency_s / m->opt.timestep));
   const auto& old = history_[(steps_ - std::min(lag, steps_)) % kHistory];
   ++steps_;

@@ -57,7 +57,7 @@ void StateEstimator::Reset(const double* qpos) {
   for (int i = 0; i < layout_.joints(); ++i) q_joint_[i] = qpos[layout_.joint_qpos[i]];
   if (layout_.object_qpos >= 0)
     box_p_ = Vec3(qpos[layout_.object_qpos], qpos[layout_.object_qpos + 1],
-                  qpos[layout_.object_qpos + 2]);
+                  layout_.object_coords == 3 ? qpos[layout_.object_qpos + 2] : 0.0);
 }
 
 template <int M>
@@ -225,8 +225,8 @@ void StateEstimator::State(double* qpos, double* qvel) const {
     qvel[layout_.joint_dof[i]] = qd_joint_[i];
   }
   if (layout_.object_qpos >= 0) {
-    for (int i = 0; i < 3; ++i) qpos[layout_.object_qpos + i] = box_p_[i];
-    for (int i = 0; i < 3; ++i) qvel[layout_.object_dof + i] = box_v_[i];
+    for (int i = 0; i < layout_.object_coords; ++i) qpos[layout_.object_qpos + i] = box_p_[i];
+    for (int i = 0; i < layout_.object_coords; ++i) qvel[layout_.object_dof + i] = box_v_[i];
   }
 }
 

@@ -5,15 +5,18 @@
 
 namespace wbmppi {
 
-EstimationLoop::EstimationLoop(const mjModel* plant, const mjModel* planner,
-                               const EstimatorConfig& config, const RobotDescription& robot,
+EstimationLoop::EstimationLoop(const mjModel* plant, const RobotDescription& plant_robot,
+                               const mjModel* planner, const RobotDescription& planner_robot,
+                               const StateMap& to_planner, const EstimatorConfig& config,
                                const mjData* initial)
-    : sensors_(plant, config.sensors, robot),
-      estimator_(planner, config, robot),
-      layout_(robot),
-      qpos_(initial->qpos, initial->qpos + plant->nq),
-      qvel_(initial->qvel, initial->qvel + plant->nv) {
-  estimator_.Reset(initial->qpos);
+    : sensors_(plant, config.sensors, plant_robot),
+      estimator_(planner, config, planner_robot),
+      layout_(planner_robot),
+      truth_layout_(plant_robot),
+      qpos_(planner->nq),
+      qvel_(planner->nv) {
+  to_planner.Map(initial->qpos, initial->qvel, qpos_.data(), qvel_.data());
+  estimator_.Reset(qpos_.data());
   estimator_.State(qpos_.data(), qvel_.data());
 }
 
@@ -32,8 +35,8 @@ void EstimationLoop::TrunkState(double* out) const {
 void EstimationLoop::AddErrors(const mjData* truth) {
   const double* ep = qpos_.data() + layout_.root_qpos;
   const double* ev = qvel_.data() + layout_.root_dof;
-  const double* tp = truth->qpos + layout_.root_qpos;
-  const double* tv = truth->qvel + layout_.root_dof;
+  const double* tp = truth->qpos + truth_layout_.root_qpos;
+  const double* tv = truth->qvel + truth_layout_.root_dof;
   double dp = 0, dv = 0, dw = 0, dq = 0;
   for (int i = 0; i < 3; ++i) {
     dp += std::pow(ep[i] - tp[i], 2);
@@ -45,7 +48,9 @@ void EstimationLoop::AddErrors(const mjData* truth) {
   const double angle =
       2 * std::atan2(std::sqrt(qe[1] * qe[1] + qe[2] * qe[2] + qe[3] * qe[3]), std::abs(qe[0]));
   const double joints = static_cast<double>(layout_.joint_dof.size());
-  for (int dof : layout_.joint_dof) dq += std::pow(qvel_[dof] - truth->qvel[dof], 2) / joints;
+  for (int i = 0; i < layout_.joints(); ++i)
+    dq +=
+        std::pow(qvel_[layout_.joint_dof[i]] - truth->qvel[truth_layout_.joint_dof[i]], 2) / joints;
   sum_p_ += dp;
   sum_v_ += dv;
   sum_w_ += dw;

@@ -33,15 +33,17 @@ LiveSession::LiveSession(const RunConfig& config)
   const mjData* d = plant_.data();
   const mjModel* m = plant_.model();
   planner_config_.sigma = stack_.planner->noise_scale();
+  MappedState mapped(*stack_.from_plant);  // the planner model's layout
+  mapped.Set(d->qpos, d->qvel);
   StateSample initial;
   initial.time = d->time;
-  initial.qpos.assign(d->qpos, d->qpos + m->nq);
-  initial.qvel.assign(d->qvel, d->qvel + m->nv);
+  initial.qpos.assign(mapped.qpos(), mapped.qpos() + stack_.model->nq);
+  initial.qvel.assign(mapped.qvel(), mapped.qvel() + stack_.model->nv);
   planner_thread_ = std::make_unique<PlannerThread>(*stack_.planner, *stack_.task,
                                                     config.planner.rate_hz, initial);
   planner_thread_->set_between_iterations([this] { BetweenIterations(); });
-  snapshot_.qpos = initial.qpos;
-  snapshot_.qvel = initial.qvel;
+  snapshot_.qpos.assign(d->qpos, d->qpos + m->nq);
+  snapshot_.qvel.assign(d->qvel, d->qvel + m->nv);
   snapshot_.phases = stack_.task->goals().size();
   snapshot_.algorithm = AlgorithmName(planner_config_.algorithm);
   snapshot_.rollouts = stack_.planner->rollouts_per_iteration();
@@ -272,6 +274,8 @@ void LiveSession::PlantLoop() {
   // The planner sees the plant's state plant.perturb.state_delay_s late.
   const int delay = plant_.state_delay_steps();
   ObservationDelay observed(delay, m->nq, m->nv, d->qpos, d->qvel);
+  MappedState mapped(*stack_.from_plant);  // the planner model's layout
+  const int nq = stack_.model->nq, nv = stack_.model->nv;
   while (!done_) {
     bool run = true;
     {
@@ -290,10 +294,9 @@ void LiveSession::PlantLoop() {
       StateSample& x = states.back();
       x.time = d->time;
       if (delay) observed.Push(d->qpos, d->qvel);
-      const double* qpos = delay ? observed.qpos() : d->qpos;
-      const double* qvel = delay ? observed.qvel() : d->qvel;
-      std::copy(qpos, qpos + m->nq, x.qpos.begin());
-      std::copy(qvel, qvel + m->nv, x.qvel.begin());
+      mapped.Set(delay ? observed.qpos() : d->qpos, delay ? observed.qvel() : d->qvel);
+      std::copy(mapped.qpos(), mapped.qpos() + nq, x.qpos.begin());
+      std::copy(mapped.qvel(), mapped.qvel() + nv, x.qvel.begin());
       states.Publish();
       if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
         std::lock_guard<std::mutex> lock(mutex_);

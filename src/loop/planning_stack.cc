@@ -56,7 +56,7 @@ std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models) {
 PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
                                  int max_horizon) {
   PlanningStack s = BuildPlanningStack(config, max_horizon);
-  CheckCompatible(s.model.get(), plant.model());
+  s.from_plant.emplace(plant.model(), s.model.get());
   s.planner->ResetPlan(plant.data()->ctrl, plant.time());
   return s;
 }

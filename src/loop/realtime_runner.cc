@@ -12,8 +12,10 @@ namespace wbmppi {
 RealtimeRunner::RealtimeRunner(const RunConfig& config)
     : config_(config), plant_(config), stack_(BuildPlanningStack(config, plant_)) {
   if (config.estimator.enabled)
-    estimation_ = std::make_unique<EstimationLoop>(plant_.model(), stack_.model.get(),
-                                                   config.estimator, plant_.robot(), plant_.data());
+    estimation_ = std::make_unique<EstimationLoop>(
+        plant_.model(), plant_.robot(), stack_.model.get(),
+        RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
+        *stack_.from_plant, config.estimator, plant_.data());
 }
 
 RealtimeRunner::~RealtimeRunner() = default;
@@ -29,18 +31,26 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
   s.threads = stack_.planner->threads();
   s.rollouts_per_step = stack_.planner->rollouts_per_iteration();
 
-  // The planner sees the estimate with the estimator in the loop, else the plant's truth, either
-  // plant.perturb.state_delay_s late.
-  auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
-  auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
+  // The planner sees the estimate with the estimator in the loop, else the plant's truth (both in
+  // the planner model's layout: the truth through StateMap, the plant's own arrays when the layouts
+  // agree), either plant.perturb.state_delay_s late.
+  MappedState seen(*stack_.from_plant);
+  auto source = [&] {
+    if (estimation_) return StateView{estimation_->qpos(), estimation_->qvel()};
+    seen.Set(d->qpos, d->qvel);
+    return StateView{seen.qpos(), seen.qvel()};
+  };
+  const int nq = stack_.model->nq, nv = stack_.model->nv;
   const int delay = plant_.state_delay_steps();
-  ObservationDelay observed(delay, m->nq, m->nv, source_qpos(), source_qvel());
-  auto planner_qpos = [&] { return delay ? observed.qpos() : source_qpos(); };
-  auto planner_qvel = [&] { return delay ? observed.qvel() : source_qvel(); };
+  const StateView first = source();
+  ObservationDelay observed(delay, nq, nv, first.qpos, first.qvel);
+  auto planner_state = [&] {
+    return delay ? StateView{observed.qpos(), observed.qvel()} : source();
+  };
   StateSample initial;
   initial.time = d->time;
-  initial.qpos.assign(planner_qpos(), planner_qpos() + m->nq);
-  initial.qvel.assign(planner_qvel(), planner_qvel() + m->nv);
+  initial.qpos.assign(first.qpos, first.qpos + nq);
+  initial.qvel.assign(first.qvel, first.qvel + nv);
   const double dt = plant_.timestep();
   WallClock clock(dt);
   const double sim0 = d->time;
@@ -83,11 +93,15 @@ RunSummary RealtimeRunner::Run(RunLog* log, const ProgressFn& progress,
     }
     plant_.Step(p.plan, lead);
     if (estimation_) estimation_->AfterStep(m, d);
-    if (delay) observed.Push(source_qpos(), source_qvel());
+    if (delay) {
+      const StateView now = source();
+      observed.Push(now.qpos, now.qvel);
+    }
     StateSample& x = states.back();
     x.time = d->time;
-    std::copy(planner_qpos(), planner_qpos() + m->nq, x.qpos.begin());
-    std::copy(planner_qvel(), planner_qvel() + m->nv, x.qvel.begin());
+    const StateView ps = planner_state();
+    std::copy(ps.qpos, ps.qpos + nq, x.qpos.begin());
+    std::copy(ps.qvel, ps.qvel + nv, x.qvel.begin());
     states.Publish();
   }
   const double wall = clock.Elapsed();

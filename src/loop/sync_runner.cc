@@ -18,8 +18,10 @@ SyncRunner::SyncRunner(const RunConfig& config)
       stack_(BuildPlanningStack(config, plant_)),
       cost_data_(mj_makeData(stack_.model.get())) {
   if (config.estimator.enabled)
-    estimation_ = std::make_unique<EstimationLoop>(plant_.model(), stack_.model.get(),
-                                                   config.estimator, plant_.robot(), plant_.data());
+    estimation_ = std::make_unique<EstimationLoop>(
+        plant_.model(), plant_.robot(), stack_.model.get(),
+        RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
+        *stack_.from_plant, config.estimator, plant_.data());
 }
 
 RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop) {
@@ -39,9 +41,13 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
   const Task& cost = stack_.task->cost();
   const double cost_dt = config_.planner.dt;
   double next_cost = t_start, closed_loop_cost = 0, iteration_start = t_start, last_stage = 0;
+  // The plant's states in the planner model's layout (the same pointers when the layouts agree).
+  const StateMap& map = *stack_.from_plant;
+  MappedState truth(map), seen(map);
   auto add_cost = [&] {
-    mju_copy(cd->qpos, d->qpos, cm->nq);
-    mju_copy(cd->qvel, d->qvel, cm->nv);
+    truth.Set(d->qpos, d->qvel);
+    mju_copy(cd->qpos, truth.qpos(), cm->nq);
+    mju_copy(cd->qvel, truth.qvel(), cm->nv);
     mju_copy(cd->ctrl, d->ctrl, cm->nu);
     cd->time = d->time;
     mj_forward(cm, cd);
@@ -52,12 +58,16 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
     next_cost += cost_dt;
   };
 
-  // The planner sees the estimate or the truth, plant.perturb.state_delay_s late.
+  // The planner sees the estimate or the truth (both in its model's layout),
+  // plant.perturb.state_delay_s late.
   const int delay = plant_.state_delay_steps();
-  auto source_qpos = [&] { return estimation_ ? estimation_->qpos() : d->qpos; };
-  auto source_qvel = [&] { return estimation_ ? estimation_->qvel() : d->qvel; };
-  ObservationDelay observed(delay, plant_.model()->nq, plant_.model()->nv, source_qpos(),
-                            source_qvel());
+  auto source = [&] {
+    if (estimation_) return StateView{estimation_->qpos(), estimation_->qvel()};
+    seen.Set(d->qpos, d->qvel);
+    return StateView{seen.qpos(), seen.qvel()};
+  };
+  const StateView first = source();
+  ObservationDelay observed(delay, cm->nq, cm->nv, first.qpos, first.qvel);
   // Delay compensation: in lock step the planning latency is zero, so only the given latency and
   // actuation delay are predicted over.
   const CompensationConfig& comp = config_.planner.compensation;
@@ -72,8 +82,9 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       monitor.summary().interrupted = true;
       break;
     }
-    const double* qpos = delay ? observed.qpos() : source_qpos();
-    const double* qvel = delay ? observed.qvel() : source_qvel();
+    const StateView now = delay ? StateView{observed.qpos(), observed.qvel()} : source();
+    const double* qpos = now.qpos;
+    const double* qvel = now.qvel;
     const auto t0 = std::chrono::steady_clock::now();
     if (predictor) {
       predictor->Predict(qpos, qvel, d->time, stack_.planner->plan(), ahead);
@@ -99,7 +110,10 @@ RunSummary SyncRunner::Run(RunLog* log, const ProgressFn& progress, const std::a
       plant_.Step(step.plan, lead);
       if (d->time >= next_cost - 1e-9 && d->time < t_start + rs.duration_s - 1e-9) add_cost();
       if (estimation_) estimation_->AfterStep(plant_.model(), d);
-      if (delay) observed.Push(source_qpos(), source_qvel());
+      if (delay) {
+        const StateView s = source();
+        observed.Push(s.qpos, s.qvel);
+      }
     }
     const bool fell = monitor.Update(plant_, step.phase, step.completed);
     if ((fell && rs.stop_on_fall) || monitor.Done()) break;

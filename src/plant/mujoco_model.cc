@@ -77,7 +77,15 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
   if (s.solver == SolverOption::kNewton) m->opt.solver = mjSOL_NEWTON;
   if (s.iterations > 0) m->opt.iterations = s.iterations;
   if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
-  if (!s.frictionloss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;
+  if (!s.frictionloss) {
+    // Every joint's dry friction but a planar scene box's, which stands for its floor contact.
+    const int box = mj_name2id(m, mjOBJ_BODY, "box");
+    for (int i = 0; i < m->nv; ++i)
+      if (box < 0 || m->jnt_bodyid[m->dof_jntid[i]] != box ||
+          m->jnt_type[m->dof_jntid[i]] == mjJNT_FREE)
+        m->dof_frictionloss[i] = 0;
+    for (int i = 0; i < m->ntendon; ++i) m->tendon_frictionloss[i] = 0;
+  }
   if (!s.warmstart) m->opt.disableflags |= mjDSBL_WARMSTART;
   if (s.jacobian == JacobianOption::kDense) m->opt.jacobian = mjJAC_DENSE;
   if (s.jacobian == JacobianOption::kSparse) m->opt.jacobian = mjJAC_SPARSE;
@@ -99,20 +107,6 @@ std::string ObjectNames(const mjModel* m, mjtObj type, int n) {
     if (name && *name) out += (out.empty() ? "" : ", ") + std::string(name);
   }
   return out.empty() ? "none" : out;
-}
-
-void CheckCompatible(const mjModel* a, const mjModel* b) {
-  if (a->nq != b->nq || a->nv != b->nv || a->nu != b->nu || a->njnt != b->njnt)
-    throw ConfigError("planner and plant models differ in size (nq " + std::to_string(a->nq) + "/" +
-                      std::to_string(b->nq) + ", nv " + std::to_string(a->nv) + "/" +
-                      std::to_string(b->nv) + ", nu " + std::to_string(a->nu) + "/" +
-                      std::to_string(b->nu) + ")");
-  for (int j = 0; j < a->njnt; ++j) {
-    const char* na = mj_id2name(a, mjOBJ_JOINT, j);
-    const char* nb = mj_id2name(b, mjOBJ_JOINT, j);
-    if (a->jnt_type[j] != b->jnt_type[j] || (na && nb && std::strcmp(na, nb) != 0))
-      throw ConfigError("planner and plant models differ at joint " + std::to_string(j));
-  }
 }
 
 }  // namespace wbmppi

@@ -33,7 +33,20 @@ double RobotFootprint(const mjModel* m, int box_body) {
   return reach;
 }
 
-void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
+// Mean distance [m] of the points of an a x b rectangle from its centre: the lever arm of a
+// uniformly loaded base's friction against turning about its centre. Midpoint rule on a 200 x 200
+// grid: 0.38259 a for a square (closed form 0.382598 a).
+double MeanLeverArm(double a, double b) {
+  const int n = 200;
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      sum += std::hypot(a * ((i + 0.5) / n - 0.5), b * ((j + 0.5) / n - 0.5));
+  return sum / (n * n);
+}
+
+void ApplyBox(mjModel* m, int body, BoxKind kind, const BoxConfig& c) {
+  const bool free_body = kind == BoxKind::kFree;
   const int geom = mj_name2id(m, mjOBJ_GEOM, kSceneBoxName);
   if (geom < 0 || m->geom_type[geom] != mjGEOM_BOX)
     throw ConfigError("scene: body 'box' needs a box geom named 'box'");
@@ -60,7 +73,7 @@ void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
   }
   const double pos[3] = {c.position[0], c.position[1], half[2]};
   const double quat[4] = {std::cos(c.yaw / 2), 0, 0, std::sin(c.yaw / 2)};
-  if (!free_body) {
+  if (kind == BoxKind::kStatic) {
     mju_copy3(m->body_pos + 3 * body, pos);
     mju_copy4(m->body_quat + 4 * body, quat);
     return;
@@ -70,6 +83,30 @@ void ApplyBox(mjModel* m, int body, bool free_body, const BoxConfig& c) {
   m->body_inertia[3 * body + 0] = c.mass / 12 * (b * b + h * h);
   m->body_inertia[3 * body + 1] = c.mass / 12 * (a * a + h * h);
   m->body_inertia[3 * body + 2] = c.mass / 12 * (a * a + b * b);
+  if (kind == BoxKind::kPlanar) {
+    // Resting at its height with its joints' reference (qpos0, MuJoCo's ref) at the world's
+    // origin, so that the slides' qpos are world x and y and the hinge's the yaw; the keyframes
+    // carry the start pose (qpos0 stays the reference: moving it would move the box's origin).
+    const double origin[3] = {0, 0, half[2]};
+    mju_copy3(m->body_pos + 3 * body, origin);
+    const double upright[4] = {1, 0, 0, 0};
+    mju_copy4(m->body_quat + 4 * body, upright);
+    const double weight = c.mass * mju_norm3(m->opt.gravity);
+    const double arm = MeanLeverArm(a, b);
+    for (int j = m->body_jntadr[body]; j < m->body_jntadr[body] + m->body_jntnum[body]; ++j) {
+      const bool hinge = m->jnt_type[j] == mjJNT_HINGE;
+      const double* axis = m->jnt_axis + 3 * j;
+      const double q = hinge ? axis[2] * c.yaw : axis[0] * pos[0] + axis[1] * pos[1];
+      if (m->qpos0[m->jnt_qposadr[j]] != 0)
+        throw ConfigError("scene: the planar box's joint " + std::to_string(j) +
+                          " needs its reference at 0 (no 'ref' attribute in the MJCF)");
+      for (int k = 0; k < m->nkey; ++k) m->key_qpos[k * m->nq + m->jnt_qposadr[j]] = q;
+      // The floor contact as dry friction: Coulomb's limit for sliding, and for turning the same
+      // force at the base's mean lever arm (uniform pressure).
+      m->dof_frictionloss[m->jnt_dofadr[j]] = c.friction * weight * (hinge ? arm : 1.0);
+    }
+    return;
+  }
   const int adr = m->jnt_qposadr[m->body_jntadr[body]];
   for (double* q : {m->qpos0 + adr}) {
     mju_copy3(q, pos);
@@ -142,7 +179,23 @@ SceneContents FindSceneContents(const mjModel* m) {
   s.box_body = mj_name2id(m, mjOBJ_BODY, kSceneBoxName);
   if (s.box_body >= 0) {
     const int j = m->body_jntadr[s.box_body];
-    s.box_free = j >= 0 && m->jnt_type[j] == mjJNT_FREE;
+    const int n = m->body_jntnum[s.box_body];
+    s.box_kind = n == 0                         ? BoxKind::kStatic
+                 : m->jnt_type[j] == mjJNT_FREE ? BoxKind::kFree
+                                                : BoxKind::kPlanar;
+    if (s.box_kind == BoxKind::kPlanar) {
+      // Slides along x and y, then at most one hinge about z (state_map.h's planar body).
+      for (int k = j; k < j + n; ++k) {
+        const double* a = m->jnt_axis + 3 * k;
+        const bool slide_xy = m->jnt_type[k] == mjJNT_SLIDE && std::abs(a[2]) < 1e-9;
+        const bool yaw = m->jnt_type[k] == mjJNT_HINGE && k == j + n - 1 &&
+                         std::abs(a[0]) + std::abs(a[1]) < 1e-9;
+        if (!slide_xy && !yaw)
+          throw ConfigError(
+              "scene: body 'box' has joints that are neither one free joint nor "
+              "slides along the floor followed by at most one vertical hinge");
+      }
+    }
   }
   s.terrain = mj_name2id(m, mjOBJ_HFIELD, "terrain");
   while (mj_name2id(m, mjOBJ_GEOM, ("step" + std::to_string(s.steps)).c_str()) >= 0) ++s.steps;
@@ -158,7 +211,7 @@ ModelPtr LoadScene(const std::string& path, const std::string& what, const Scene
 
 void ApplyScene(mjModel* m, const SceneConfig& scene) {
   const SceneContents s = FindSceneContents(m);
-  if (s.box_body >= 0) ApplyBox(m, s.box_body, s.box_free, scene.box);
+  if (s.box_body >= 0) ApplyBox(m, s.box_body, s.box_kind, scene.box);
   if (s.terrain >= 0) ApplyTerrain(m, s.terrain, scene.terrain);
   if (s.steps > 0) ApplyStairs(m, s.steps, scene.stairs);
   DataPtr d(mj_makeData(m));

@@ -4,12 +4,14 @@
 /// RunConfig. The one place that builds them, for every front end.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/state_map.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
@@ -30,6 +32,9 @@ struct PlanningStack {
   std::unique_ptr<Planner> planner;  ///< plan reset to the plant's initial controls
   /// planner.robust's M randomised planner models (empty when planner.robust.models is 1).
   std::vector<ModelPtr> rollout_models;
+  /// The plant's state layout to the planner model's (BuildPlanningStack with a plant; identity
+  /// unless the planner model simulates part of the world in fewer coordinates, state_map.h).
+  std::optional<StateMap> from_plant;
   /// Pointers to rollout_models, as MakePlanner takes them.
   std::vector<const mjModel*> rollout_model_ptrs() const { return ModelPointers(rollout_models); }
 };
@@ -43,8 +48,8 @@ std::unique_ptr<TaskProgram> MakeTaskProgram(const mjModel* model, const RunConf
 /// planner is elsewhere, e.g. the simulated robot node).
 ScoringTargets TaskScoring(const RunConfig& config);
 
-/// Loads the planner model, checks it against the plant's, builds task and planner. Throws
-/// ConfigError.
+/// Loads the planner model, maps the plant's state layout to it (from_plant), builds task and
+/// planner. Throws ConfigError.
 PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
                                  int max_horizon = 0);
 

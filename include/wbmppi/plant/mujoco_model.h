@@ -59,9 +59,12 @@ struct SolverConfig {
   ConeOption cone = ConeOption::kKeep;
   double impratio = 0;  ///< frictional-to-normal impedance ratio; 0 keeps the model's
   SolverOption solver = SolverOption::kKeep;
-  int iterations = 0;        ///< constraint solver iterations; 0 keeps the model's
-  double tolerance = 0;      ///< solver tolerance; 0 keeps the model's
-  bool frictionloss = true;  ///< false disables joint dry friction (mjDSBL_FRICTIONLOSS)
+  int iterations = 0;    ///< constraint solver iterations; 0 keeps the model's
+  double tolerance = 0;  ///< solver tolerance; 0 keeps the model's
+  /// false removes joint and tendon dry friction (zeroes dof_frictionloss and
+  /// tendon_frictionloss), except on a planar scene box's joints (body "box", scene.h), where it
+  /// stands for the box's floor contact
+  bool frictionloss = true;
   /// false starts each step's constraint solve from the unconstrained accelerations instead of
   /// also trying the last step's solution: mjDSBL_WARMSTART, which saves MuJoCo one evaluation
   bool warmstart = true;
@@ -124,8 +127,5 @@ std::string ObjectNames(const mjModel* m, mjtObj type, int n);
 
 /// Index of keyframe `name`; throws ConfigError naming the model if there is none.
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what);
-
-/// Throws ConfigError unless planner and plant models have the same joints, DoFs and actuators.
-void CheckCompatible(const mjModel* planner, const mjModel* plant);
 
 }  // namespace wbmppi

@@ -23,14 +23,16 @@ inline constexpr const char* kSceneBoxName = "box";
 /// floor excluded from the box's other contacts), so that its friction is exactly the config's.
 inline constexpr const char* kSceneBoxFloorPair = "box_floor";
 
-/// A box: static (climb) or free (push), named "box" in the MJCF.
+/// A box: static (climb), free (push) or planar (a push planner model), named "box" in the MJCF.
 struct BoxConfig {
   std::vector<double> size = {0.36, 0.36, 0.36};  ///< full extents x, y, z [m]
   std::vector<double> position = {1.0, 0.0};      ///< centre x, y [m]; it rests on the floor
   double yaw = 0.0;                               ///< [rad]
-  double mass = 3.5;                              ///< free boxes only [kg]
+  double mass = 3.5;                              ///< free and planar boxes only [kg]
   /// Sliding friction of the box-floor contact, exactly (an explicit contact pair, so MuJoCo's
-  /// rule of taking the larger of the two geoms' coefficients does not apply). Free boxes only.
+  /// rule of taking the larger of the two geoms' coefficients does not apply). Free boxes only; a
+  /// planar box gets it as dry friction on its joints: friction x weight [N] on each slide, and
+  /// that force at the base's mean lever arm [N m] on the hinge.
   double friction = 0.8;
   /// Sliding friction of the box geom itself, for its contacts with the robot (MuJoCo combines it
   /// with the robot geom's by taking the larger).
@@ -94,10 +96,15 @@ void Visit(V& v, SceneConfig& c) {
   v.Struct("stairs", c.stairs);
 }
 
+/// How the box moves: welded to the world (climb), free (push), or planar (a reduced planner
+/// model of a free box: slides along x and y and a hinge about z, its floor contact replaced by
+/// the joints' dry friction; state_map.h maps the plant's free box onto it).
+enum class BoxKind { kStatic, kFree, kPlanar };
+
 /// What a model contains of the scene placeholders.
 struct SceneContents {
   int box_body = -1;  ///< body "box", or -1
-  bool box_free = false;
+  BoxKind box_kind = BoxKind::kStatic;
   int terrain = -1;  ///< hfield "terrain", or -1
   int steps = 0;     ///< number of "stepI" geoms
 };

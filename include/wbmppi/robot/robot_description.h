@@ -85,8 +85,11 @@ struct RobotDescription {
   /// Motors: joint torque per unit of ctrl, gain * gear [N m]; servos: 0.
   std::vector<double> torque_per_ctrl;
   std::vector<LegDescription> legs;
-  /// A free body named `object` (e.g. the scene's box): qpos/qvel addresses, -1 if none.
+  /// A free body named `object` (e.g. the scene's box), or a planar one (slides along x and y
+  /// first: a reduced planner model's box, scene.h): qpos/qvel addresses, -1 if none.
   int object_qpos = -1, object_dof = -1;
+  /// Position coordinates the object's qpos and qvel start with: x, y, z (free) or x, y (planar).
+  int object_coords = 0;
 
   int joints() const { return static_cast<int>(joint.size()); }
   int feet() const { return static_cast<int>(legs.size()); }

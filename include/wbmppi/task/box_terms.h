@@ -12,13 +12,15 @@
 
 namespace wbmppi {
 
-/// Evaluates the box term set's residuals (TermSetOf(r) == TermSet::kBox) for a free body.
+/// Evaluates the box term set's residuals (TermSetOf(r) == TermSet::kBox) for a free body, or a
+/// planar one (scene.h's BoxKind::kPlanar).
 class BoxTerms {
  public:
-  /// Throws ConfigError if `body` is not a free body of the planner model.
+  /// Throws ConfigError if `body` is neither a free nor a planar body of the planner model.
   BoxTerms(const mjModel* model, const std::string& body, const std::array<double, 2>& target);
 
-  /// The box's free-joint qpos (position, quaternion) within a qpos vector of the planner model.
+  /// The box's qpos within a qpos vector of the planner model: its world x and y first (then, for
+  /// a free box, z and the quaternion; for a planar box, its yaw).
   const double* Pose(const double* qpos) const { return qpos + qpos_; }
   /// Yaw [rad] of the push direction box -> target for the box in qpos.
   double PushYaw(const double* qpos) const;
