@@ -3,15 +3,16 @@
 # within 0.3 m of its target. Then the box cost is dropped and the robot stands where it is.
 # Every field not given here keeps its default; the resolved config is saved with each run.
 model:
-  planner: ../models/go1/box_push_planner.xml
-  plant: ../models/go1/box_push_plant.xml
+  planner: ../models/go1/box_push_planar_planner.xml   # the box planar (x, y, yaw; floor contact as
+  plant: ../models/go1/box_push_plant.xml             # joint dry friction): docs/PERFORMANCE.md
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
-    - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box; box-floor is the scene's own pair
-  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): 278 M instructions
-    frictionloss: false   # per iteration against the model file's 414 M, both pushes 10/10 kept.
-    iterations: 3         # Newton 3 (model file: 4), no joint dry friction (the plant keeps its 0.2 N m),
-    jacobian: sparse      # sparse constraint Jacobian: the box's contacts touch only its own 6 of 24 dofs
+    - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box
+  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): 207 M instructions
+    solver: cg            # per iteration (Newton 3: 231 M; free box, Newton 3: 278 M; model file: 414 M),
+    iterations: 5         # 30/30 kept. CG 5 (model file: Newton 4), no joint dry friction (the plant
+    frictionloss: false   # keeps its 0.2 N m), sparse constraint Jacobian (dense: the same here)
+    jacobian: sparse
 scene:
   box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0,
        friction: 0.8, robot_friction: 0.1}  # box-floor 0.8 (what it was under the larger-of rule)
