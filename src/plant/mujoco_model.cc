@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
 
@@ -79,7 +80,7 @@ void ApplySolver(mjModel* m, const SolverConfig& s) {
   if (s.tolerance > 0) m->opt.tolerance = s.tolerance;
   if (!s.frictionloss) {
     // Every joint's dry friction but a planar scene box's, which stands for its floor contact.
-    const int box = mj_name2id(m, mjOBJ_BODY, "box");
+    const int box = mj_name2id(m, mjOBJ_BODY, kSceneBoxName);
     for (int i = 0; i < m->nv; ++i)
       if (box < 0 || m->jnt_bodyid[m->dof_jntid[i]] != box ||
           m->jnt_type[m->dof_jntid[i]] == mjJNT_FREE)

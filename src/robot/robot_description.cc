@@ -24,19 +24,6 @@ bool HasFreeJoint(const mjModel* m, int body) {
   return j >= 0 && m->jnt_type[j] == mjJNT_FREE;
 }
 
-// Slides along world x and y first, referenced at the origin (their qpos are world x and y).
-bool IsPlanar(const mjModel* m, int body) {
-  const int j = m->body_jntadr[body];
-  if (j < 0 || m->body_jntnum[body] < 2 || m->body_parentid[body] != 0) return false;
-  for (int k = 0; k < 2; ++k) {
-    const double* a = m->jnt_axis + 3 * (j + k);
-    if (m->jnt_type[j + k] != mjJNT_SLIDE || a[k] != 1 || m->qpos0[m->jnt_qposadr[j + k]] != 0 ||
-        m->body_pos[3 * body + k] != 0)
-      return false;
-  }
-  return true;
-}
-
 int FindRoot(const mjModel* m, const RobotConfig& c, const std::string& who) {
   if (c.root_body.empty()) {
     for (int j = 0; j < m->njnt; ++j)
@@ -180,12 +167,26 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
     r.legs.push_back(leg);
   }
   const int ob = object.empty() ? -1 : mj_name2id(m, mjOBJ_BODY, object.c_str());
-  if (ob >= 0 && ob != r.root_body && (HasFreeJoint(m, ob) || IsPlanar(m, ob))) {
+  const int coords = ob >= 0 && ob != r.root_body ? WorldPositionCoords(m, ob) : 0;
+  if (coords > 0) {
     r.object_qpos = m->jnt_qposadr[m->body_jntadr[ob]];
     r.object_dof = m->jnt_dofadr[m->body_jntadr[ob]];
-    r.object_coords = HasFreeJoint(m, ob) ? 3 : 2;
+    r.object_coords = coords;
   }
   return r;
+}
+
+int WorldPositionCoords(const mjModel* m, int body) {
+  if (HasFreeJoint(m, body)) return 3;
+  const int j = m->body_jntadr[body];
+  if (j < 0 || m->body_jntnum[body] < 2 || m->body_parentid[body] != 0) return 0;
+  for (int k = 0; k < 2; ++k) {
+    const double* a = m->jnt_axis + 3 * (j + k);
+    if (m->jnt_type[j + k] != mjJNT_SLIDE || a[k] != 1 || m->qpos0[m->jnt_qposadr[j + k]] != 0 ||
+        m->body_pos[3 * body + k] != 0)
+      return 0;
+  }
+  return 2;
 }
 
 }  // namespace wbmppi

@@ -3,26 +3,19 @@
 #include <cmath>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/robot/robot_description.h"
 
 namespace wbmppi {
 
 BoxTerms::BoxTerms(const mjModel* m, const std::string& body, const std::array<double, 2>& target)
     : target_(target) {
   const int box = mj_name2id(m, mjOBJ_BODY, body.c_str());
-  const int bj = box >= 0 ? m->body_jntadr[box] : -1;
-  // A planar box (scene.h): slides along x and y first, its origin and their references at
-  // x = y = 0, so that their qpos are the box's world x and y as a free joint's first two are.
-  auto slide = [&](int j, int axis) {
-    return j < bj + m->body_jntnum[box] && m->jnt_type[j] == mjJNT_SLIDE &&
-           std::abs(m->jnt_axis[3 * j + axis] - 1) < 1e-12 && m->qpos0[m->jnt_qposadr[j]] == 0;
-  };
-  const bool planar = bj >= 0 && slide(bj, 0) && slide(bj + 1, 1) && m->body_parentid[box] == 0 &&
-                      m->body_pos[3 * box] == 0 && m->body_pos[3 * box + 1] == 0;
-  if (bj < 0 || (m->jnt_type[bj] != mjJNT_FREE && !planar))
+  // A free box, or a planar one whose first two qpos are its world x and y as a free joint's are.
+  if (box < 0 || WorldPositionCoords(m, box) < 2)
     throw ConfigError("walk task: the box cost or a box phase needs a free body '" + body +
                       "' (or a planar one: slides along x and y first, at the world's origin) in "
                       "the planner model (field 'task.box_body')");
-  qpos_ = m->jnt_qposadr[bj];
+  qpos_ = m->jnt_qposadr[m->body_jntadr[box]];
 }
 
 double BoxTerms::PushYaw(const double* qpos) const {

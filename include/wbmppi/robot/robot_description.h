@@ -107,4 +107,9 @@ struct RobotDescription {
                                     const std::string& who, const std::string& object = "box");
 };
 
+/// How many of body `body`'s first qpos (and qvel) are its world position: 3 (x, y, z) for a free
+/// body, 2 (x, y) for a planar one (a child of the world at its origin whose first two joints slide
+/// along world x and y from references 0: scene.h's planar box), 0 otherwise.
+int WorldPositionCoords(const mjModel* m, int body);
+
 }  // namespace wbmppi
