@@ -80,7 +80,7 @@ wbmppi_module(plant
   DEPS wbmppi_run_config wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
 target_include_directories(wbmppi_plant PRIVATE ${ODE_INCLUDE_DIR})
 wbmppi_module(eval
-  SOURCES src/eval/run_log.cc src/eval/run_monitor.cc src/eval/run_summary.cc
+  SOURCES src/eval/run_log.cc src/eval/log_reader.cc src/eval/run_monitor.cc src/eval/run_summary.cc
           src/eval/planner_benchmark.cc
   DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
 wbmppi_module(loop
@@ -123,7 +123,7 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 wbmppi_module(render
   SOURCES src/render/offscreen_renderer.cc src/render/video_writer.cc src/render/run_video.cc
-  DEPS wbmppi_plant wbmppi_run_config PRIVATE_DEPS ${OSMESA_LIBRARY})
+  DEPS wbmppi_eval wbmppi_plant wbmppi_run_config PRIVATE_DEPS ${OSMESA_LIBRARY})
 
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc

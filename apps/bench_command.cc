@@ -3,11 +3,14 @@
 #include <vector>
 
 #include "commands.h"
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/log_reader.h"
 #include "wbmppi/eval/planner_benchmark.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/scene.h"
+#include "wbmppi/plant/state_map.h"
 #include "wbmppi/task/walk_task.h"
 
 namespace wbmppi::app {
@@ -24,12 +27,41 @@ WalkTaskConfig TrotTask(WalkTaskConfig task) {
   return task;
 }
 
+void PrintHeader() {
+  std::printf("%-19s %8s %7s %7s %5s %-7s %7s %9s %9s %9s %12s %12s %6s\n", "algorithm", "rollouts",
+              "samples", "horizon", "knots", "interp", "threads", "rate_hz", "p50_ms", "p99_ms",
+              "raw_steps/s", "plan_steps/s", "effic");
+}
+
 void PrintRow(const BenchmarkResult& r) {
   std::printf("%-19s %8d %7d %7d %5d %-7s %7d %9.1f %9.2f %9.2f %12.0f %12.0f %6.3f\n",
               r.algorithm.c_str(), r.rollouts, r.samples, r.horizon, r.knots,
               r.interpolation.c_str(), r.threads, r.rate_hz, r.iteration_ms_p50, r.iteration_ms_p99,
               r.raw_steps_per_s, r.planner_steps_per_s, r.efficiency);
   std::fflush(stdout);
+}
+
+// The planner's iterations from every `every`-th state of RUN_DIR/log.csv, a run of this config:
+// the log holds the plant's states, mapped to the planner model's layout (state_map.h).
+BenchmarkResult BenchOnStates(const BenchOptions& o, const RunConfig& config, const mjModel* model,
+                              const std::vector<const mjModel*>& robust) {
+  const ModelPtr plant =
+      LoadScene(config.model.plant, "plant", config.scene, KeyframeXml(config.model.keyframes));
+  const StateMap map(plant.get(), model);
+  const std::vector<LoggedState> rows = ReadLog(o.states + "/log.csv", plant.get());
+  if (rows.empty()) throw ConfigError("--states: '" + o.states + "/log.csv' has no rows");
+  std::vector<PlanningStart> starts;
+  for (std::size_t i = 0; i < rows.size(); i += o.every) {
+    PlanningStart s;
+    s.time = rows[i].time;
+    s.qpos.resize(model->nq);
+    s.qvel.resize(model->nv);
+    map.Map(rows[i].qpos.data(), rows[i].qvel.data(), s.qpos.data(), s.qvel.data());
+    starts.push_back(std::move(s));
+  }
+  const std::unique_ptr<TaskProgram> task = MakeTaskProgram(model, config, config.planner.horizon);
+  return MeasurePlannerOnStates(model, *task, config.planner, starts, rows.front().ctrl.data(),
+                                robust);
 }
 
 }  // namespace
@@ -40,6 +72,18 @@ int BenchCommand(const BenchOptions& o) {
   const WalkTaskConfig task_config = TrotTask(config.task);
   const std::vector<ModelPtr> robust = MakeRolloutModels(model.get(), config);
   const std::vector<const mjModel*> robust_ptrs = ModelPointers(robust);
+
+  if (!o.states.empty()) {
+    if (o.table) throw ConfigError("--states plans the config's planner only: leave out --table");
+    const BenchmarkResult r = BenchOnStates(o, config, model.get(), robust_ptrs);
+    if (o.json) {
+      std::printf("%s\n", ToJson(r).c_str());
+    } else {
+      PrintHeader();
+      PrintRow(r);
+    }
+    return 0;
+  }
 
   std::vector<MppiConfig> grid;
   if (o.table) {
@@ -55,10 +99,7 @@ int BenchCommand(const BenchOptions& o) {
   } else {
     grid.push_back(config.planner);
   }
-  if (!o.json)
-    std::printf("%-19s %8s %7s %7s %5s %-7s %7s %9s %9s %9s %12s %12s %6s\n", "algorithm",
-                "rollouts", "samples", "horizon", "knots", "interp", "threads", "rate_hz", "p50_ms",
-                "p99_ms", "raw_steps/s", "plan_steps/s", "effic");
+  if (!o.json) PrintHeader();
   for (const MppiConfig& c : grid) {
     WalkTask task(model.get(), task_config, c.horizon);
     const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations, 5, robust_ptrs);

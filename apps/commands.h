@@ -31,6 +31,10 @@ struct BenchOptions {
   int iterations = 200;
   bool table = false;
   bool json = false;
+  /// RUN_DIR of a run of this config: plan from the states of its log.csv instead of the
+  /// keyframe, with the config's whole task program ("" = the keyframe and the first trot phase).
+  std::string states;
+  int every = 1;  ///< with states: every `every`-th logged state
 };
 int BenchCommand(const BenchOptions& options);
 

@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--table", bench.table,
                       "N in {10, 30, 100} x T in {20, 40, 80} x threads {1, 2}");
   bench_cmd->add_flag("--json", bench.json, "one JSON object per configuration");
+  bench_cmd->add_option("--states", bench.states,
+                        "RUN_DIR of a run of this config: plan once from each state of its log "
+                        "(in order, the whole task) instead of the keyframe");
+  bench_cmd->add_option("--every", bench.every, "with --states: every K-th logged state");
 
   EvalOptions eval;
   CLI::App* eval_cmd = app.add_subcommand("eval", "K seeded trials in parallel processes");
@@ -133,6 +137,7 @@ int main(int argc, char** argv) {
       if (interpolation) bench.sets.push_back("planner.interpolation=" + *interpolation);
       if (threads) bench.sets.push_back("planner.threads=" + std::to_string(*threads));
       if (bench.iterations < 1) throw wbmppi::ConfigError("--iterations must be at least 1");
+      if (bench.every < 1) throw wbmppi::ConfigError("--every must be at least 1");
       return BenchCommand(bench);
     }
   } catch (const wbmppi::ConfigError& e) {  // bad config or model input

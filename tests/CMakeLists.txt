@@ -59,6 +59,7 @@ wbmppi_add_test(mujoco_plant_test LABELS unit SOURCES mujoco_plant_test.cc)
 wbmppi_add_test(perturbation_test LABELS unit SOURCES perturbation_test.cc)
 wbmppi_add_test(contact_pairs_test LABELS unit SOURCES contact_pairs_test.cc)
 wbmppi_add_test(state_map_test LABELS unit SOURCES state_map_test.cc alloc_counter.cc)
+wbmppi_add_test(log_reader_test LABELS unit SOURCES log_reader_test.cc)
 wbmppi_add_test(state_predictor_test LABELS unit SOURCES state_predictor_test.cc test_models.cc)
 
 # Install into a temporary prefix, build examples/cpp against the installed package, run it and the

@@ -59,6 +59,13 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   const Result io = RunCli("run " + kWalk + " --duration 0.1 --out /proc/wbmppi_no_such_dir/x");
   EXPECT_EQ(io.code, 3) << io.output;
   EXPECT_NE(io.output.find("/proc/wbmppi_no_such_dir/x"), std::string::npos) << io.output;
+  // bench --states: a missing log is an I/O error naming it; --every must be positive.
+  const Result states = RunCli("bench --config " + kWalk + " --states /nonexistent_run_dir");
+  EXPECT_EQ(states.code, 3) << states.output;
+  EXPECT_NE(states.output.find("/nonexistent_run_dir/log.csv"), std::string::npos) << states.output;
+  const Result every = RunCli("bench --config " + kWalk + " --states /tmp --every 0");
+  EXPECT_EQ(every.code, 2) << every.output;
+  EXPECT_NE(every.output.find("--every"), std::string::npos) << every.output;
   EXPECT_NE(RunCli("").code, 0);
   EXPECT_NE(RunCli("run").code, 0);
   EXPECT_NE(RunCli("fly " + kWalk).code, 0);

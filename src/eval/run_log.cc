@@ -38,17 +38,22 @@ std::vector<std::string> JointColumns(const mjModel* m, bool velocity) {
 
 }  // namespace
 
+std::vector<std::string> LogStateColumns(const mjModel* m) {
+  std::vector<std::string> cols = JointColumns(m, false);
+  for (auto& c : JointColumns(m, true)) cols.push_back(std::move(c));
+  for (int i = 0; i < m->nu; ++i) {
+    const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
+    cols.push_back(std::string("u_") + (n ? n : std::to_string(i).c_str()));
+  }
+  return cols;
+}
+
 RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate, bool applied)
     : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate), applied_(applied) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw IoError("cannot open log file '" + path + "' for writing");
   header_ = "time,phase,goal_x,goal_y,goal_z";
-  for (const auto& c : JointColumns(m, false)) header_ += "," + c;
-  for (const auto& c : JointColumns(m, true)) header_ += "," + c;
-  for (int i = 0; i < m->nu; ++i) {
-    const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
-    header_ += std::string(",u_") + (n ? n : std::to_string(i).c_str());
-  }
+  for (const auto& c : LogStateColumns(m)) header_ += "," + c;
   header_ += ",cost_nominal,cost_best,planning_ms";
   if (estimate_) header_ += ",est_x,est_y,est_z,est_qw,est_qx,est_qy,est_qz,est_vx,est_vy,est_vz";
   if (applied_)

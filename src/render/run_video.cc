@@ -14,40 +14,6 @@
 
 namespace wbmppi {
 
-LogParser::LogParser(const std::string& header, int nq) : nq_(nq) {
-  std::stringstream ss(header);
-  std::string col;
-  std::vector<std::string> cols;
-  while (std::getline(ss, col, ',')) cols.push_back(col);
-  columns_ = static_cast<int>(cols.size());
-  if (cols.size() < 5 || cols[0] != "time" || cols[1] != "phase" || cols[2] != "goal_x")
-    throw ConfigError("log: header does not start with time,phase,goal_x,goal_y,goal_z");
-  qpos_col_ = 5;
-  if (columns_ < qpos_col_ + nq) throw ConfigError("log: fewer columns than the model's qpos");
-}
-
-bool LogParser::Parse(const std::string& line, LoggedState* out) const {
-  const char* p = line.c_str();
-  char* end = nullptr;
-  std::vector<double>& q = out->qpos;
-  q.resize(nq_);
-  for (int c = 0; c < qpos_col_ + nq_; ++c) {
-    const double v = std::strtod(p, &end);
-    if (end == p) return false;
-    if (c == 0)
-      out->time = v;
-    else if (c == 1)
-      out->phase = static_cast<int>(v);
-    else if (c < 5)
-      out->goal[c - 2] = v;
-    else
-      q[c - qpos_col_] = v;
-    p = end;
-    if (*p == ',') ++p;
-  }
-  return true;
-}
-
 FrameMaker::FrameMaker(const RunConfig& config, const std::string& mp4, const std::string& hashes)
     : config_(config) {
   model_ =
@@ -145,7 +111,7 @@ void VideoRecorder::Loop(RunConfig config, std::string header, std::string mp4,
   }
   try {
     FrameMaker maker(config, mp4, hashes);
-    const LogParser parser(header, maker.model()->nq);
+    const LogParser parser(header, maker.model());
     LoggedState s;
     for (;;) {
       std::string line;
@@ -174,7 +140,7 @@ long RenderRun(const std::string& run_dir, const std::string& mp4, const std::st
   std::string header, line;
   std::getline(in, header);
   FrameMaker maker(config, mp4, hashes);
-  const LogParser parser(header, maker.model()->nq);
+  const LogParser parser(header, maker.model());
   LoggedState s;
   while (std::getline(in, line))
     if (parser.Parse(line, &s)) maker.Add(s);

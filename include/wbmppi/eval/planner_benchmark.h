@@ -5,16 +5,19 @@
 #include <mujoco/mujoco.h>
 
 #include <string>
+#include <vector>
 
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/task/task.h"
+#include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
 
 struct BenchmarkResult {
   std::string algorithm;  ///< planner.algorithm
   int samples = 0, horizon = 0, knots = 0, threads = 0;
-  int rollouts = 0;  ///< rollouts per planning iteration (samples x refinements)
+  int rollouts = 0;    ///< rollouts per planning iteration (samples x refinements)
+  int iterations = 0;  ///< measured planning iterations
   std::string interpolation;
   double rate_hz = 0;              ///< 1 / median planning iteration time
   double iteration_ms_p50 = 0;     ///< planning iteration, median [ms]
@@ -33,6 +36,24 @@ struct BenchmarkResult {
 BenchmarkResult MeasurePlanner(const mjModel* model, Task& task, const MppiConfig& config,
                                int iterations, int warmup = 5,
                                const std::vector<const mjModel*>& rollout_models = {});
+
+/// A planning start in the planner model's layout.
+struct PlanningStart {
+  double time = 0;           ///< [s]
+  std::vector<double> qpos;  ///< planner nq
+  std::vector<double> qvel;  ///< planner nv
+};
+
+/// As MeasurePlanner, but from the states of a run (e.g. its log, `wbmppi bench --states`):
+/// iteration i lets the task program observe starts[i] (its goal phases advance as in the run)
+/// and plans from it, each start once, in order, none unmeasured. The plan starts from `ctrl0`
+/// (nu) at the first start's time. Throws std::invalid_argument for no starts or a start whose
+/// size is not the model's.
+BenchmarkResult MeasurePlannerOnStates(const mjModel* model, TaskProgram& task,
+                                       const MppiConfig& config,
+                                       const std::vector<PlanningStart>& starts,
+                                       const double* ctrl0,
+                                       const std::vector<const mjModel*>& rollout_models = {});
 
 /// One JSON object (a single line) with every field of the result.
 std::string ToJson(const BenchmarkResult& result);

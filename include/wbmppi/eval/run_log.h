@@ -29,6 +29,10 @@ struct LogRow {
   const double* applied = nullptr;
 };
 
+/// The names of the state columns of a log of this model, in order: qpos by joint, qvel by joint,
+/// ctrl by actuator (they follow time, phase, goal_x, goal_y, goal_z).
+std::vector<std::string> LogStateColumns(const mjModel* model);
+
 /// CSV with a header naming every column (time, phase, goal, qpos by joint, qvel by joint, ctrl by
 /// actuator, costs, planning time). Each row is flushed, so a crash or Ctrl-C loses nothing
 /// written.

@@ -16,31 +16,12 @@
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/log_reader.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/render/offscreen_renderer.h"
 #include "wbmppi/render/video_writer.h"
 
 namespace wbmppi {
-
-/// One logged state.
-struct LoggedState {
-  double time = 0;
-  int phase = 0;
-  std::array<double, 3> goal{};
-  std::vector<double> qpos;
-};
-
-/// Reads log.csv rows by the header's column names.
-class LogParser {
- public:
-  /// Throws ConfigError if the header lacks time, goal or the model's qpos columns.
-  LogParser(const std::string& header, int nq);
-  /// False for a malformed line.
-  bool Parse(const std::string& line, LoggedState* out) const;
-
- private:
-  int nq_, qpos_col_ = -1, columns_ = 0;
-};
 
 /// Turns a time-ordered sequence of logged states into video frames: frame k (time t0 + k/fps)
 /// shows the latest state logged at or before that time, with the goal and waypoints marked.
