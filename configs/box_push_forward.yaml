@@ -8,11 +8,11 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box
-  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): 207 M instructions
-    solver: cg            # per iteration (Newton 3: 231 M; free box, Newton 3: 278 M; model file: 414 M),
-    iterations: 5         # 30/30 kept. CG 5 (model file: Newton 4), no joint dry friction (the plant
-    frictionloss: false   # keeps its 0.2 N m), sparse constraint Jacobian (dense: the same here)
-    jacobian: sparse
+  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): PGS 5 with a
+    solver: pgs           # dense Jacobian plans 21 % faster than CG 5 sparse (wall clock; it has only 4 %
+    iterations: 5         # fewer instructions), 30/30 kept. Model file: Newton 4. No joint dry friction
+    frictionloss: false   # (the plant keeps its 0.2 N m)
+    jacobian: dense
 scene:
   box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0,
        friction: 0.8, robot_friction: 0.1}  # box-floor 0.8 (what it was under the larger-of rule)
