@@ -8,10 +8,11 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world, box]}   # every robot geom against the ground and the box; box-floor is the scene's own pair
-  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): 278 M instructions
-    frictionloss: false   # per iteration against the model file's 414 M, both pushes 10/10 kept.
-    iterations: 3         # Newton 3 (model file: 4), no joint dry friction (the plant keeps its 0.2 N m),
-    jacobian: sparse      # sparse constraint Jacobian: the box's contacts touch only its own 6 of 24 dofs
+  planner_solver:         # planner fidelity trade (docs/PERFORMANCE.md, the fidelity ladder): PGS 5 with a
+    solver: pgs           # dense Jacobian plans 19 % faster than Newton 3 sparse (wall clock), 29/30 as
+    iterations: 5         # Newton 3 over seeds 1-30. Model file: Newton 4. No joint dry friction (the
+    frictionloss: false   # plant keeps its 0.2 N m)
+    jacobian: dense
 scene:
   box: {size: [0.36, 0.36, 0.36], mass: 3.5, position: [1.0, 0.0], yaw: 0.0,
        friction: 0.8, robot_friction: 0.1}  # box-floor 0.8 (what it was under the larger-of rule)
