@@ -13,13 +13,19 @@ ModelPtr Load(const std::string& scene) {
   return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/" + scene + "_planner.xml", scene);
 }
 
-TEST(SceneTest, FreeBoxTakesSizeMassInertiaAndPose) {
-  ModelPtr m = Load("box_push");
+// A box of this size, 2 kg, at (1.2, -0.5) turned by 0.3 rad: not the shipped layout.
+SceneConfig MovedBox(double a, double b, double c) {
   SceneConfig s;
-  s.box.size = {0.4, 0.3, 0.2};
+  s.box.size = {a, b, c};
   s.box.mass = 2.0;
   s.box.position = {1.2, -0.5};
   s.box.yaw = 0.3;
+  return s;
+}
+
+TEST(SceneTest, FreeBoxTakesSizeMassInertiaAndPose) {
+  ModelPtr m = Load("box_push");
+  SceneConfig s = MovedBox(0.4, 0.3, 0.2);
   s.box.robot_friction = 0.05;
   ApplyScene(m.get(), s);
   const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
@@ -80,11 +86,7 @@ TEST(SceneTest, BoxFrictionIsTheBoxFloorFrictionExactly) {
 
 TEST(SceneTest, PlanarBoxTakesPoseMassAndItsFloorFrictionOnItsJoints) {
   ModelPtr m = Load("box_push_planar");
-  SceneConfig s;
-  s.box.size = {0.4, 0.4, 0.2};
-  s.box.mass = 2.0;
-  s.box.position = {1.2, -0.5};
-  s.box.yaw = 0.3;
+  SceneConfig s = MovedBox(0.4, 0.4, 0.2);
   s.box.friction = 0.6;
   ApplyScene(m.get(), s);
   EXPECT_EQ(FindSceneContents(m.get()).box_kind, BoxKind::kPlanar);
