@@ -285,6 +285,7 @@ int ViewCommand(const ViewOptions& o) {
       ++next_event;
     }
     if (o.duration > 0 && wall >= o.duration) break;
+    session.Check();  // an error on the plant or planner thread ends the viewer with its code
     draw();
     glfwSwapBuffers(window);
     glfwPollEvents();

@@ -100,30 +100,25 @@ TEST(PlannerThreadTest, PublishesExactlyThePlanThePlannerComputesFromTheNewestSt
   EXPECT_EQ(p.cost_nominal, expected.cost_nominal);
 }
 
-TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyAndWalksTowardTheGoal) {
-  // 4 s of wall-clock time: 0.3 s standing, then trotting at 0.4 m/s toward (1, 0), with the
-  // planner on one thread beside the plant thread. A plant that never received the planner's
-  // plans would hold the start pose 1 m from the goal; 0.3 m of progress needs working plans.
+TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyOnTheWallClock) {
+  // 4 s on the wall clock with the planner on one thread beside the plant thread. Only what holds
+  // however busy the machine is, is asserted here (how far the walk gets depends on how many plans
+  // reach the robot; the walk's goal is asserted in lock step, walk_closed_loop_test): plans cross
+  // over, the plant keeps its clock, the run is scored over its whole duration.
   RunConfig config =
       LoadRunConfig(kWalk, {"run.duration_s=4", "planner.threads=1", "run.realtime=true"});
   RealtimeRunner runner(config);
   const RunSummary s = runner.Run();
   ASSERT_TRUE(s.realtime.has_value());
-  EXPECT_GE(s.iterations, 1);
+  // One iteration takes ~15 ms on one core here; 10 in 4 s leaves a factor of 25 for load and
+  // sanitizer builds.
+  EXPECT_GE(s.iterations, 10);
   EXPECT_GT(s.realtime->latency_ms_p50, 0.0);
-  EXPECT_LE(s.realtime->overruns, s.iterations);
   EXPECT_NEAR(s.sim_time_s, 4.0, 0.02);
-  EXPECT_FALSE(s.fell);
-  // How far the walk gets depends on how many plans reach the robot, so progress is checked only
-  // where the planner ran at a rate that is known to make it. Measured with this run beside 2 and
-  // 3 busy processes on 2 cores (seeds 1-4): 37.5-42.5 Hz ended 0.19-0.40 m from the goal, 26-35 Hz
-  // 0.55-0.95 m; unloaded (~72 Hz) 0.2-0.35 m after only 2.5 s. A slower machine or build (TSan,
-  // ~10x slower) checks the hand-over and the rest only.
-  if (s.realtime->achieved_rate_hz >= 40) {
-    EXPECT_LT(s.final_position_error_m, 0.7) << s.realtime->achieved_rate_hz << " Hz";
-  } else {
-    std::printf("planner at %.1f Hz (< 40): progress not checked\n", s.realtime->achieved_rate_hz);
-  }
+  // The plant thread's step costs ~0.1 ms of its 2 ms: it keeps the wall clock within a factor
+  // of 2 even with every core busy (a plant that fell behind would catch up, never run ahead).
+  EXPECT_GT(s.realtime->realtime_factor, 0.5);
+  EXPECT_LE(s.realtime->realtime_factor, 1.01);
 }
 
 TEST(RealtimeRunnerTest, EstimatorInTheLoopPlansFromTheEstimate) {

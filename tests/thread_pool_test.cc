@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <future>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -70,6 +72,55 @@ TEST(ThreadPoolTest, WorkersRunConcurrently) {
   };
   WithinDeadline("ParallelFor(2)", [&] { pool.ParallelFor(2, body); });
   EXPECT_EQ(arrived.load(), 2);
+}
+
+TEST(ThreadPoolTest, AThrowingBodyOnAWorkerIsRethrownOnTheCaller) {
+  // Index 5 throws on whichever worker draws it (a helper thread for most draws: the caller is
+  // one of 3). The caller gets the exception once every worker has left the body; the pool then
+  // runs the next job normally.
+  ThreadPool pool(3);
+  std::atomic<int> calls{0};
+  auto throwing = [&](int, int i) {
+    calls.fetch_add(1);
+    std::this_thread::sleep_for(std::chrono::microseconds(200));  // spread indices over workers
+    if (i == 5) throw std::runtime_error("sample 5 failed");
+  };
+  std::string message;
+  WithinDeadline("throwing ParallelFor", [&] {
+    try {
+      pool.ParallelFor(1000, throwing);
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+  });
+  EXPECT_EQ(message, "sample 5 failed");
+  EXPECT_LT(calls.load(), 1000);  // the loop ended early: no index is handed out after the throw
+  std::vector<std::atomic<int>> hits(50);
+  auto body = [&](int, int i) { hits[i].fetch_add(1); };
+  WithinDeadline("ParallelFor after a throw", [&] { pool.ParallelFor(50, body); });
+  for (auto& h : hits) EXPECT_EQ(h.load(), 1);
+}
+
+TEST(ThreadPoolDeathTest, AWorkerErrorExitsWithTheInternalErrorCodeNotStdTerminate) {
+  // What the wbmppi command does with an error that is neither a config nor an I/O error: exit 1
+  // with "internal error". Before pool tasks captured their errors, this child died of SIGABRT
+  // (std::terminate on the worker thread).
+  auto child = [] {
+    ThreadPool pool(2);
+    auto body = [](int worker, int) {
+      if (worker == 1) throw std::runtime_error("a worker failed");
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    };
+    try {
+      for (int k = 0; k < 100; ++k) pool.ParallelFor(64, body);  // some job reaches worker 1
+      std::fprintf(stderr, "worker 1 never ran\n");
+      std::exit(0);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "internal error: %s\n", e.what());
+      std::exit(1);
+    }
+  };
+  EXPECT_EXIT(child(), ::testing::ExitedWithCode(1), "internal error: a worker failed");
 }
 
 }  // namespace

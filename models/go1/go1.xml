@@ -1,4 +1,5 @@
-<!-- Unitree Go1, written for wbmppi from published numbers (docs FACTS F1).
+<!-- Unitree Go1, written for wbmppi from published numbers: Unitree's masses, link lengths and joint
+     limits, the PD gains of the paper's code; every value is in this file.
      Primitive collision geometry only; actuators are joint-position servos.
      PD: kp 55 N*m/rad from the position actuators, kd 3 N*m*s/rad as joint damping
      (MuJoCo integrates joint damping implicitly, which keeps dt = 0.01 s stable).

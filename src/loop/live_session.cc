@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <string>
 
 #include "wbmppi/config/config_error.h"
-#include "wbmppi/loop/observation_delay.h"
-#include "wbmppi/loop/pacer.h"
-#include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/plant/scene.h"
 
 namespace wbmppi {
@@ -26,22 +24,15 @@ std::string AlgorithmName(PlannerAlgorithm a) {
 LiveSession::LiveSession(const RunConfig& config)
     : config_(config),
       planner_config_(config.planner),
-      plant_(config),
-      stack_(BuildPlanningStack(config, plant_, kMaxHorizon)) {
-  if (config.estimator.enabled)
-    throw ConfigError("field 'estimator.enabled': the viewer plans from the plant's state");
-  const mjData* d = plant_.data();
-  const mjModel* m = plant_.model();
+      loop_(config, LoopSettings{LoopClock::kWallClock, 0.05, false, kMaxHorizon}),
+      stack_(loop_.stack()),
+      planner_thread_(*loop_.planner_thread()) {
+  const mjData* d = loop_.plant().data();
+  const mjModel* m = loop_.plant().model();
   planner_config_.sigma = stack_.planner->noise_scale();
-  MappedState mapped(*stack_.from_plant);  // the planner model's layout
-  mapped.Set(d->qpos, d->qvel);
-  StateSample initial;
-  initial.time = d->time;
-  initial.qpos.assign(mapped.qpos(), mapped.qpos() + stack_.model->nq);
-  initial.qvel.assign(mapped.qvel(), mapped.qvel() + stack_.model->nv);
-  planner_thread_ = std::make_unique<PlannerThread>(*stack_.planner, *stack_.task,
-                                                    config.planner.rate_hz, initial);
-  planner_thread_->set_between_iterations([this] { BetweenIterations(); });
+  planner_thread_.set_between_iterations([this] { BetweenIterations(); });
+  // Snapshots at 100 Hz: plenty for drawing.
+  snapshot_every_ = std::max(1, static_cast<int>(std::lround(0.01 / loop_.plant().timestep())));
   snapshot_.qpos.assign(d->qpos, d->qpos + m->nq);
   snapshot_.qvel.assign(d->qvel, d->qvel + m->nv);
   snapshot_.phases = stack_.task->goals().size();
@@ -52,33 +43,49 @@ LiveSession::LiveSession(const RunConfig& config)
     snapshot_.weights.push_back(stack_.task->cost_weight(static_cast<int>(i)));
 }
 
-LiveSession::~LiveSession() { Stop(); }
+LiveSession::~LiveSession() {
+  try {
+    Stop();
+  } catch (const std::exception&) {  // Stop() or Check() is where an error is reported
+  }
+}
 
 void LiveSession::Start() {
   if (plant_thread_.joinable()) return;
   done_ = false;
-  planner_thread_->Start();
-  plant_thread_ = std::thread([this] { PlantLoop(); });
+  plant_thread_ = std::thread([this] {
+    try {
+      LoopHooks hooks;
+      hooks.run_step = [this] { return RunStep(); };
+      hooks.after_step = [this](const mjData* d, const PlanSample& p) { AfterStep(d, p); };
+      loop_.Run(nullptr, nullptr, &done_, hooks);  // rethrows the planner thread's error
+    } catch (...) {
+      error_ = std::current_exception();
+      failed_.store(true, std::memory_order_release);
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    applied_cv_.notify_all();
+  });
 }
 
 void LiveSession::Stop() {
   done_ = true;
   if (plant_thread_.joinable()) plant_thread_.join();
-  try {
-    planner_thread_->Stop();
-  } catch (const std::exception& e) {
-    Reject(std::string("planner thread stopped: ") + e.what());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    applied_ = queued_;
+    applied_cv_.notify_all();
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  applied_ = queued_;
-  applied_cv_.notify_all();
+  if (error_) {
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    std::rethrow_exception(e);
+  }
 }
 
 void LiveSession::Check() {
-  if (!planner_thread_->failed()) return;
-  done_ = true;
-  if (plant_thread_.joinable()) plant_thread_.join();
-  planner_thread_->Stop();  // rethrows
+  if (!failed_.load(std::memory_order_acquire) && !planner_thread_.failed()) return;
+  Stop();  // rethrows
 }
 
 void LiveSession::Reject(const std::string& why) {
@@ -96,7 +103,9 @@ void LiveSession::Queue(std::function<void()> command) {
 void LiveSession::WaitApplied() {
   std::unique_lock<std::mutex> lock(mutex_);
   const long target = queued_;
-  applied_cv_.wait(lock, [&] { return applied_ >= target || done_ || planner_thread_->failed(); });
+  applied_cv_.wait(lock, [&] {
+    return applied_ >= target || done_ || failed_.load() || planner_thread_.failed();
+  });
 }
 
 void LiveSession::MoveGoal(double dx, double dy) {
@@ -206,7 +215,7 @@ void LiveSession::Rebuild(MppiConfig c) {
     return Reject(e.what());
   }
   next->AdoptPlan(stack_.planner->plan());
-  planner_thread_->set_planner(*next);
+  planner_thread_.set_planner(*next);
   stack_.planner = std::move(next);
   planner_config_ = c;
 }
@@ -223,7 +232,8 @@ void LiveSession::StepOnce() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (paused_)
     steps_to_run_ += std::max(
-        1, static_cast<int>(std::lround(1.0 / (config_.planner.rate_hz * plant_.timestep()))));
+        1,
+        static_cast<int>(std::lround(1.0 / (config_.planner.rate_hz * loop_.plant().timestep()))));
 }
 
 LiveSnapshot LiveSession::Snapshot() const {
@@ -245,7 +255,7 @@ void LiveSession::BetweenIterations() {
   const Planner& planner = *stack_.planner;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    snapshot_.goal = stack_.task->Goal(planner_thread_->states().front().qpos.data());
+    snapshot_.goal = stack_.task->Goal(planner_thread_.states().front().qpos.data());
     snapshot_.phase = stack_.task->goals().index();
     snapshot_.lambda = planner.temperature();
     snapshot_.sigma0 = planner.noise_scale().empty() ? 0 : planner.noise_scale()[0];
@@ -256,7 +266,7 @@ void LiveSession::BetweenIterations() {
     for (std::size_t i = 0; i < snapshot_.weights.size(); ++i)
       snapshot_.weights[i] = stack_.task->cost_weight(static_cast<int>(i));
     snapshot_.planning_hz = static_cast<double>(recent_.size());
-    snapshot_.iterations = planner_thread_->iterations();
+    snapshot_.iterations = planner_thread_.iterations();
     snapshot_.cost_nominal = planner.iteration() > 0 ? planner.nominal_cost() : 0;
     applied_ += n;
     snapshot_.commands_applied = applied_;
@@ -264,51 +274,23 @@ void LiveSession::BetweenIterations() {
   if (n) applied_cv_.notify_all();
 }
 
-void LiveSession::PlantLoop() {
-  const mjModel* m = plant_.model();
-  const mjData* d = plant_.data();
-  const double dt = plant_.timestep();
-  // A stalled loop (a paused process, a slow frame) restarts its schedule instead of racing.
-  WallClock clock(dt, 0.05);
-  long step = 0, tick = 0;
-  // The planner sees the plant's state plant.perturb.state_delay_s late.
-  const int delay = plant_.state_delay_steps();
-  ObservationDelay observed(delay, m->nq, m->nv, d->qpos, d->qvel);
-  MappedState mapped(*stack_.from_plant);  // the planner model's layout
-  const int nq = stack_.model->nq, nv = stack_.model->nv;
-  while (!done_) {
-    bool run = true;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (paused_) {
-        run = steps_to_run_ > 0;
-        if (run) --steps_to_run_;
-      }
-      snapshot_.paused = paused_;
-    }
-    if (run) {
-      TripleBuffer<PlanSample>& plans = planner_thread_->plans();
-      plans.Fetch();
-      plant_.Step(plans.front().plan);
-      TripleBuffer<StateSample>& states = planner_thread_->states();
-      StateSample& x = states.back();
-      x.time = d->time;
-      if (delay) observed.Push(d->qpos, d->qvel);
-      mapped.Set(delay ? observed.qpos() : d->qpos, delay ? observed.qvel() : d->qvel);
-      std::copy(mapped.qpos(), mapped.qpos() + nq, x.qpos.begin());
-      std::copy(mapped.qvel(), mapped.qvel() + nv, x.qvel.begin());
-      states.Publish();
-      if (++step % 5 == 0) {  // 100 Hz is plenty for drawing
-        std::lock_guard<std::mutex> lock(mutex_);
-        snapshot_.time = d->time;
-        snapshot_.plan_knots = plans.front().plan.knots();
-        snapshot_.plan_span_s = plans.front().plan.basis().times().back();
-        std::copy(d->qpos, d->qpos + m->nq, snapshot_.qpos.begin());
-        std::copy(d->qvel, d->qvel + m->nv, snapshot_.qvel.begin());
-      }
-    }
-    clock.WaitForStep(++tick);
-  }
+bool LiveSession::RunStep() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  snapshot_.paused = paused_;
+  if (!paused_) return true;
+  if (steps_to_run_ == 0) return false;
+  --steps_to_run_;
+  return true;
+}
+
+void LiveSession::AfterStep(const mjData* d, const PlanSample& p) {
+  if (++steps_ % snapshot_every_ != 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  snapshot_.time = d->time;
+  snapshot_.plan_knots = p.plan.knots();
+  snapshot_.plan_span_s = p.plan.basis().times().back();
+  std::copy(d->qpos, d->qpos + snapshot_.qpos.size(), snapshot_.qpos.begin());
+  std::copy(d->qvel, d->qvel + snapshot_.qvel.size(), snapshot_.qvel.begin());
 }
 
 }  // namespace wbmppi

@@ -87,6 +87,7 @@ void PlannerThread::Loop() {
     }
     const Clock::time_point b = Clock::now();
     out.epoch = planned_epoch;
+    out.state_time = x.time;
     out.planning_ms = std::chrono::duration<double, std::milli>(b - a).count();
     plans_.Publish();
     iterations_.fetch_add(1, std::memory_order_relaxed);

@@ -19,15 +19,21 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::Drain(int worker) {
-  for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < count_;
-       i = next_.fetch_add(1, std::memory_order_relaxed)) {
-    fn_(ctx_, worker, i);
+  try {
+    for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < count_;
+         i = next_.fetch_add(1, std::memory_order_relaxed)) {
+      fn_(ctx_, worker, i);
+    }
+  } catch (...) {
+    next_.store(count_, std::memory_order_relaxed);  // hand out no further index
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = std::current_exception();
   }
 }
 
 void ThreadPool::Run(int count, Fn fn, void* ctx) {
   if (size_ == 1) {
-    for (int i = 0; i < count; ++i) fn(ctx, 0, i);
+    for (int i = 0; i < count; ++i) fn(ctx, 0, i);  // an exception goes straight to the caller
     return;
   }
   {
@@ -43,6 +49,12 @@ void ThreadPool::Run(int count, Fn fn, void* ctx) {
   Drain(0);
   std::unique_lock<std::mutex> lock(mutex_);
   done_cv_.wait(lock, [this] { return busy_ == 0; });
+  if (error_) {
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    lock.unlock();
+    std::rethrow_exception(e);
+  }
 }
 
 void ThreadPool::WorkerLoop(int worker) {

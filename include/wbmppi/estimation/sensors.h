@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Simulated robot sensors read off the plant: mocap, IMU, joint encoders, foot contact (SPEC S7).
+/// Simulated robot sensors read off the plant: mocap, IMU, joint encoders, foot contact.
 
 #include <mujoco/mujoco.h>
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Full-state estimator: an error-state EKF on trunk position, velocity, attitude and gyro bias,
-/// fusing IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper SS
-/// III-C, S7).
+/// fusing IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper
+/// section III-C).
 
 #include <mujoco/mujoco.h>
 

@@ -29,6 +29,9 @@ struct PlanSample {
   Plan plan;
   long epoch = 0;       ///< the epoch of the state it was planned from
   long iteration = -1;  ///< planner iteration index (-1: the initial plan)
+  /// Time [s] of the state it was planned from (before any prediction ahead; the initial plan:
+  /// the run's start).
+  double state_time = 0;
   int phase = 0;        ///< active goal phase
   int completed = 0;    ///< goal phases completed
   std::array<double, 3> goal{};

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// The real-time loop behind `wbmppi view`, with live commands: goal moves, phase jumps, pause and
-/// step, cost weights, lambda, sigma, samples and horizon. Knows no GUI: a viewer (or a test)
+/// step, cost weights, lambda, sigma, samples and horizon. A front end of the loop core
+/// (closed_loop.h) on the wall clock, unbounded, so it has what every loop has (delay
+/// compensation, the estimator, observation delay, pushes). Knows no GUI: a viewer (or a test)
 /// calls the commands and reads snapshots; the planner knows nothing of either.
 
 #include <array>
@@ -9,6 +11,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -17,9 +20,7 @@
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
-#include "wbmppi/loop/planner_thread.h"
-#include "wbmppi/loop/planning_stack.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/loop/closed_loop.h"
 
 namespace wbmppi {
 
@@ -50,7 +51,8 @@ class LiveSession {
  public:
   static constexpr int kMaxHorizon = 200;  ///< horizon limit for live changes [steps]
 
-  /// Builds plant, task and planner (estimator not supported). Throws ConfigError. Every live
+  /// Builds plant, task and planner (and the estimator with estimator.enabled). Throws
+  /// ConfigError. Every live
   /// change is validated before it is applied: an invalid one (a horizon or sample count out of
   /// range, knots the interpolation cannot use, a non-positive factor) changes nothing and sets
   /// LiveSnapshot::message.
@@ -59,6 +61,7 @@ class LiveSession {
 
   /// Starts the plant thread (wall clock) and the planner thread.
   void Start();
+  /// Stops both threads; rethrows an error raised on either (once).
   void Stop();
 
   // Commands: thread-safe, queued, applied by the planner thread before its next iteration.
@@ -82,22 +85,24 @@ class LiveSession {
   LiveSnapshot Snapshot() const;
   /// Blocks until every command queued before the call has been applied (for tests and scripts).
   void WaitApplied();
-  /// Stops the session's threads and rethrows an error raised on the planner thread, if any.
+  /// If either thread stopped on an error: stops the session and rethrows it. Else nothing.
   void Check();
 
  private:
   void Queue(std::function<void()> command);
-  void PlannerLoop();
-  void PlantLoop();
+  bool RunStep();                                        // plant thread: false while paused
+  void AfterStep(const mjData* d, const PlanSample& p);  // plant thread: the snapshot
   void Rebuild(MppiConfig config);
   void BetweenIterations();
   void Reject(const std::string& why);
 
   RunConfig config_;
   MppiConfig planner_config_;  // the live planner's settings (sigma per actuator)
-  MujocoPlant plant_;
-  PlanningStack stack_;
-  std::unique_ptr<PlannerThread> planner_thread_;
+  ClosedLoop loop_;
+  PlanningStack& stack_;           // loop_'s
+  PlannerThread& planner_thread_;  // loop_'s
+  int snapshot_every_ = 1;         // plant steps between snapshots (100 Hz)
+  long steps_ = 0;                 // plant thread only
 
   mutable std::mutex mutex_;  // commands, snapshot, pause
   std::condition_variable applied_cv_;
@@ -107,6 +112,8 @@ class LiveSession {
   bool paused_ = false;
   int steps_to_run_ = 0;  // while paused
   std::atomic<bool> done_{false};
+  std::atomic<bool> failed_{false};  // the plant thread stopped on an error
+  std::exception_ptr error_;         // its error, read after joining it
   std::thread plant_thread_;
   std::vector<std::function<void()>> batch_;                  // planner thread only
   std::deque<std::chrono::steady_clock::time_point> recent_;  // planner thread only

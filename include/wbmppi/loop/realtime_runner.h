@@ -1,26 +1,20 @@
 #pragma once
 /// @file
 /// The real-time closed loop: the planner plans continuously while the plant runs on the wall
-/// clock.
+/// clock. A front end of the loop core (closed_loop.h) on the wall clock.
 
 #include <atomic>
-#include <memory>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/eval/run_summary.h"
-#include "wbmppi/loop/estimation_loop.h"
-#include "wbmppi/loop/planning_stack.h"
-#include "wbmppi/loop/sync_runner.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/loop/closed_loop.h"
 
 namespace wbmppi {
 
 /// Two threads, as on hardware:
-/// - the plant thread (the caller) steps the plant every plant timestep (0.002 s) of wall-clock
-/// time,
-///   applying the newest plan evaluated at the current plant time, and publishes the state each
-///   step.
+/// - the plant thread (the caller) steps the plant every plant timestep of wall-clock time,
+///   applying the newest plan, and publishes the state each step;
 /// - the planner thread takes the newest state, advances the goal phases, runs one iteration,
 ///   publishes the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once
 ///   if it overran).
@@ -30,21 +24,21 @@ namespace wbmppi {
 /// reproducible runs.
 class RealtimeRunner {
  public:
-  explicit RealtimeRunner(const RunConfig& config);
-  ~RealtimeRunner();
+  explicit RealtimeRunner(const RunConfig& config)
+      : loop_(config, LoopSettings{LoopClock::kWallClock}) {}
 
-  /// Runs duration_s of wall-clock time (or until a fall or *stop). Logs one row per 1/rate_hz.
+  /// Runs duration_s of plant time on the wall clock (or until a fall or *stop). Logs one row per
+  /// 1/rate_hz.
   RunSummary Run(RunLog* log = nullptr, const ProgressFn& progress = nullptr,
-                 const std::atomic<bool>* stop = nullptr);
+                 const std::atomic<bool>* stop = nullptr) {
+    return loop_.Run(log, progress, stop);
+  }
 
-  const mjModel* plant_model() const { return plant_.model(); }
-  int threads() const { return stack_.planner->threads(); }
+  const mjModel* plant_model() const { return loop_.plant().model(); }
+  int threads() const { return loop_.stack().planner->threads(); }
 
  private:
-  RunConfig config_;
-  MujocoPlant plant_;
-  PlanningStack stack_;
-  std::unique_ptr<EstimationLoop> estimation_;  // estimator.enabled
+  ClosedLoop loop_;
 };
 
 }  // namespace wbmppi

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Annealed MPPI (DIAL-MPC style, FACTS F7): several MPPI refinements per control step, the noise
+/// Annealed MPPI (DIAL-MPC style; docs/PLANNERS.md): several MPPI refinements per control step, the noise
 /// shrinking with the refinement and growing along the horizon.
 
 #include <vector>

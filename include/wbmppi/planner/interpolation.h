@@ -15,7 +15,7 @@ namespace wbmppi {
 /// far below any step (1e-4 s or more).
 inline constexpr double kKnotTimeTolerance = 1e-9;
 
-/// How controls between knots are obtained (SPEC S4).
+/// How controls between knots are obtained.
 enum class Interpolation {
   kDirect,  ///< one knot per planning step, held for that step (no spline; i.i.d. noise per step)
   kZero,  ///< zero-order hold: the value of the latest knot at or before t; K knots hold T/K steps

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Sampling planner parameters (SPEC S4, S13): the shared ones (samples, horizon, knots, noise,
+/// Sampling planner parameters (docs/PLANNERS.md): the shared ones (samples, horizon, knots, noise,
 /// rate, seed) and each algorithm's own. Defaults are the paper's MPPI hardware values.
 
 #include <cstdint>
@@ -55,8 +55,8 @@ void Visit(V& v, CemConfig& c) {
 }
 
 /// Annealed MPPI (planner.annealed): refinement r = 0..n-1 of a control step samples knot j with
-/// std sigma * exp(-iteration_rate * r / n - horizon_rate * (1 - tau_j / tau_last)), FACTS F7's
-/// DIAL-MPC schedule with iteration_rate = 1 / beta1 and horizon_rate = 1 / beta2: the noise
+/// std sigma * exp(-iteration_rate * r / n - horizon_rate * (1 - tau_j / tau_last)), the
+/// DIAL-MPC schedule (docs/PLANNERS.md) with iteration_rate = 1 / beta1 and horizon_rate = 1 / beta2: the noise
 /// shrinks over the refinements and grows along the horizon. Both rates 0: flat.
 struct AnnealedConfig {
   int iterations = 3;           ///< n, MPPI refinements per control step (each N rollouts)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Whole-body MPPI over spline knots of joint targets (the paper's Algorithm 1, SPEC S4).
+/// Whole-body MPPI over spline knots of joint targets (the paper's Algorithm 1; docs/PLANNERS.md).
 
 #include <mujoco/mujoco.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Predictive sampling (MJPC, FACTS F7): the nominal plus N-1 noisy samples; the single
+/// Predictive sampling (as in MJPC; docs/PLANNERS.md): the nominal plus N-1 noisy samples; the single
 /// lowest-cost one becomes the new nominal. No averaging, no temperature.
 
 #include "wbmppi/planner/sampling_planner.h"

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -13,7 +14,9 @@ namespace wbmppi {
 /// Runs `body(worker, index)` for every index of a range on `size()` workers. The calling thread is
 /// worker 0, so a pool of size 1 starts no thread. Indices are handed out one at a time, so the
 /// worker that runs an index is arbitrary: bodies must write only to per-index or per-worker
-/// storage. Dispatch takes one mutex and two condition variables and never allocates.
+/// storage. Dispatch takes one mutex and two condition variables and never allocates. A body that
+/// throws, on any worker, ends the loop early (no further index is handed out) and ParallelFor
+/// rethrows the first exception on the caller once every worker has left the body.
 class ThreadPool {
  public:
   /// @param size number of workers including the caller; 0 means
@@ -25,8 +28,8 @@ class ThreadPool {
 
   int size() const { return size_; }
 
-  /// Calls body(worker, i) for i in [0, count) and returns when all calls have finished.
-  /// Not reentrant: call from one thread at a time.
+  /// Calls body(worker, i) for i in [0, count) and returns when all calls have finished; rethrows
+  /// the first exception a call raised. Not reentrant: call from one thread at a time.
   template <class Body>
   void ParallelFor(int count, Body& body) {
     Run(count, &Trampoline<Body>, &body);
@@ -40,7 +43,7 @@ class ThreadPool {
   }
   void Run(int count, Fn fn, void* ctx);
   void WorkerLoop(int worker);
-  void Drain(int worker);
+  void Drain(int worker);  // never throws: the first error goes to error_
 
   int size_;
   std::vector<std::thread> threads_;
@@ -54,6 +57,7 @@ class ThreadPool {
   void* ctx_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
+  std::exception_ptr error_;  // the current job's first error; guarded by mutex_
 };
 
 }  // namespace wbmppi

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Joint-target reference gaits: an online Raibert-heuristic trot for legged robots with any
-/// number of legs, and a standing pose (SPEC S5).
+/// number of legs, and a standing pose.
 
 #include <array>
 #include <string>

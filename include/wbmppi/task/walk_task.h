@@ -54,7 +54,7 @@ struct WalkTaskConfig {
   std::string box_body = "box";                 ///< free body the box terms and phases refer to
   std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
-  /// The paper code's walk weights (FACTS F4).
+  /// The paper code's walk weights (the README's Configuration section lists them).
   static std::vector<WalkCostTerm> DefaultCosts();
 };
 

@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// The closed loop, written once: the plant side of every loop that runs the simulated plant in
+/// this process (`wbmppi run`, `run --realtime`, `view`), composed from a clock (lock step or the
+/// wall clock) and where the planner runs (inline, or on its own PlannerThread). Observation
+/// delay, delay compensation, the estimator, the closed-loop cost, pushes (in the plant), logging,
+/// monitoring and fall checks live here, so every front end has all of them.
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <memory>
+
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_log.h"
+#include "wbmppi/eval/run_summary.h"
+#include "wbmppi/loop/control_step.h"
+#include "wbmppi/loop/estimation_loop.h"
+#include "wbmppi/loop/planner_thread.h"
+#include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/wall_clock.h"
+#include "wbmppi/plant/mujoco_plant.h"
+
+namespace wbmppi {
+
+/// What a progress callback sees after each control step.
+struct Progress {
+  double time = 0;         ///< plant time [s]
+  int phase = 0;           ///< active goal phase index
+  int phases = 0;          ///< number of phases
+  double distance = 0;     ///< horizontal distance to the final goal [m]
+  double planning_ms = 0;  ///< duration of the last planning iteration [ms]
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+/// How the plant's time relates to the planner's.
+enum class LoopClock {
+  /// The planner runs inline at every control tick and the plant waits for it: exactly 1/rate_hz
+  /// of plant time per iteration, results independent of the machine's speed and thread count.
+  kLockStep,
+  /// Plant step k is due k dt of wall time after the start; the planner runs on its own thread,
+  /// the plant steps with the newest plan it published (as on hardware).
+  kWallClock,
+};
+
+struct LoopSettings {
+  LoopClock clock = LoopClock::kLockStep;
+  /// Wall clock: a step found due more than this long ago restarts the schedule [s], so a loop
+  /// that stalled (a paused viewer, a slow frame) does not race to catch up; infinite: never.
+  double max_lag_s = std::numeric_limits<double>::infinity();
+  /// False (the viewer): run until stopped, whatever run.duration_s, a fall or the goal say.
+  bool bounded = true;
+  /// The longest horizon the planner will use (live changes included) [steps]; 0: the config's.
+  int max_horizon = 0;
+};
+
+/// Optional calls into a front end, all on the plant's thread.
+struct LoopHooks {
+  /// Before each plant step: false skips the step (a paused viewer); the clock goes on.
+  std::function<bool()> run_step;
+  /// After each plant step, with the plant's data and the plan sample it stepped with.
+  std::function<void(const mjData*, const PlanSample&)> after_step;
+};
+
+/// One control tick every 1/rate_hz of plant time: the monitor scores the state the last period
+/// produced (fall, goal: the run may end), the planner side takes its turn (lock step: observe and
+/// iterate from the state the planner sees; wall clock: the newest published plan is already in
+/// force), and a log row is written. Between ticks the plant steps with the plan in force, the
+/// estimator (estimator.enabled) reads its sensors after every step and the planner's state
+/// (truth or estimate, plant.perturb.state_delay_s late, in the planner model's layout) is
+/// refreshed. Throws ConfigError from the constructor; Run() rethrows an error raised on the
+/// planner thread.
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const RunConfig& config, const LoopSettings& settings = {});
+  ~ClosedLoop();
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  /// Runs once: to run.duration_s of plant time (or a fall with run.stop_on_fall, the goal with
+  /// run.stop_on_success, or *stop becoming true). Logs every control tick to `log` if given.
+  RunSummary Run(RunLog* log = nullptr, const ProgressFn& progress = nullptr,
+                 const std::atomic<bool>* stop = nullptr, const LoopHooks& hooks = {});
+
+  const RunConfig& config() const { return config_; }
+  const MujocoPlant& plant() const { return plant_; }
+  PlanningStack& stack() { return stack_; }
+  const PlanningStack& stack() const { return stack_; }
+  /// The planner's thread (wall clock; nullptr in lock step). Set its hook before Run().
+  PlannerThread* planner_thread() { return planner_thread_.get(); }
+
+ private:
+  StateView Source();  // the estimate, or the plant's truth in the planner's layout
+
+  RunConfig config_;
+  LoopSettings settings_;
+  MujocoPlant plant_;
+  PlanningStack stack_;
+  std::unique_ptr<EstimationLoop> estimation_;  // estimator.enabled
+  std::unique_ptr<MappedState> seen_;           // the truth in the planner's layout
+  WallClock clock_;
+  std::unique_ptr<PlannerThread> planner_thread_;  // wall clock
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,189 @@
+#include "wbmppi/loop/closed_loop.h"
+
+#include <chrono>
+#include <vector>
+
+#include "wbmppi/eval/run_monitor.h"
+#include "wbmppi/loop/closed_loop_cost.h"
+#include "wbmppi/loop/observation_delay.h"
+#include "wbmppi/loop/state_predictor.h"
+
+namespace wbmppi {
+
+ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
+    : config_(config),
+      settings_(settings),
+      plant_(config),
+      stack_(BuildPlanningStack(config, plant_, settings.max_horizon)),
+      seen_(std::make_unique<MappedState>(*stack_.from_plant)),
+      clock_(plant_.timestep(), settings.max_lag_s) {
+  if (config.estimator.enabled)
+    estimation_ = std::make_unique<EstimationLoop>(
+        plant_.model(), plant_.robot(), stack_.model.get(),
+        RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
+        *stack_.from_plant, config.estimator, plant_.data());
+  if (settings.clock == LoopClock::kWallClock) {
+    const StateView first = Source();
+    StateSample initial;
+    initial.time = plant_.time();
+    initial.qpos.assign(first.qpos, first.qpos + stack_.model->nq);
+    initial.qvel.assign(first.qvel, first.qvel + stack_.model->nv);
+    const double sim0 = plant_.time();
+    // Latency: the state's time to the plan being available, both on the plant clock.
+    planner_thread_ =
+        std::make_unique<PlannerThread>(*stack_.planner, *stack_.task, config.planner.rate_hz,
+                                        initial, [this, sim0] { return sim0 + clock_.Elapsed(); });
+    planner_thread_->set_compensation(config.planner.compensation, stack_.model.get(),
+                                      config.planner.dt);
+  }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+StateView ClosedLoop::Source() {
+  if (estimation_) return StateView{estimation_->qpos(), estimation_->qvel()};
+  const mjData* d = plant_.data();
+  seen_->Set(d->qpos, d->qvel);
+  return StateView{seen_->qpos(), seen_->qvel()};
+}
+
+RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop,
+                           const LoopHooks& hooks) {
+  const RunSettings& rs = config_.run;
+  const bool bounded = settings_.bounded;
+  const double duration = bounded ? rs.duration_s : std::numeric_limits<double>::infinity();
+  const double period = 1.0 / config_.planner.rate_hz;
+  RunMonitor monitor(rs, stack_.task->scoring(), config_.planner.seed, plant_);
+  RunSummary& s = monitor.summary();
+  s.threads = stack_.planner->threads();
+  s.rollouts_per_step = stack_.planner->rollouts_per_iteration();
+  const mjData* d = plant_.data();
+  const double t_start = d->time;
+  const mjModel* pm = stack_.model.get();
+  const int nq = pm->nq, nv = pm->nv;
+  std::vector<double> u(plant_.model()->nu);
+  double est[10];
+
+  // The planner sees the estimate or the truth (both in its model's layout),
+  // plant.perturb.state_delay_s late.
+  const int delay = plant_.state_delay_steps();
+  const StateView first = Source();
+  ObservationDelay observed(delay, nq, nv, first.qpos, first.qvel);
+  auto planner_state = [&] {
+    return delay ? StateView{observed.qpos(), observed.qvel()} : Source();
+  };
+  // Delay compensation: commands go out the known actuation delay early; the state the planner
+  // plans from is predicted ahead (lock step: the given latency and actuation delay, as the
+  // planning latency is zero; the planner thread adds the measured latency).
+  const CompensationConfig& comp = config_.planner.compensation;
+  const double lead = comp.command_lead_s();
+  const double ahead = comp.given_ahead_s();
+  std::unique_ptr<StatePredictor> predictor;
+  std::unique_ptr<ClosedLoopCost> cost;
+  PlanSample inline_step(stack_.planner->plan());
+  PlannerThread* thread = planner_thread_.get();
+  if (!thread) {
+    if (comp.enabled)
+      predictor = std::make_unique<StatePredictor>(pm, comp.step_s(config_.planner.dt));
+    cost = std::make_unique<ClosedLoopCost>(pm, stack_.task->cost(), *stack_.from_plant,
+                                            config_.planner.dt, config_.planner.horizon, t_start);
+    inline_step.state_time = t_start;
+  }
+  const PlanSample* current = &inline_step;
+  if (thread) {
+    clock_.Start();
+    thread->Start();
+  }
+  const double t_end = t_start + duration;
+  long tick = 0;
+  auto stopped = [&] {
+    if (!stop || !stop->load()) return false;
+    s.interrupted = true;
+    return true;
+  };
+  for (long pass = 0;; ++pass) {
+    if (thread) {  // a wall-clock loop stops at once (a paused viewer has no ticks)
+      if (stopped() || thread->failed()) break;
+      clock_.WaitForStep(pass);
+      thread->plans().Fetch();
+      current = &thread->plans().front();
+    }
+    if (d->time >= t_start + tick * period - 1e-9) {  // a control tick
+      if (tick > 0) {
+        const bool fell = monitor.Update(plant_, current->phase, current->completed);
+        if (bounded && ((fell && rs.stop_on_fall) || monitor.Done())) break;
+        if (progress)
+          progress(Progress{d->time, current->phase, s.phases_total, s.final_position_error_m,
+                            current->planning_ms});
+      }
+      if (t_start + tick * period >= t_end - 1e-9) break;
+      // Lock step stops at a tick: every logged row is followed by its period and its score.
+      if (!thread && stopped()) break;
+      if (!thread) {
+        const StateView x = planner_state();
+        const auto t0 = std::chrono::steady_clock::now();
+        if (predictor) {
+          predictor->Predict(x.qpos, x.qvel, d->time, stack_.planner->plan(), ahead);
+          PlanStep(*stack_.task, *stack_.planner, predictor->qpos(), predictor->qvel(),
+                   d->time + ahead, &inline_step);
+        } else {
+          PlanStep(*stack_.task, *stack_.planner, x.qpos, x.qvel, d->time, &inline_step);
+        }
+        inline_step.state_time = d->time;
+        inline_step.planning_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        monitor.AddPlanningTime(inline_step.planning_ms);
+      }
+      if (cost) cost->AddIfDue(d, current->state_time);
+      if (log) {
+        if (estimation_) estimation_->TrunkState(est);
+        LogRow row = MakeLogRow(d, *current, u.data(), estimation_ ? est : nullptr);
+        row.applied = plant_.next_applied_ctrl();
+        log->Write(row);
+      }
+      ++tick;
+    }
+    if (hooks.run_step && !hooks.run_step()) continue;
+    plant_.Step(current->plan, lead);
+    if (cost && d->time < t_end - 1e-9) cost->AddIfDue(d, current->state_time);
+    if (estimation_) estimation_->AfterStep(plant_.model(), d);
+    if (delay) {
+      const StateView now = Source();
+      observed.Push(now.qpos, now.qvel);
+    }
+    if (thread) {
+      StateSample& x = thread->states().back();
+      x.time = d->time;
+      const StateView ps = planner_state();
+      std::copy(ps.qpos, ps.qpos + nq, x.qpos.begin());
+      std::copy(ps.qvel, ps.qvel + nv, x.qvel.begin());
+      thread->states().Publish();
+    }
+    if (hooks.after_step) hooks.after_step(d, *current);
+  }
+
+  if (!thread) {
+    RunSummary out = monitor.Finish();
+    if (out.fell && rs.stop_on_fall) cost->ChargeRemaining(t_end);
+    out.closed_loop_cost = cost->total();
+    if (estimation_) out.estimation = estimation_->Stats();
+    return out;
+  }
+  const double wall = clock_.Elapsed();
+  thread->Stop();  // rethrows an error raised on the planner thread
+  for (double ms : thread->iteration_ms()) monitor.AddPlanningTime(ms);
+  RunSummary out = monitor.Finish();
+  out.iterations = thread->iterations();
+  RealtimeStats rt;
+  rt.achieved_rate_hz = wall > 0 ? thread->iterations() / wall : 0;
+  rt.latency_ms_p50 = Percentile(thread->latency_ms(), 0.5);
+  rt.latency_ms_p99 = Percentile(thread->latency_ms(), 0.99);
+  rt.overruns = thread->overruns();
+  rt.realtime_factor = wall > 0 ? (d->time - t_start) / wall : 0;
+  out.realtime = rt;
+  if (estimation_) out.estimation = estimation_->Stats();
+  return out;
+}
+
+}  // namespace wbmppi
