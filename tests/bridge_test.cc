@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -129,7 +130,9 @@ TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
   const pid_t logger =
       Spawn({"/usr/bin/lcm-logger", "-f", "--lcm-url=udpm://239.255.76.67:7667?ttl=0", lcmlog},
             out_ / "logger.log");
-  const Result r = RunPair("walk.yaml", {}, {});
+  // In lock step (the robot steps when the controller's answer has come), so the walk's goal does
+  // not depend on how busy the machine is.
+  const Result r = RunPair("walk.yaml", {"bridge.lock_step=true"}, {"bridge.lock_step=true"});
   kill(logger, SIGINT);
   Wait(logger, 10);
   ASSERT_EQ(r.robot_exit, 0);
@@ -155,7 +158,9 @@ TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
   const long published = r.controller["targets_published"];
   EXPECT_NEAR(events["pd_plustau_targets"], published, 0.02 * published);
   EXPECT_EQ(valid_targets, events["pd_plustau_targets"]);
-  EXPECT_NEAR(events["leg_control_data"], r.robot["states_sent"].get<long>(), 0.02 * published);
+  EXPECT_NEAR(events["leg_control_data"],
+              r.robot["states_sent"].get<long>() + r.robot["states_resent"].get<long>(),
+              0.02 * published);
   EXPECT_GT(events["state_estimator_data"], 0);
   EXPECT_GT(events["wbmppi_mocap"], 0);
   EXPECT_GT(events["wbmppi_status"], 0);
@@ -183,16 +188,42 @@ TEST_F(BridgeTest, DampCommandDampsAndStopEndsTheController) {
 }
 
 TEST_F(BridgeTest, BoxPushSucceedsAcrossTwoProcesses) {
-  // Real time on 2 cores plans at ~45 Hz (synchronous runs at 100 Hz push in ~4 s). The run stops
-  // at success (stop_on_success), so the 30 s allowed cost time only on a machine that plans at
-  // half that rate or less (measured: another process on one of the two cores left the box at
-  // 0.38 m after 20 s).
-  const std::vector<std::string> sets = {"run.duration_s=30"};
-  const Result r = RunPair("box_push_forward.yaml", sets, sets);
+  // Lock step: the push's success does not depend on the machine's load (in real time on a busy
+  // 2-core machine it did: 0.318 m against 0.3 once).
+  const Result r =
+      RunPair("box_push_forward.yaml", {"bridge.lock_step=true"}, {"bridge.lock_step=true"});
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
   EXPECT_LE(r.summary["box_min_error_m"].get<double>(), 0.3);
   EXPECT_FALSE(r.summary["fell"]);
+  EXPECT_TRUE(r.robot["lock_step_given_up_s"].is_null());
+}
+
+TEST_F(BridgeTest, LockStepRunsAreIdenticalWhateverTheResends) {
+  // The same walk twice in lock step, the second resending every state after 2 ms without an
+  // answer (so hundreds of duplicates reach the controller): the robot's logs are identical, value
+  // for value (the wall-clock column aside).
+  const std::vector<std::string> lock = {"bridge.lock_step=true", "run.duration_s=2"};
+  const Result a = RunPair("walk.yaml", lock, lock);
+  ASSERT_EQ(a.robot_exit, 0);
+  const fs::path first = out_ / "first.csv";
+  fs::copy_file(out_ / "robot" / "log.csv", first, fs::copy_options::overwrite_existing);
+  std::vector<std::string> resending = lock;
+  resending.push_back("bridge.robot.lock_step_resend_s=0.002");
+  const Result b = RunPair("walk.yaml", resending, lock);
+  ASSERT_EQ(b.robot_exit, 0);
+  EXPECT_GT(b.robot["states_resent"].get<long>(), a.robot["states_resent"].get<long>());
+  std::ifstream fa(first), fb(out_ / "robot" / "log.csv");
+  std::string la, lb;
+  long rows = 0;
+  while (std::getline(fa, la)) {
+    ASSERT_TRUE(std::getline(fb, lb)) << "second log ends at row " << rows;
+    EXPECT_EQ(la, lb) << "row " << rows;
+    if (la != lb) break;
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(fb, lb)) << "second log is longer";
+  EXPECT_EQ(rows, 201);  // header + 2 s at 100 Hz
 }
 
 TEST_F(BridgeTest, KilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
@@ -212,6 +243,27 @@ TEST_F(BridgeTest, KilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
   // Every plant step from the trip to the end was in damping.
   const long steps = r.robot["steps"], damping = r.robot["damping_steps"];
   EXPECT_GE(damping, steps - static_cast<long>(trip / 0.002) - 1);
+}
+
+TEST_F(BridgeTest, InLockStepAKilledControllerEndsTheWaitAndTheWatchdogDamps) {
+  // The robot waits for answers in lock step; once the controller is gone it gives up after
+  // lock_step_timeout_s (0.2 s of wall time here), goes on on the wall clock, and its command
+  // watchdog puts it in damping at the first check: no stiff step after the trip.
+  const std::vector<std::string> lock = {"bridge.lock_step=true",
+                                         "bridge.robot.lock_step_timeout_s=0.2"};
+  std::vector<std::string> robot = lock;
+  robot.insert(robot.end(), {"run.duration_s=4", "run.stop_on_fall=false"});
+  const Result r = RunPair("walk.yaml", robot, lock, 1.5);
+  ASSERT_EQ(r.robot_exit, 0);
+  ASSERT_FALSE(r.robot["lock_step_given_up_s"].is_null()) << r.robot.dump(2);
+  ASSERT_FALSE(r.robot["watchdog_trip_s"].is_null()) << r.robot.dump(2);
+  const double gave_up = r.robot["lock_step_given_up_s"], trip = r.robot["watchdog_trip_s"];
+  EXPECT_EQ(trip, gave_up);  // the same step: the last feed is older than the wait
+  EXPECT_EQ(r.robot["steps_kp_after_trip"], 0);
+  const long steps = r.robot["steps"], damping = r.robot["damping_steps"];
+  EXPECT_GE(damping, steps - static_cast<long>(std::lround(trip / 0.002)) - 1);
+  // The run still ends: its last scored tick is one planner period before 4 s.
+  EXPECT_NEAR(r.summary["sim_time_s"].get<double>(), 4.0, 0.011);
 }
 
 TEST_F(BridgeTest, StaleStateHoldsAndResumesCleanly) {
@@ -234,7 +286,9 @@ TEST_F(BridgeTest, StaleStateHoldsAndResumesCleanly) {
 }
 
 TEST_F(BridgeTest, TwentyPercentOfStateMessagesDroppedStillReachesTheGoal) {
-  const Result r = RunPair("walk.yaml", {"bridge.robot.state_drop_probability=0.2"}, {});
+  const Result r =
+      RunPair("walk.yaml", {"bridge.lock_step=true", "bridge.robot.state_drop_probability=0.2"},
+              {"bridge.lock_step=true"});
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
   const double sent = r.robot["states_sent"], dropped = r.robot["states_dropped"];
@@ -243,8 +297,8 @@ TEST_F(BridgeTest, TwentyPercentOfStateMessagesDroppedStillReachesTheGoal) {
 }
 
 TEST_F(BridgeTest, CorruptedMessagesAreRejectedCountedAndNeverApplied) {
-  const Result r = RunPair("walk.yaml", {"bridge.robot.corrupt_every=10"},
-                           {"bridge.controller.corrupt_every=50"});
+  const Result r = RunPair("walk.yaml", {"bridge.lock_step=true", "bridge.robot.corrupt_every=10"},
+                           {"bridge.lock_step=true", "bridge.controller.corrupt_every=50"});
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
   const json& sent = r.robot["corrupted"];

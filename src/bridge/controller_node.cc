@@ -16,6 +16,7 @@
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/state_predictor.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
@@ -69,7 +70,10 @@ struct ControllerNode::Impl {
         estimator(stack.model.get(), c.estimator,
                   RobotDescription::FromModel(stack.model.get(), c.robot, "estimator")),
         supervisor(c.bridge.safety),
-        state_watchdog(c.bridge.safety.state_timeout_s),
+        // Lock step: the robot does not step while it waits for an answer (resending its state),
+        // so a state is stale only when the robot has given up waiting.
+        state_watchdog(c.bridge.lock_step ? c.bridge.robot.lock_step_timeout_s
+                                          : c.bridge.safety.state_timeout_s),
         clamp(JointLimitClamp::FromModel(stack.model.get(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
@@ -107,6 +111,11 @@ struct ControllerNode::Impl {
       return;
     }
     const double t_prev = sample.time;
+    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) {
+      ControlStep(Now());  // a resent state: answer it again, estimate unchanged
+      return;
+    }
+    last_leg_us = msg->timestamp_us;
     FromMessage(*msg, &sample);
     ++report.states_received;
     if (!have_imu || !have_mocap) return;  // the first estimate needs every sensor once
@@ -120,6 +129,39 @@ struct ControllerNode::Impl {
     state_watchdog.Feed(Now());
     last_state_wall = Now();
     PublishEstimate();
+    if (bc.lock_step) {  // answer every state at once; the time spent planning is not staleness
+      ControlStep(Now());
+      state_watchdog.Feed(Now());
+      last_state_wall = Now();
+    }
+  }
+
+  // Lock step: one planner iteration from `x` when 1/rate_hz of robot time has passed since the
+  // last (at once in a new running epoch, from its q_init), as PlannerThread would plan it.
+  void PlanInline(const StateSample& x) {
+    if (x.epoch == 0) return;
+    if (x.epoch != inline_epoch) {
+      if (!x.q_init.empty()) stack.planner->ResetPlan(x.q_init.data(), x.time);
+      inline_epoch = x.epoch;
+      next_plan_s = x.time;
+    }
+    if (x.time < next_plan_s - 1e-9) return;
+    while (next_plan_s <= x.time + 1e-9) next_plan_s += 1.0 / config.planner.rate_hz;
+    const auto a = Clock::now();
+    if (predictor) {
+      const double ahead = config.planner.compensation.given_ahead_s();
+      predictor->Predict(x.qpos.data(), x.qvel.data(), x.time, stack.planner->plan(), ahead);
+      PlanStep(*stack.task, *stack.planner, predictor->qpos(), predictor->qvel(), x.time + ahead,
+               inline_plan.get());
+    } else {
+      PlanStep(*stack.task, *stack.planner, x.qpos.data(), x.qvel.data(), x.time,
+               inline_plan.get());
+    }
+    inline_plan->epoch = inline_epoch;
+    inline_plan->state_time = x.time;
+    inline_plan->planning_ms = std::chrono::duration<double, std::milli>(Clock::now() - a).count();
+    ++inline_iterations;
+    inline_planning_s += inline_plan->planning_ms * 1e-3;
   }
 
   void OnImu(const lcm::ReceiveBuffer*, const std::string&, const state_estimator_lcmt* msg) {
@@ -128,6 +170,7 @@ struct ControllerNode::Impl {
       report.last_error = std::string("state_estimator_data.") + bad;
       return;
     }
+    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) return;  // resent
     FromMessage(*msg, &sample);
     have_imu = true;
     ++report.imu_received;
@@ -139,6 +182,7 @@ struct ControllerNode::Impl {
       report.last_error = std::string("wbmppi_mocap.") + bad;
       return;
     }
+    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) return;  // resent
     FromMessage(*msg, &sample);
     FromMessage(*msg, &mocap);
     have_mocap = true;
@@ -168,12 +212,15 @@ struct ControllerNode::Impl {
   // Hands the newest estimate to the planner (epoch 0 outside running).
   void PublishEstimate() {
     if (!have_estimate) return;
-    StateSample& x = planner->states().back();
+    StateSample& x = bc.lock_step ? inline_state : planner->states().back();
     estimator.State(x.qpos.data(), x.qvel.data());
     x.time = sample.time;
     x.epoch = supervisor.mode() == SafetyMode::kRunning ? epoch : 0;
     std::copy(q_init.begin(), q_init.end(), x.q_init.begin());
-    planner->states().Publish();
+    if (bc.lock_step)
+      PlanInline(x);
+    else
+      planner->states().Publish();
   }
 
   void PublishTargets(const PdCommand& c) {
@@ -193,7 +240,7 @@ struct ControllerNode::Impl {
     s.mode = static_cast<std::int8_t>(supervisor.mode());
     s.reason = supervisor.transitions().empty() ? "" : supervisor.transitions().back().reason;
     s.planning_rate_hz = report.planning_rate_hz;
-    s.iterations = planner ? planner->iterations() : 0;
+    s.iterations = Iterations();
     s.overruns = planner ? planner->overruns() : 0;
     s.rejected = report.rejected();
     s.phase = phase;
@@ -230,14 +277,19 @@ struct ControllerNode::Impl {
       case SafetyMode::kWaiting:
         return;
       case SafetyMode::kRunning: {
-        planner->plans().Fetch();
-        const PlanSample& p = planner->plans().front();
+        if (!bc.lock_step) planner->plans().Fetch();
+        const PlanSample& p = bc.lock_step ? *inline_plan : planner->plans().front();
+        const bool phase_changed = p.phase != phase || p.completed != completed;
         phase = p.phase;
         completed = p.completed;
+        if (phase_changed) PublishStatus(now);  // the robot logs the phase before these targets
         PdCommand c;
         const double lead = config.planner.compensation.command_lead_s();
+        // The robot's time now: the state's, plus the wall time since it came (lock step: the
+        // robot waits for this answer, so its time is the state's).
+        const double robot_time = sample.time + (bc.lock_step ? 0.0 : now - last_state_wall);
         if (p.epoch == epoch)
-          p.plan.Evaluate(sample.time + (now - last_state_wall) + lead, c.q_des.data());
+          p.plan.Evaluate(robot_time + lead, c.q_des.data());
         else
           std::copy(q_init.begin(), q_init.end(), c.q_des.begin());
         c.kp.fill(bc.controller.kp);
@@ -275,8 +327,16 @@ struct ControllerNode::Impl {
     // Delay compensation: the node has no plant clock, so only the given latency and actuation
     // delay are predicted over; commands go out actuation_delay_s early.
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
+    if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
+      inline_state = init;
+      inline_plan = std::make_unique<PlanSample>(stack.planner->plan());
+      const CompensationConfig& comp = config.planner.compensation;
+      if (comp.enabled)
+        predictor =
+            std::make_unique<StatePredictor>(stack.model.get(), comp.step_s(config.planner.dt));
+    }
     wall0 = Clock::now();
-    planner->Start();
+    if (!bc.lock_step) planner->Start();
 
     const double period = 1.0 / bc.controller.control_rate_hz;
     const double status_period = 1.0 / bc.controller.status_rate_hz;
@@ -294,7 +354,7 @@ struct ControllerNode::Impl {
       if (now >= next_tick) {
         ControlStep(now);
         next_tick = std::max(next_tick + period, now - period);
-        report.planning_rate_hz = planner->rate_hz();
+        report.planning_rate_hz = PlanningRate();
         if (planner->failed()) supervisor.RequestStop(now);  // Stop() below rethrows the error
       }
       if (now >= next_status) {
@@ -315,9 +375,9 @@ struct ControllerNode::Impl {
     planner->Stop();
     report.final_mode = supervisor.mode();
     report.transitions = supervisor.transitions();
-    report.iterations = planner->iterations();
+    report.iterations = Iterations();
     report.overruns = planner->overruns();
-    report.planning_rate_hz = planner->rate_hz();
+    report.planning_rate_hz = PlanningRate();
     report.wall_s = Now();
     return report;
   }
@@ -346,8 +406,24 @@ struct ControllerNode::Impl {
   std::ofstream log;
   ControllerReport report;
 
+  long Iterations() const {
+    return bc.lock_step ? inline_iterations : (planner ? planner->iterations() : 0);
+  }
+  // Iterations per second of planning time (lock step) or of the thread's running time.
+  double PlanningRate() const {
+    if (!bc.lock_step) return planner->rate_hz();
+    return inline_planning_s > 0 ? inline_iterations / inline_planning_s : 0;
+  }
+
   std::unique_ptr<PlannerThread> planner;
   int phase = 0, completed = 0;  // of the newest plan
+  // bridge.lock_step: the planner inline.
+  StateSample inline_state;
+  std::unique_ptr<PlanSample> inline_plan;
+  std::unique_ptr<StatePredictor> predictor;
+  long inline_epoch = 0, inline_iterations = 0;
+  std::int64_t last_leg_us = -1;  // the newest valid leg_control_data's stamp
+  double next_plan_s = 0, inline_planning_s = 0;
 };
 
 ControllerNode::ControllerNode(const RunConfig& config) : impl_(std::make_unique<Impl>(config)) {}

@@ -50,6 +50,8 @@ std::string ToJson(const RobotReport& r) {
                     {"state_estimator_data", r.corrupted_imu},
                     {"mocap", r.corrupted_mocap}};
   j["no_controller"] = r.no_controller;
+  j["states_resent"] = r.states_resent;
+  j["lock_step_given_up_s"] = Opt(r.lock_step_given_up_s);
   return j.dump(2) + "\n";
 }
 
@@ -81,7 +83,7 @@ struct SimRobotNode::Impl {
     }
   }
 
-  double Wall() const { return clock.Elapsed(); }
+  double Wall() const { return watch.Elapsed(); }  // the watchdog's clock, never restarted
 
   void OnTargets(const lcm::ReceiveBuffer*, const std::string&, const pd_tau_targets_lcmt* msg) {
     if (Check(*msg, limits)) {
@@ -89,6 +91,7 @@ struct SimRobotNode::Impl {
       return;
     }
     ++report->targets_received;
+    reply_stamp_us = std::max(reply_stamp_us, msg->timestamp_us);
     if (tripped) return;  // latched: nothing applied after the watchdog tripped
     command = FromMessage(*msg);
     have_command = true;
@@ -130,6 +133,11 @@ struct SimRobotNode::Impl {
     mocap_pose_lcmt mocap;
     ToMessages(sample, tau, d->qpos + layout.root_qpos + 3, report->steps, &leg, &imu, &mocap);
     mocap.box_valid = layout.object_qpos >= 0 ? 1 : 0;
+    sent_stamp_us = leg.timestamp_us;  // lock step: the reply must answer this state
+    clean_leg = leg;                   // what a resend sends (never corrupted)
+    clean_imu = imu;
+    clean_mocap = mocap;
+    clean_has_mocap = sample.mocap;
     const double t = d->time;
     if (rc.state_pause_start_s >= 0 && t >= rc.state_pause_start_s &&
         t < rc.state_pause_start_s + rc.state_pause_s) {
@@ -169,6 +177,40 @@ struct SimRobotNode::Impl {
     ++report->states_sent;
   }
 
+  // Lock step: the last state's messages once more, each dropped with the configured probability
+  // (its own stream, so the first sends' faults do not depend on how many resends there were).
+  void Resend(bool count = true) {
+    auto send = [&](const char* ch, const auto* msg) {
+      if (rc.state_drop_probability > 0 && resend_faults.Uniform() < rc.state_drop_probability)
+        return;
+      lcm.publish(ch, msg);
+    };
+    if (clean_has_mocap) send(channel::kMocap, &clean_mocap);
+    send(channel::kStateEstimator, &clean_imu);
+    send(channel::kLegData, &clean_leg);
+    if (count) ++report->states_resent;
+  }
+
+  // Lock step: handles messages until the targets answering the last state arrive (true), *stop
+  // (true: the loop stops), or lock_step_timeout_s (false). Resends the state every
+  // lock_step_resend_s meanwhile.
+  bool WaitForReply(const std::atomic<bool>* stop) {
+    const double start = Wall();
+    double sent = start;
+    while (reply_stamp_us < sent_stamp_us) {
+      if (stop && stop->load()) return true;
+      const double now = Wall();
+      if (now - start > rc.lock_step_timeout_s) return false;
+      if (now - sent >= rc.lock_step_resend_s) {
+        Resend();
+        sent = now;
+      }
+      lcm.handleTimeout(1);
+    }
+    Drain();
+    return true;
+  }
+
   RunSummary Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop,
                  RobotReport* out) {
     report = out;
@@ -178,6 +220,7 @@ struct SimRobotNode::Impl {
     const mjData* d = plant.data();
     const double dt = plant.timestep();
     clock.Start();
+    watch.Start();
 
     // Wait for the controller: publish the (paused) state every plant period until targets come.
     if (rc.wait_for_controller) {
@@ -190,12 +233,20 @@ struct SimRobotNode::Impl {
           report->no_controller = true;
           return monitor.Finish();
         }
-        PublishState(true);
+        // Lock step: the same first state again (sampling anew would draw sensor noise as many
+        // times as the controller took to start).
+        if (config.bridge.lock_step && report->states_sent > 0)
+          Resend(false);
+        else
+          PublishState(true);
         lcm.handleTimeout(2);
       }
     }
     clock.Start();
+    watch.Start();
     watchdog.Feed(0.0);
+    bool lock = config.bridge.lock_step;
+    long k0 = 0;  // the wall clock's step 0 (restarted when lock step gives up)
     const double period = 1.0 / config.planner.rate_hz;
     const double t0 = d->time;
     double next_log = t0;
@@ -205,10 +256,18 @@ struct SimRobotNode::Impl {
         s.interrupted = true;
         break;
       }
-      clock.WaitForStep(k);
-      Drain();
+      if (lock && !WaitForReply(stop)) {
+        lock = false;  // the controller stopped answering: the wall clock and the watchdog decide
+        report->lock_step_given_up_s = d->time;
+        k0 = k;
+        clock.Start();
+      }
+      if (!lock) {
+        clock.WaitForStep(k - k0);
+        Drain();
+      }
       const double wall = Wall();
-      if (!tripped && watchdog.Expired(wall)) {
+      if (!tripped && !lock && watchdog.Expired(wall)) {
         tripped = true;
         report->watchdog_trip_s = d->time;
         report->last_target_s = last_target_time;
@@ -267,6 +326,14 @@ struct SimRobotNode::Impl {
   NoiseStream faults;
   RobotDescription layout;
   WallClock clock{plant.timestep()};
+  WallClock watch{plant.timestep()};  // Wall(): the watchdog's clock
+  std::int64_t sent_stamp_us = 0;     // the last state sent (leg_control_data's stamp)
+  std::int64_t reply_stamp_us = -1;   // the newest valid targets' stamp
+  leg_control_data_lcmt clean_leg{};
+  state_estimator_lcmt clean_imu{};
+  mocap_pose_lcmt clean_mocap{};
+  bool clean_has_mocap = false;
+  NoiseStream resend_faults{config.bridge.robot.seed, 1, 0};
   SensorSample sample, last_mocap;
   PdCommand command;
   bool have_command = false, tripped = false;

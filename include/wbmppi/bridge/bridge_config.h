@@ -23,6 +23,12 @@ struct RobotNodeConfig {
       -1;                      ///< all state messages withheld from this plant time... (< 0: never)
   double state_pause_s = 0.3;  ///< ...for this long [s]
   int corrupt_every = 0;       ///< every n-th state step sends one corrupted message (0 = never)
+  /// bridge.lock_step: a state's messages are sent again after this long [s] without the reply
+  /// (a dropped or rejected message)...
+  double lock_step_resend_s = 0.02;
+  /// ...and after this long [s] the robot stops waiting and runs on the wall clock again, where
+  /// its command watchdog decides (a controller that died).
+  double lock_step_timeout_s = 2.0;
 };
 
 template <class V>
@@ -35,6 +41,8 @@ void Visit(V& v, RobotNodeConfig& c) {
   v.Double("state_pause_start_s", c.state_pause_start_s, -1.0, 1e6);
   v.Double("state_pause_s", c.state_pause_s, 0.0, 1e6);
   v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
+  v.Double("lock_step_resend_s", c.lock_step_resend_s, 1e-3, 10.0);
+  v.Double("lock_step_timeout_s", c.lock_step_timeout_s, 0.01, 600.0);
 }
 
 /// The controller node (`wbmppi control`).
@@ -60,6 +68,11 @@ void Visit(V& v, ControllerNodeConfig& c) {
 struct BridgeConfig {
   /// LCM URL. ttl=0 keeps multicast on this host.
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  /// Simulated robot only (a real robot never waits): the robot steps when the controller's
+  /// targets for its last state have arrived, and the controller answers every state at once,
+  /// planning inline every 1/planner.rate_hz of robot time. Closed-loop results then do not depend
+  /// on the machine's speed or load (tests). Both nodes must agree.
+  bool lock_step = false;
   RobotNodeConfig robot;
   ControllerNodeConfig controller;
   SafetyConfig safety;
@@ -71,6 +84,7 @@ void CheckBridgeUrl(const std::string& url);
 template <class V>
 void Visit(V& v, BridgeConfig& c) {
   v.String("url", c.url);
+  v.Bool("lock_step", c.lock_step);
   v.Struct("robot", c.robot);
   v.Struct("controller", c.controller);
   v.Struct("safety", c.safety);

@@ -34,6 +34,10 @@ struct RobotReport {
   long states_sent = 0, states_dropped = 0;
   long corrupted_leg = 0, corrupted_imu = 0, corrupted_mocap = 0;  ///< fault injection
   bool no_controller = false;  ///< wait_for_controller timed out
+  /// bridge.lock_step: states sent again for want of a reply, and the plant time the robot gave up
+  /// waiting (lock_step_timeout_s) and went on on the wall clock (null: it never did).
+  long states_resent = 0;
+  std::optional<double> lock_step_given_up_s;
 };
 
 std::string ToJson(const RobotReport& report);
@@ -45,7 +49,8 @@ class SimRobotNode {
   ~SimRobotNode();
 
   /// Runs run.duration_s of plant time on the wall clock (after the controller's first targets,
-  /// if bridge.robot.wait_for_controller), scoring the run like `wbmppi run`.
+  /// if bridge.robot.wait_for_controller), scoring the run like `wbmppi run`. With
+  /// bridge.lock_step each step waits for the targets answering the previous state instead.
   RunSummary Run(RunLog* log, const ProgressFn& progress, const std::atomic<bool>* stop,
                  RobotReport* report);
 
