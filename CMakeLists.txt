@@ -74,7 +74,7 @@ wbmppi_module(safety
 wbmppi_module(run_config SOURCES src/config/run_config.cc
   DEPS wbmppi_task wbmppi_estimation wbmppi_planner wbmppi_config Eigen3::Eigen)
 wbmppi_module(plant
-  SOURCES src/plant/mujoco_model.cc src/plant/scene.cc src/plant/state_map.cc src/plant/mujoco_plant.cc src/plant/perturbation.cc
+  SOURCES src/plant/mujoco_model.cc src/plant/scene.cc src/plant/state_map.cc src/plant/simulated_plant.cc src/plant/perturbation.cc
           src/plant/contact_pairs.cc
           src/plant/ode_world.cc
   DEPS wbmppi_run_config wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})

@@ -1,6 +1,6 @@
 # configs/walk.yaml with one MJCF for planner and plant (models/go1/flat.xml, no <option>): the two
 # models' physics come from planner_solver and plant_solver instead of two model files. Runs the same
-# log as configs/walk.yaml (tests/mujoco_plant_test.cc checks it).
+# log as configs/walk.yaml (tests/simulated_plant_test.cc checks it).
 model:
   file: ../models/go1/flat.xml
   keyframe: home

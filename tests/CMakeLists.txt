@@ -55,7 +55,7 @@ add_dependencies(render_test wbmppi_cli)
 wbmppi_add_test(live_session_test LABELS integration SOURCES live_session_test.cc
                 LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE)
 add_dependencies(live_session_test wbmppi_cli)
-wbmppi_add_test(mujoco_plant_test LABELS unit SOURCES mujoco_plant_test.cc)
+wbmppi_add_test(simulated_plant_test LABELS unit SOURCES simulated_plant_test.cc)
 wbmppi_add_test(perturbation_test LABELS unit SOURCES perturbation_test.cc)
 wbmppi_add_test(contact_pairs_test LABELS unit SOURCES contact_pairs_test.cc)
 wbmppi_add_test(state_map_test LABELS unit SOURCES state_map_test.cc alloc_counter.cc)
@@ -68,6 +68,13 @@ add_test(NAME InstallTest.ExampleBuildsAgainstTheInstalledPackage
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallTest.ExampleBuildsAgainstTheInstalledPackage PROPERTIES
                      LABELS integration TIMEOUT 600)
+
+# The module graph and the include check (scripts/module_graph.sh), and a bad include rejected.
+add_test(NAME ModuleGraphTest.IncludesFollowTheDeclaredGraphAndABadOneIsRejected
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/module_graph_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(ModuleGraphTest.IncludesFollowTheDeclaredGraphAndABadOneIsRejected PROPERTIES
+                     LABELS unit RUN_SERIAL TRUE TIMEOUT 120)
 
 # The Python module (build/python), by Debian's interpreter.
 add_test(NAME PythonTest.BindingsMatchTheCppBehaviour

@@ -83,7 +83,7 @@ TEST(ContactPairsTest, DeclaringEveryContactReproducesMujocosDynamicCollisionBit
   }
   EXPECT_TRUE(box_floor);
   EXPECT_GE(robot_box, 2);  // the box against the floor and against at least one robot geom
-  EXPECT_GE(non_foot, 2);   // e.g. the trunk or a shin on the floor, the box on the floor
+  EXPECT_GE(non_foot, 2);   // e.g. the root or a shin on the floor, the box on the floor
 }
 
 TEST(ContactPairsTest, OnlyTheDeclaredPairsCollide) {
@@ -92,7 +92,7 @@ TEST(ContactPairsTest, OnlyTheDeclaredPairsCollide) {
   ModelPtr feet = LoadSceneWithContacts(
       path, "planner", SceneConfig{}, {{{"FR_foot", "FL_foot", "RR_foot", "RL_foot"}, {"floor"}}});
   EXPECT_EQ(feet->npair, 4);
-  // Unpowered, the robot collapses: in the full model the shins and trunk reach the floor; in
+  // Unpowered, the robot collapses: in the full model the shins and root reach the floor; in
   // the declared one only feet touch it (and the rest sinks through).
   auto contacts = [](const mjModel* m, std::set<std::string>& names) {
     DataPtr d(mj_makeData(m));
@@ -131,7 +131,7 @@ TEST(ContactPairsTest, ThePlannerModelOfAConfigUsesItsDeclaration) {
       kConfigs + "walk.yaml", {"model.planner_contacts=[{a: [subtree:trunk], b: [floor]}]"});
   ModelPtr m = LoadPlannerModel(config);
   EXPECT_EQ(m->opt.collision, mjCOL_PAIR);
-  EXPECT_EQ(m->npair, 17);  // the trunk and 4 x (hip, thigh, shin, foot) against the floor
+  EXPECT_EQ(m->npair, 17);  // the root and 4 x (hip, thigh, shin, foot) against the floor
   EXPECT_EQ(m->opt.iterations, config.model.planner_solver.iterations);
   ModelPtr all =
       LoadPlannerModel(LoadRunConfig(kConfigs + "walk.yaml", {"model.planner_contacts=[]"}));

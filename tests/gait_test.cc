@@ -34,6 +34,25 @@ GaitConfig Go1Gait() {
   return c;
 }
 
+// The trot of a Go1-layout quadruped (four legs of three actuators in order FR, FL, RR, RL) with
+// the lengths, stance height and home angles of `c`, as ResolveGait would give them for the Go1.
+TrotGait Go1Trot(const GaitConfig& c) {
+  GaitModel g;
+  for (int leg = 0; leg < 4; ++leg) {
+    TrotLeg l;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      l.actuator[j] = kJointsPerLeg * leg + j;
+      g.home.push_back(c.home[j]);
+    }
+    l.thigh_length = c.thigh_length;
+    l.calf_length = c.calf_length;
+    l.stance_height = c.stance_height;
+    l.phase_offset = c.phase_offsets.empty() ? DefaultPhaseOffset(leg) : c.phase_offsets.at(leg);
+    g.legs.push_back(l);
+  }
+  return TrotGait(c, g);
+}
+
 TEST(LegIkTest, OutOfReachIsProjected) {
   const auto q = LegIk(0.0, 1.0, 0.213, 0.213);
   const auto p = LegFk(q[0], q[1], 0.213, 0.213);
@@ -42,7 +61,7 @@ TEST(LegIkTest, OutOfReachIsProjected) {
 }
 
 TEST(TrotGaitTest, DiagonalPairsInPhaseAndHalfACycleApart) {
-  TrotGait gait{Go1Gait()};
+  TrotGait gait = Go1Trot(Go1Gait());
   for (double t = 0; t < 2.0; t += 0.0137) {
     EXPECT_DOUBLE_EQ(gait.Phase(FR, t), gait.Phase(RL, t));
     EXPECT_DOUBLE_EQ(gait.Phase(FL, t), gait.Phase(RR, t));
@@ -55,7 +74,7 @@ TEST(TrotGaitTest, DutyFactorIsTheStanceFraction) {
   GaitConfig c = Go1Gait();
   c.duty = 0.7;
   c.cycle_s = 0.6;
-  TrotGait gait(c);
+  TrotGait gait = Go1Trot(c);
   const int n = 60000;
   for (int leg = 0; leg < 4; ++leg) {
     int stance = 0;
@@ -66,7 +85,7 @@ TEST(TrotGaitTest, DutyFactorIsTheStanceFraction) {
 
 TEST(TrotGaitTest, TouchdownIsHalfTheStanceStrideAheadOfTheHip) {
   GaitConfig c = Go1Gait();
-  TrotGait gait(c);
+  TrotGait gait = Go1Trot(c);
   const double v = 0.4;
   const double half = v * c.duty * c.cycle_s / 2;  // Raibert: v T_stance / 2
   // FR touches down at phase 0 (t = 0) and lifts off at phase = duty.
@@ -84,7 +103,7 @@ TEST(TrotGaitTest, TouchdownIsHalfTheStanceStrideAheadOfTheHip) {
 }
 
 TEST(TrotGaitTest, TargetsAreTheIkOfTheFeetAndStandIsHome) {
-  TrotGait gait{Go1Gait()};
+  TrotGait gait = Go1Trot(Go1Gait());
   const auto q = gait.Targets(0.123, 0.3);
   for (int leg = 0; leg < 4; ++leg) {
     const auto foot = gait.Foot(leg, 0.123, 0.3);
@@ -105,14 +124,14 @@ TEST(TrotGaitTest, TargetsAreTheIkOfTheFeetAndStandIsHome) {
 TEST(TrotGaitTest, LevelFeetRotateTheFootReferenceIntoThePitchedTrunk) {
   GaitConfig c = Go1Gait();
   c.level_feet = true;
-  TrotGait level(c);
-  TrotGait plain{Go1Gait()};
+  TrotGait level = Go1Trot(c);
+  TrotGait plain = Go1Trot(Go1Gait());
   const double pitch = -0.5;  // nose up
   const auto q = level.Targets(0.123, 0.3, nullptr, pitch);
   const auto q_plain = plain.Targets(0.123, 0.3, nullptr, pitch);  // pitch ignored when off
   EXPECT_EQ(q_plain, plain.Targets(0.123, 0.3));
   for (int leg = 0; leg < 4; ++leg) {
-    // The trunk-frame foot (xb ahead, zb down) rotated back by the pitch is the level foot:
+    // The root-frame foot (xb ahead, zb down) rotated back by the pitch is the level foot:
     // x = cos(p) xb - sin(p) zb, z = sin(p) xb + cos(p) zb.
     const auto b = LegFk(q[3 * leg + 1], q[3 * leg + 2], 0.213, 0.213);
     const auto foot = level.Foot(leg, 0.123, 0.3);

@@ -9,7 +9,7 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/plant/mujoco_model.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 
 namespace wbmppi {
 namespace {

@@ -15,7 +15,7 @@
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/loop/observation_delay.h"
 #include "wbmppi/loop/sync_runner.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 
 namespace wbmppi {
 namespace {
@@ -23,7 +23,7 @@ namespace {
 const std::string kDir = std::string(WBMPPI_SOURCE_DIR) + "/configs/";
 
 // Plant data at the keyframe after mj_forward (a copy the test may change).
-DataPtr ForwardCopy(const MujocoPlant& p) {
+DataPtr ForwardCopy(const SimulatedPlant& p) {
   DataPtr d(mj_makeData(p.model()));
   mj_copyData(d.get(), p.model(), p.data());
   mj_forward(p.model(), d.get());
@@ -31,9 +31,9 @@ DataPtr ForwardCopy(const MujocoPlant& p) {
 }
 
 TEST(PerturbationTest, PayloadAddsItsMassAndItsInertiaAboutTheRootJoint) {
-  const MujocoPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
+  const SimulatedPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
   const double m = 1.5, p[3] = {0.1, -0.03, 0.05};
-  const MujocoPlant loaded(LoadRunConfig(
+  const SimulatedPlant loaded(LoadRunConfig(
       kDir + "walk.yaml",
       {"plant.perturb.payload_kg=1.5", "plant.perturb.payload_offset=[0.1, -0.03, 0.05]"}));
   const mjModel* a = nominal.model();
@@ -67,8 +67,8 @@ TEST(PerturbationTest, PayloadAddsItsMassAndItsInertiaAboutTheRootJoint) {
 }
 
 TEST(PerturbationTest, GainAndForceLimitScalesChangeTheServoForce) {
-  const MujocoPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
-  const MujocoPlant weak(LoadRunConfig(
+  const SimulatedPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
+  const SimulatedPlant weak(LoadRunConfig(
       kDir + "walk.yaml", {"plant.perturb.kp_scale=0.85", "plant.perturb.force_limit_scale=0.5"}));
   DataPtr da = ForwardCopy(nominal), db = ForwardCopy(weak);
   const mjModel* m = nominal.model();
@@ -92,7 +92,7 @@ TEST(PerturbationTest, GainAndForceLimitScalesChangeTheServoForce) {
 
 TEST(PerturbationTest, FloorFrictionIsTheFrictionOfEveryGroundContact) {
   // The feet's own friction is 0.8: without priority MuJoCo would keep 0.8 for a floor of 0.4.
-  const MujocoPlant p(LoadRunConfig(kDir + "walk.yaml", {"plant.perturb.floor_friction=0.4"}));
+  const SimulatedPlant p(LoadRunConfig(kDir + "walk.yaml", {"plant.perturb.floor_friction=0.4"}));
   DataPtr d = ForwardCopy(p);
   const int floor = mj_name2id(p.model(), mjOBJ_GEOM, "floor");
   int n = 0;
@@ -107,7 +107,7 @@ TEST(PerturbationTest, FloorFrictionIsTheFrictionOfEveryGroundContact) {
 
 // Distance a free box slides from 1 m/s on the box_push floor (the robot stands still, far away).
 double SlidingDistance(const std::vector<std::string>& sets) {
-  const MujocoPlant p(LoadRunConfig(kDir + "box_push_forward.yaml", sets));
+  const SimulatedPlant p(LoadRunConfig(kDir + "box_push_forward.yaml", sets));
   const mjModel* m = p.model();
   DataPtr d = ForwardCopy(p);
   const int box = p.robot().object_qpos,
@@ -131,16 +131,16 @@ TEST(PerturbationTest, FloorFrictionSetsHowFarAPushedBoxSlides) {
 }
 
 TEST(PerturbationTest, ObjectFrictionIsTheFrictionOfEveryContactWithTheBox) {
-  // The box resting on the trunk: trunk geoms have 0.6, the box 0.1 (scene.box.robot_friction),
+  // The box resting on the root: root geoms have 0.6, the box 0.1 (scene.box.robot_friction),
   // MuJoCo's rule would give 0.6, the perturbation makes it 0.3.
-  const MujocoPlant p(
+  const SimulatedPlant p(
       LoadRunConfig(kDir + "box_push_forward.yaml", {"plant.perturb.object_friction=0.3"}));
   DataPtr d = ForwardCopy(p);
   const mjModel* m = p.model();
   const int root = p.robot().root_body, q = p.robot().object_qpos;
   d->qpos[q] = d->xpos[3 * root];
   d->qpos[q + 1] = d->xpos[3 * root + 1];
-  d->qpos[q + 2] = d->xpos[3 * root + 2] + 0.2;  // 0.18 m half size: it overlaps the trunk's top
+  d->qpos[q + 2] = d->xpos[3 * root + 2] + 0.2;  // 0.18 m half size: it overlaps the root's top
   mj_forward(m, d.get());
   const int box = mj_name2id(m, mjOBJ_BODY, kSceneBoxName);
   int n = 0;
@@ -219,7 +219,7 @@ TEST(PerturbationTest, ObservationDelayReturnsTheStateFromExactlyThatManyStepsAg
 TEST(PerturbationTest, BadValuesAreRejectedWithTheFieldAndItsRange) {
   auto message = [](const std::string& cfg, const std::string& set) {
     try {
-      MujocoPlant p(LoadRunConfig(kDir + cfg, {set}));
+      SimulatedPlant p(LoadRunConfig(kDir + cfg, {set}));
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

@@ -44,7 +44,7 @@ TEST(RenderTest, OffscreenFrameShowsTheRobotInTheMiddleOfTheView) {
   vc.height = 120;
   vc.distance = 1.5;
   OffscreenRenderer r(m.get(), vc, -1);
-  r.SetFixedCamera({0, 0, 0.2});  // the camera looks at the robot's trunk
+  r.SetFixedCamera({0, 0, 0.2});  // the camera looks at the robot's root
   std::vector<std::uint8_t> with, without;
   r.Render(d.get(), Markers{}, &with);
   ASSERT_EQ(with.size(), 160u * 120u * 3u);

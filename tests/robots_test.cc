@@ -11,7 +11,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/plant/mujoco_model.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/robot/robot_description.h"
 #include "wbmppi/task/leg_terms.h"
 #include "wbmppi/task/walk_task.h"

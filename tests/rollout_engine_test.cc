@@ -67,7 +67,7 @@ MppiConfig Config(int threads) {
 TEST(RolloutEngineTest, SharedFirstStepIsBitIdenticalForEverySolverAndThreadCount) {
   Go1Fixture f;
   WalkTask task(f.model.get(), f.task_config, 40);
-  // A start state rolled 0.5 rad and lowered 5 cm: hips, thighs and the trunk reach the ground
+  // A start state rolled 0.5 rad and lowered 5 cm: hips, thighs and the root reach the ground
   // in some rollouts and not in others, so the contact set changes within the horizon.
   std::vector<double> tilted = f.qpos;
   tilted[2] -= 0.05;

@@ -49,20 +49,6 @@ TEST(PdCommandTest, DampingCommandHasNoStiffnessAndTheGivenDamping) {
   }
 }
 
-TEST(PdCommandTest, FiniteDetectsNanAndInfInEveryField) {
-  PdCommand c;
-  EXPECT_TRUE(c.Finite());
-  for (auto member : {&PdCommand::q_des, &PdCommand::qd_des, &PdCommand::kp, &PdCommand::kd,
-                      &PdCommand::tau_ff}) {
-    PdCommand bad;
-    (bad.*member)[7] = std::nan("");
-    EXPECT_FALSE(bad.Finite());
-    PdCommand inf;
-    (inf.*member)[0] = INFINITY;
-    EXPECT_FALSE(inf.Finite());
-  }
-}
-
 TEST(JointLimitClampTest, ClampsToLimitsLessMarginAndCounts) {
   const JointLimitClamp clamp(Limits(-1.0), Limits(2.0), 0.1);
   PdCommand c;

@@ -11,6 +11,11 @@
 namespace wbmppi {
 namespace {
 
+// The Go1's robot description: its config section is empty (every field derived from the model).
+RobotDescription Robot(const mjModel* m) {
+  return RobotDescription::FromModel(m, RobotConfig{}, "test");
+}
+
 ModelPtr Go1(const char* file = "flat_planner.xml") {
   return LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/" + file, "model");
 }
@@ -30,8 +35,8 @@ struct StandingFixture {
 
 TEST(StateEstimatorTest, StaticRobotConvergesToTheTruthAndLearnsTheGyroBias) {
   StandingFixture f;
-  SimulatedSensors sensors(f.plant.get(), f.config.sensors);
-  StateEstimator est(f.model.get(), f.config);
+  SimulatedSensors sensors(f.plant.get(), f.config.sensors, Robot(f.plant.get()));
+  StateEstimator est(f.model.get(), f.config, Robot(f.model.get()));
   std::vector<double> q0(f.d->qpos, f.d->qpos + f.plant->nq);
   q0[0] += 0.05;  // start 5 cm off
   est.Reset(q0.data());
@@ -48,12 +53,12 @@ TEST(StateEstimatorTest, StaticRobotConvergesToTheTruthAndLearnsTheGyroBias) {
   EXPECT_EQ(est.rejected(), 0);
 }
 
-// Synthetic constant-velocity motion: the trunk moves at 0.5 m/s in x with no foot in contact, so
+// Synthetic constant-velocity motion: the root moves at 0.5 m/s in x with no foot in contact, so
 // the velocity must come from the mocap positions and the IMU alone.
 TEST(StateEstimatorTest, TracksAConstantVelocityTrajectoryFromMocap) {
   ModelPtr m = Go1();
   EstimatorConfig c;
-  StateEstimator est(m.get(), c);
+  StateEstimator est(m.get(), c, Robot(m.get()));
   DataPtr d(mj_makeData(m.get()));
   mj_resetDataKeyframe(m.get(), d.get(), 0);
   est.Reset(d->qpos);
@@ -76,8 +81,8 @@ TEST(StateEstimatorTest, TracksAConstantVelocityTrajectoryFromMocap) {
 
 TEST(StateEstimatorTest, CovarianceStaysSymmetricPositiveDefinite) {
   StandingFixture f;
-  SimulatedSensors sensors(f.plant.get(), f.config.sensors);
-  StateEstimator est(f.model.get(), f.config);
+  SimulatedSensors sensors(f.plant.get(), f.config.sensors, Robot(f.plant.get()));
+  StateEstimator est(f.model.get(), f.config, Robot(f.model.get()));
   est.Reset(f.d->qpos);
   SensorSample s;
   for (int i = 0; i < 1000; ++i) {
@@ -94,8 +99,8 @@ TEST(StateEstimatorTest, CovarianceStaysSymmetricPositiveDefinite) {
 
 TEST(StateEstimatorTest, RejectsNonFiniteAndInconsistentMeasurementsAndNeverAllocates) {
   StandingFixture f;
-  SimulatedSensors sensors(f.plant.get(), f.config.sensors);
-  StateEstimator est(f.model.get(), f.config);
+  SimulatedSensors sensors(f.plant.get(), f.config.sensors, Robot(f.plant.get()));
+  StateEstimator est(f.model.get(), f.config, Robot(f.model.get()));
   est.Reset(f.d->qpos);
   SensorSample s;
   for (int i = 0; i < 200; ++i) {

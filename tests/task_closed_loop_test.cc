@@ -36,9 +36,9 @@ TEST(TaskClosedLoopTest, BoxPushToTheSideDiffersFromTheDefault) {
 }
 
 TEST(TaskClosedLoopTest, BoxClimbStandsOnTheBoxWithinFiveSeconds) {
-  // Standing trunk height is 0.27 m; on flat ground the legs stretched straight reach about
-  // 0.41 m, and with only the front feet on the 0.24 m box the pitched trunk's centre stays near
-  // (0.27 + 0.51) / 2 = 0.39 m. Above 0.45 m (box_climb.yaml's require_height) the trunk stands
+  // Standing root height is 0.27 m; on flat ground the legs stretched straight reach about
+  // 0.41 m, and with only the front feet on the 0.24 m box the pitched root's centre stays near
+  // (0.27 + 0.51) / 2 = 0.39 m. Above 0.45 m (box_climb.yaml's require_height) the root stands
   // over the box with its feet on it: 0.24 m + 0.27 m = 0.51 m when all four are up.
   const RunSummary s = RunFor("box_climb.yaml", {"run.duration_s=5"});
   EXPECT_FALSE(s.fell);
@@ -53,8 +53,8 @@ TEST(TaskClosedLoopTest, RoughTerrainWalkMakesProgress) {
 }
 
 TEST(TaskClosedLoopTest, StairsClimbAtLeastTwoSteps) {
-  // Standing trunk height is 0.27 m; a trunk above 0.57 m stands over the second 0.15 m step or
-  // higher: with the rear feet still on the floor (hips at most 0.42 m up) the trunk centre gets
+  // Standing root height is 0.27 m; a root above 0.57 m stands over the second 0.15 m step or
+  // higher: with the rear feet still on the floor (hips at most 0.42 m up) the root centre gets
   // there only past the 60 degree fall tilt.
   const RunSummary s = RunFor("stairs.yaml", {"run.duration_s=4"});
   EXPECT_FALSE(s.fell);

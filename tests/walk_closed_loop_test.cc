@@ -7,8 +7,9 @@
 namespace wbmppi {
 namespace {
 
-// The walk's acceptance rule (README, Tasks): goal (1, 0) within 0.1 m in <= 4 s of simulated time, never falling (trunk above 0.15 m
-// and upright). 4.5 s of simulated time also checks that the robot is still at the goal afterwards.
+// The walk's acceptance rule (README, Tasks): goal (1, 0) within 0.1 m in <= 4 s of simulated time,
+// never falling (root above 0.15 m and upright). 4.5 s of simulated time also checks that the robot
+// is still at the goal afterwards.
 void ExpectWalksOneMetre(const std::vector<std::string>& sets) {
   std::vector<std::string> all = {"run.duration_s=4.5", "planner.threads=2"};
   all.insert(all.end(), sets.begin(), sets.end());

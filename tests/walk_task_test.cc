@@ -273,7 +273,7 @@ TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
   const auto rear = task.gait().Foot(3, 0.0, 0.3, off[3]);
   EXPECT_NEAR(rear[1] - front[1], 0.24, 1e-9);
   // Following the terrain's pitch changes nothing yet: the ground under all four thighs is the
-  // floor (only the look-ahead sees the box), so the slope is 0 and the trunk stays level.
+  // floor (only the look-ahead sees the box), so the slope is 0 and the root stays level.
   c.pitch_reference = PitchReference::kTerrain;
   WalkTask terrain(m.get(), c, 40);
   terrain.BeginIteration(m.get(), d.get(), 0.0, 40, 0.01);
@@ -283,8 +283,8 @@ TEST(WalkTaskTest, TerrainAwareReferenceShortensLegsOverTheBox) {
 }
 
 TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
-  // Trunk pitched 0.4 rad nose up, trotting in place (speed 0): a stance foot's reference is
-  // straight below its thigh joint in the world with level feet, and along the trunk's z axis
+  // Root pitched 0.4 rad nose up, trotting in place (speed 0): a stance foot's reference is
+  // straight below its thigh joint in the world with level feet, and along the root's z axis
   // without: stance_height * sin(0.4) ahead of it, which on stairs puts the feet
   // ahead of the centre of mass.
   ModelPtr m = Go1();
@@ -322,10 +322,10 @@ TEST(WalkTaskTest, LevelFeetPutTheStanceFootUnderTheThighOfAPitchedTrunk) {
 }
 
 TEST(WalkTaskTest, TerrainPitchFollowsTheStairsAndLevelsEachLegPair) {
-  // Trunk at x = 1.2 over the default stairs (steps 0.15 m high and 0.2 m deep from x = 0.8):
+  // Root at x = 1.2 over the default stairs (steps 0.15 m high and 0.2 m deep from x = 0.8):
   // the front thighs (x = 1.388) are over the third step (0.45 m), the rear ones (x = 1.012) over
   // the second (0.30 m). No look-ahead. Pitched with the slope, the front thighs are 0.075 m above
-  // and the rear ones 0.075 m below the trunk centre, so every leg keeps the stance depth.
+  // and the rear ones 0.075 m below the root centre, so every leg keeps the stance depth.
   ModelPtr m =
       LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/stairs_planner.xml", "planner");
   SceneConfig scene;
@@ -450,7 +450,7 @@ TEST(GenericResidualTest, ComOverFeetAgainstTheMassWeightedBodyCentres) {
 }
 
 // Site residuals measure the named site against the term's target (the Go1's imu site sits at the
-// trunk's origin), in the task's cost; a missing site or a wrong target size is rejected by name.
+// root's origin), in the task's cost; a missing site or a wrong target size is rejected by name.
 TEST(GenericResidualTest, SiteHeightAndPositionOfANamedSite) {
   const std::string dir = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/";
   ModelPtr m = LoadModel(dir + "flat_planner.xml", "planner");
@@ -463,7 +463,7 @@ TEST(GenericResidualTest, SiteHeightAndPositionOfANamedSite) {
   double r[3];
   const double height[1] = {0.2}, at[3] = {1.0, -0.5, 0.0};
   ASSERT_EQ(SiteResidual(WalkResidual::kSiteHeight, imu, height, d.get(), r), 1);
-  EXPECT_NEAR(r[0], d->qpos[2] - 0.2, 1e-12);  // the trunk's height, 0.27 m at the keyframe
+  EXPECT_NEAR(r[0], d->qpos[2] - 0.2, 1e-12);  // the root's height, 0.27 m at the keyframe
   ASSERT_EQ(SiteResidual(WalkResidual::kSitePosition, imu, at, d.get(), r), 3);
   EXPECT_NEAR(r[0], 0.3 - 1.0, 1e-12);
   EXPECT_NEAR(r[1], 0.0 + 0.5, 1e-12);
@@ -573,7 +573,7 @@ TEST(GenericResidualTest, FootClearanceFollowsTheSwingAndJointAccelerationIsQacc
     }
   }
   EXPECT_GT(swinging, 20);  // 0.4 s of a 0.5 s trot at duty 0.7: every foot swings in it
-  d->qpos[robot.root_qpos + 2] += 0.05;  // the trunk 5 cm up: the feet too
+  d->qpos[robot.root_qpos + 2] += 0.05;  // the root 5 cm up: the feet too
   mj_forward(m.get(), d.get());
   legs.Residual(WalkResidual::kFootClearance, d.get(), 30, r);
   for (int f = 0; f < 4; ++f) {
@@ -653,7 +653,6 @@ TEST(ResolveGaitTest, LegLengthsHomeAndStanceComeFromTheModelUnlessSet) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("task.gait.home"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(TrotGait{GaitConfig{}}, ConfigError);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/planner/noise.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
@@ -316,7 +316,7 @@ struct SimRobotNode::Impl {
 
   RunConfig config;
   const RobotNodeConfig& rc;
-  MujocoPlant plant;
+  SimulatedPlant plant;
   SimulatedSensors sensors;
   lcm::LCM lcm;
   Watchdog watchdog;

@@ -4,9 +4,6 @@
 
 namespace wbmppi {
 
-SimulatedSensors::SimulatedSensors(const mjModel* m, const SensorConfig& config)
-    : SimulatedSensors(m, config, RobotDescription::FromModel(m, RobotConfig{}, "sensors")) {}
-
 SimulatedSensors::SimulatedSensors(const mjModel*, const SensorConfig& config,
                                    const RobotDescription& robot)
     : config_(config), noise_(config.seed, 0, 0), layout_(robot) {}

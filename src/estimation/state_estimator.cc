@@ -33,9 +33,6 @@ Vec3 Log(Eigen::Quaterniond q) {
 
 }  // namespace
 
-StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config)
-    : StateEstimator(m, config, RobotDescription::FromModel(m, RobotConfig{}, "estimator")) {}
-
 StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config,
                                const RobotDescription& robot)
     : config_(config), layout_(robot) {
@@ -94,7 +91,7 @@ void StateEstimator::Inject(const Eigen::Matrix<double, kErrorDim, 1>& dx) {
 bool StateEstimator::LegVelocity(const SensorSample& s, Vec3* v_body) {
   const mjModel* m = model_.get();
   mjData* d = scratch_.get();
-  // Trunk at the origin with identity attitude: world frame = body frame.
+  // Root at the origin with identity attitude: world frame = body frame.
   for (int i = 0; i < 3; ++i) d->qpos[layout_.root_qpos + i] = 0;
   d->qpos[layout_.root_qpos + 3] = 1;
   for (int i = 4; i < 7; ++i) d->qpos[layout_.root_qpos + i] = 0;

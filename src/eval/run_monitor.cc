@@ -14,29 +14,29 @@ double Percentile(std::vector<double> v, double p) {
 }
 
 RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& targets,
-                       std::uint64_t seed, const MujocoPlant& plant)
+                       std::uint64_t seed, const SimulatedPlant& plant)
     : settings_(settings),
       goal_(targets.final_goal),
       box_target_(targets.box_target),
       start_time_(plant.time()) {
   summary_.phases_total = targets.phases;
   summary_.waypoints_total = summary_.phases_total;
-  summary_.min_trunk_height_m = plant.trunk_height();
-  summary_.max_height_m = plant.trunk_height();
+  summary_.min_trunk_height_m = plant.root_height();
+  summary_.max_height_m = plant.root_height();
   summary_.seed = seed;
   if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
 }
 
-bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_completed) {
+bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases_completed) {
   RunSummary& s = summary_;
   ++s.iterations;
   s.sim_time_s = plant.time() - start_time_;
-  const double* p = plant.trunk_position();
+  const double* p = plant.root_position();
   s.final_position_error_m = std::hypot(p[0] - goal_[0], p[1] - goal_[1]);
-  s.min_trunk_height_m = std::min(s.min_trunk_height_m, plant.trunk_height());
-  s.max_height_m = std::max(s.max_height_m, plant.trunk_height());
-  if (s.reached_top && plant.trunk_height() >= settings_.require_height) s.reached_top = true;
+  s.min_trunk_height_m = std::min(s.min_trunk_height_m, plant.root_height());
+  s.max_height_m = std::max(s.max_height_m, plant.root_height());
+  if (s.reached_top && plant.root_height() >= settings_.require_height) s.reached_top = true;
   if (settings_.success == SuccessMode::kBox) {
     // Box tasks: the goal is the box's target; time and error refer to the box.
     if (const double* b = plant.box_position()) {
@@ -59,7 +59,7 @@ bool RunMonitor::Update(const MujocoPlant& plant, int phase_index, int phases_co
   }
   plant_warnings_ = plant.warnings();
   plant_warning_ = plant.first_warning();
-  if (plant.trunk_height() < settings_.fall_height || plant.trunk_upright() < settings_.min_upright)
+  if (plant.root_height() < settings_.fall_height || plant.root_upright() < settings_.min_upright)
     s.fell = true;
   return s.fell;
 }

@@ -137,7 +137,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
       }
       if (cost) cost->AddIfDue(d, current->state_time);
       if (log) {
-        if (estimation_) estimation_->TrunkState(est);
+        if (estimation_) estimation_->RootState(est);
         LogRow row = MakeLogRow(d, *current, u.data(), estimation_ ? est : nullptr);
         row.applied = plant_.next_applied_ctrl();
         log->Write(row);

@@ -27,7 +27,7 @@ void EstimationLoop::AfterStep(const mjModel* plant, const mjData* truth) {
   AddErrors(truth);
 }
 
-void EstimationLoop::TrunkState(double* out) const {
+void EstimationLoop::RootState(double* out) const {
   for (int i = 0; i < 7; ++i) out[i] = qpos_[layout_.root_qpos + i];
   for (int i = 0; i < 3; ++i) out[7 + i] = qvel_[layout_.root_dof + i];
 }

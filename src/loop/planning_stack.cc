@@ -53,7 +53,7 @@ std::vector<const mjModel*> ModelPointers(const std::vector<ModelPtr>& models) {
   return out;
 }
 
-PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
+PlanningStack BuildPlanningStack(const RunConfig& config, const SimulatedPlant& plant,
                                  int max_horizon) {
   PlanningStack s = BuildPlanningStack(config, max_horizon);
   s.from_plant.emplace(plant.model(), s.model.get());

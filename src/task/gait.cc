@@ -42,33 +42,6 @@ TrotGait::TrotGait(const GaitConfig& timing, GaitModel model)
   for (int i = 0; i < joints() && i < kMaxJoints; ++i) stand_[i] = model_.home[i];
 }
 
-namespace {
-
-GaitModel Go1Layout(const GaitConfig& c) {
-  if (!(c.thigh_length > 0) || !(c.calf_length > 0) || !(c.stance_height > 0) || c.home.size() != 3)
-    throw ConfigError(
-        "task.gait: the trot needs positive thigh_length, calf_length and stance_height and three "
-        "home angles (resolved from the model when left 0 / empty)");
-  GaitModel g;
-  for (int leg = 0; leg < 4; ++leg) {
-    TrotLeg l;
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      l.actuator[j] = kJointsPerLeg * leg + j;
-      g.home.push_back(c.home[j]);
-    }
-    l.thigh_length = c.thigh_length;
-    l.calf_length = c.calf_length;
-    l.stance_height = c.stance_height;
-    l.phase_offset = c.phase_offsets.empty() ? DefaultPhaseOffset(leg) : c.phase_offsets.at(leg);
-    g.legs.push_back(l);
-  }
-  return g;
-}
-
-}  // namespace
-
-TrotGait::TrotGait(const GaitConfig& config) : TrotGait(config, Go1Layout(config)) {}
-
 double TrotGait::Phase(int leg, double t) const {
   const double p = t / config_.cycle_s + model_.legs[leg].phase_offset;
   return p - std::floor(p);
@@ -96,7 +69,7 @@ double TrotGait::SwingLift(int leg, double t) const {
 
 JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
                                double pitch) const {
-  // The level foot vector expressed in a trunk frame rotated by `pitch` about y (inverse rotation).
+  // The level foot vector expressed in a root frame rotated by `pitch` about y (inverse rotation).
   const double c = config_.level_feet ? std::cos(pitch) : 1.0;
   const double s = config_.level_feet ? std::sin(pitch) : 0.0;
   JointTargets q = stand_;

@@ -21,7 +21,7 @@ TerrainProbe::TerrainProbe(const std::vector<int>& thigh_bodies, double lookahea
 void TerrainProbe::Update(const mjModel* m, const mjData* d) {
   static const mjtByte kWorldGroup[mjNGROUP] = {1, 0, 0, 0, 0, 0};
   const double* xmat = d->xmat + 9 * m->body_rootid[thigh_[0]];
-  const double heading[2] = {xmat[0], xmat[3]};  // trunk x axis, horizontal part
+  const double heading[2] = {xmat[0], xmat[3]};  // root x axis, horizontal part
   const double hn = std::max(std::hypot(heading[0], heading[1]), 1e-9);
   double ground[kMaxFeet];  // the higher of the ground under the thigh and `lookahead` ahead
   double under[kMaxFeet];   // the ground under the thigh
@@ -43,7 +43,7 @@ void TerrainProbe::Update(const mjModel* m, const mjData* d) {
     mean += ground[leg] / n;
   }
   // Slope of the ground under the legs: front vs rear pair, over the thighs' spacing along the
-  // heading. Not the look-ahead heights: those would pitch the trunk up while the rear legs are
+  // heading. Not the look-ahead heights: those would pitch the root up while the rear legs are
   // still far from a step.
   const double front = 0.5 * (under[0] + under[1]);
   const double back = 0.5 * (under[rear] + under[rear + 1]);
@@ -52,7 +52,7 @@ void TerrainProbe::Update(const mjModel* m, const mjData* d) {
   const double spacing =
       std::max(((f0[0] - r0[0]) * heading[0] + (f0[1] - r0[1]) * heading[1]) / hn, 1e-3);
   pitch_ = -std::atan2(front - back, spacing);
-  // Each thigh's reference height above the mean ground: the trunk at stance height over `mean`,
+  // Each thigh's reference height above the mean ground: the root at stance height over `mean`,
   // pitched with the slope when the pitch follows the terrain, level otherwise.
   const double half_rise = pitch_with_terrain_ ? 0.5 * (front - back) : 0.0;
   for (int leg = 0; leg < n; ++leg)

@@ -137,7 +137,7 @@ ScoringTargets WalkTask::scoring() const {
 
 JointTargets WalkTask::Reference(double t, double v) const {
   return legs_.Reference(goals_.current().gait == GaitKind::kTrot, t, v, depth_offsets().data(),
-                         trunk_pitch_);
+                         root_pitch_);
 }
 
 double WalkTask::CommandedSpeed(double distance) const {
@@ -154,10 +154,10 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (box_) box_->Prepare(phase.box_weight);
   const double* p = start->qpos + root_qpos_;
   const double speed = CommandedSpeed(std::hypot(goal[0] - p[0], goal[1] - p[1]));
-  trunk_pitch_ = BodyTerms::Pitch(p + 3);
+  root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
   legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, speed, depth_offsets().data(),
-                trunk_pitch_);
+                root_pitch_);
   const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
   const double slope = terrain_pitch();
   body_.Prepare(start->qpos, goal, speed, phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,

@@ -126,13 +126,13 @@ struct RunSettings {
   double duration_s = 6.0;  ///< simulated time [s]
   double success_radius =
       0.1;                    ///< final goal counts as reached within this horizontal distance [m]
-  double fall_height = 0.15;  ///< fallen if the trunk is lower [m]
-  double min_upright = 0.5;   ///< fallen if the trunk z axis' world z component is lower (cos 60°)
+  double fall_height = 0.15;  ///< fallen if the root is lower [m]
+  double min_upright = 0.5;   ///< fallen if the root z axis' world z component is lower (cos 60°)
   bool stop_on_fall = true;
   SuccessMode success = SuccessMode::kFinalGoal;
   bool stop_on_success = false;  ///< end the run once a box or all-phases success is achieved
   double box_radius = 0.3;       ///< box success radius [m] (paper: 0.3)
-  double require_height = 0;  ///< if > 0, success also needs the trunk to have reached this height
+  double require_height = 0;  ///< if > 0, success also needs the root to have reached this height
                               ///< [m]
   PushConfig push;
 };

@@ -67,8 +67,6 @@ struct SensorSample {
 class SimulatedSensors {
  public:
   SimulatedSensors(const mjModel* plant, const SensorConfig& config, const RobotDescription& robot);
-  /// The robot described from the plant model with the default rules (RobotConfig{}).
-  SimulatedSensors(const mjModel* plant, const SensorConfig& config);
   void Sample(const mjModel* m, const mjData* d, SensorSample* out);
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Full-state estimator: an error-state EKF on trunk position, velocity, attitude and gyro bias,
+/// Full-state estimator: an error-state EKF on root position, velocity, attitude and gyro bias,
 /// fusing IMU propagation, leg-kinematics body velocity from stance feet and mocap pose (paper
 /// section III-C).
 
@@ -12,7 +12,7 @@
 
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/sensors.h"
-#include "wbmppi/plant/mujoco_model.h"
+#include "wbmppi/robot/mujoco_handles.h"
 #include "wbmppi/robot/robot_description.h"
 
 namespace wbmppi {
@@ -59,8 +59,6 @@ class StateEstimator {
   /// @param model a model with the robot's layout (the planner model): used for leg kinematics.
   StateEstimator(const mjModel* model, const EstimatorConfig& config,
                  const RobotDescription& robot);
-  /// The robot described from `model` with the default rules (RobotConfig{}).
-  StateEstimator(const mjModel* model, const EstimatorConfig& config);
 
   /// Initialises the nominal state from a pose (qpos layout of `model`), zero velocity.
   void Reset(const double* qpos);
@@ -92,7 +90,7 @@ class StateEstimator {
 
   EstimatorConfig config_;
   ModelPtr model_;
-  DataPtr scratch_;  // leg kinematics with the trunk at the origin
+  DataPtr scratch_;  // leg kinematics with the root at the origin
   RobotDescription layout_;
   std::vector<double> jac_;  // 3 x nv
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero(), b_ = Vec3::Zero(), omega_ = Vec3::Zero();

@@ -23,7 +23,7 @@ struct LogRow {
   double cost_best = 0;
   double planning_ms = 0;
   const double* estimate =
-      nullptr;  ///< est. trunk x y z qw qx qy qz vx vy vz (logs with an estimator)
+      nullptr;  ///< est. root x y z qw qx qy qz vx vy vz (logs with an estimator)
   /// nu, the ctrl the actuators apply from `time` on (logs with an actuation delay: the command
   /// given the delay earlier).
   const double* applied = nullptr;
@@ -39,7 +39,7 @@ std::vector<std::string> LogStateColumns(const mjModel* model);
 class RunLog {
  public:
   /// Opens `path` for writing; throws ConfigError if it cannot.
-  /// @param estimate add the estimator's trunk pose and velocity columns (est_*) beside the truth.
+  /// @param estimate add the estimator's root pose and velocity columns (est_*) beside the truth.
   /// @param applied add the applied ctrl columns (applied_<actuator>) after all others.
   RunLog(const std::string& path, const mjModel* model, bool estimate = false,
          bool applied = false);

@@ -9,7 +9,7 @@
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/run_summary.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
@@ -21,11 +21,11 @@ class RunMonitor {
   /// @param settings success and fall rules. @param targets the task's goal, box target and phase
   /// count. @param seed the planner seed (reported). @param plant its initial state.
   RunMonitor(const RunSettings& settings, const ScoringTargets& targets, std::uint64_t seed,
-             const MujocoPlant& plant);
+             const SimulatedPlant& plant);
 
   /// Records the plant's state after a control step; returns true if the robot has fallen.
   /// @param phases_completed phases whose completion condition has been met so far.
-  bool Update(const MujocoPlant& plant, int phase_index, int phases_completed);
+  bool Update(const SimulatedPlant& plant, int phase_index, int phases_completed);
   void AddPlanningTime(double ms) { planning_ms_.push_back(ms); }
 
   const RunSummary& summary() const { return summary_; }

@@ -48,8 +48,8 @@ struct RunSummary {
   std::uint64_t seed = 0;
   int waypoints_reached = 0;  ///< phases whose completion condition was met
   int waypoints_total = 0;
-  double max_height_m = 0;                ///< highest trunk position [m]
-  std::optional<bool> reached_top;        ///< trunk reached run.require_height (climbs)
+  double max_height_m = 0;                ///< highest root position [m]
+  std::optional<bool> reached_top;        ///< root reached run.require_height (climbs)
   std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
   std::optional<double> box_final_error_m;
   /// Synchronous runs: the task's stage cost on the plant's true trajectory, summed over every

@@ -19,7 +19,7 @@
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/wall_clock.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 
 namespace wbmppi {
 
@@ -83,7 +83,7 @@ class ClosedLoop {
                  const std::atomic<bool>* stop = nullptr, const LoopHooks& hooks = {});
 
   const RunConfig& config() const { return config_; }
-  const MujocoPlant& plant() const { return plant_; }
+  const SimulatedPlant& plant() const { return plant_; }
   PlanningStack& stack() { return stack_; }
   const PlanningStack& stack() const { return stack_; }
   /// The planner's thread (wall clock; nullptr in lock step). Set its hook before Run().
@@ -94,7 +94,7 @@ class ClosedLoop {
 
   RunConfig config_;
   LoopSettings settings_;
-  MujocoPlant plant_;
+  SimulatedPlant plant_;
   PlanningStack stack_;
   std::unique_ptr<EstimationLoop> estimation_;  // estimator.enabled
   std::unique_ptr<MappedState> seen_;           // the truth in the planner's layout

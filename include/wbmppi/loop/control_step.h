@@ -32,8 +32,8 @@ struct PlanSample {
   /// Time [s] of the state it was planned from (before any prediction ahead; the initial plan:
   /// the run's start).
   double state_time = 0;
-  int phase = 0;        ///< active goal phase
-  int completed = 0;    ///< goal phases completed
+  int phase = 0;      ///< active goal phase
+  int completed = 0;  ///< goal phases completed
   std::array<double, 3> goal{};
   double cost_nominal = 0, cost_best = 0;
   double planning_ms = 0;  ///< duration of Iterate() [ms] (wall clock)
@@ -45,7 +45,7 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
               double time, PlanSample* out);
 
 /// A log row of the plant state `d` at its time under plan sample `p`; `u` (nu) receives the plan
-/// evaluated at that time, `estimate` (10 values or nullptr) the estimator's trunk state.
+/// evaluated at that time, `estimate` (10 values or nullptr) the estimator's root state.
 LogRow MakeLogRow(const mjData* d, const PlanSample& p, double* u, const double* estimate);
 
 }  // namespace wbmppi

@@ -32,8 +32,8 @@ class EstimationLoop {
   /// The newest estimate (planner-model layout: nq and nv values; a box from the mocap sensor).
   const double* qpos() const { return qpos_.data(); }
   const double* qvel() const { return qvel_.data(); }
-  /// The estimate's trunk x y z, qw qx qy qz, vx vy vz (the log's est_* columns).
-  void TrunkState(double* out10) const;
+  /// The estimate's root x y z, qw qx qy qz, vx vy vz (the log's est_* columns).
+  void RootState(double* out10) const;
 
   EstimationStats Stats() const;
 

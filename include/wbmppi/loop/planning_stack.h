@@ -10,7 +10,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/plant/mujoco_model.h"
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/plant/state_map.h"
 #include "wbmppi/task/task_program.h"
 
@@ -50,7 +50,7 @@ ScoringTargets TaskScoring(const RunConfig& config);
 
 /// Loads the planner model, maps the plant's state layout to it (from_plant), builds task and
 /// planner. Throws ConfigError.
-PlanningStack BuildPlanningStack(const RunConfig& config, const MujocoPlant& plant,
+PlanningStack BuildPlanningStack(const RunConfig& config, const SimulatedPlant& plant,
                                  int max_horizon = 0);
 
 /// The planner side alone, for a controller whose plant is elsewhere: call

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Owning handles for MuJoCo models and data, and loading with precise errors.
+/// Loading MuJoCo models with precise errors, and the physics overrides (the owning handles are in
+/// robot/mujoco_handles.h).
 
 #include <mujoco/mujoco.h>
 
@@ -9,17 +10,9 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/robot/mujoco_handles.h"
 
 namespace wbmppi {
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Solver settings that override a model's own (planner fidelity trades, measured in
 /// docs/PERFORMANCE.md).
@@ -90,7 +83,7 @@ void Visit(V& v, SolverConfig& c) {
 /// Makes MuJoCo's process-wide warning handler (mju_user_warning) silent, once per process; the
 /// program calls it at start. Divergence in planner rollouts is read from mjData::warning counters
 /// (printing from inside rollouts would cost time and write MUJOCO_LOG.TXT), and the plant reports
-/// its own warnings from the same counters (MujocoPlant::warnings()). Thread-safe.
+/// its own warnings from the same counters (SimulatedPlant::warnings()). Thread-safe.
 void QuietMujocoWarnings();
 
 /// Applies the overrides to a compiled model.

@@ -36,7 +36,7 @@ void Visit(V& v, OdeConfig& c) {
 /// capsule, cylinder, box; with MuJoCo's contype/conaffinity and parent-child filters and
 /// friction = the pair's maximum) and gravity as the MuJoCo model. Actuators: the model's position
 /// servos tau = kp (ctrl - q) clamped to the force range, joint damping -kd qd, both evaluated at
-/// every ODE substep from the model's current gains (so MujocoPlant::StepPd works unchanged).
+/// every ODE substep from the model's current gains (so SimulatedPlant::StepPd works unchanged).
 /// xfrc_applied forces act at body COMs. Not modelled: joint armature, MuJoCo's soft-contact
 /// parameters (ODE's ERP/CFM instead), height fields (rejected).
 ///

@@ -3,7 +3,7 @@
 /// How the simulated robot differs from its model file: payload, masses, motor gains and limits,
 /// joint damping and dry friction, floor and object friction (plant.perturb). Applied to the plant
 /// model only, so the planner plans with the nominal model; the delays of the same config are the
-/// plant's business (MujocoPlant), not the model's.
+/// plant's business (SimulatedPlant), not the model's.
 
 #include <vector>
 

@@ -10,7 +10,7 @@ struct VideoConfig {
   int width = 640;         ///< [px]
   int height = 480;        ///< [px]
   double fps = 30;         ///< frames per second of plant time
-  double distance = 1.6;   ///< tracking camera distance to the trunk [m]
+  double distance = 1.6;   ///< tracking camera distance to the root [m]
   double azimuth = 110;    ///< [deg] (90: looking along +y, from the right of a robot facing +x)
   double elevation = -20;  ///< [deg]
   bool draw_goals = true;  ///< current goal (green) and the other waypoints (grey) as markers

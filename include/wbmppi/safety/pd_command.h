@@ -19,8 +19,6 @@ struct PdCommand {
   double Torque(int j, double q, double qd) const {
     return kp[j] * (q_des[j] - q) + kd[j] * (qd_des[j] - qd) + tau_ff[j];
   }
-  /// True if every entry is finite.
-  bool Finite() const;
   /// True if every kp is 0 and every feed-forward term is 0 (a damping or limp command).
   bool IsDamping() const;
 };

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Safety check: trunk roll or pitch past a threshold (a fall in progress).
+/// Safety check: root roll or pitch past a threshold (a fall in progress).
 
 namespace wbmppi {
 

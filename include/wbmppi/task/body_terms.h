@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The walk family's root terms: the trunk's position against the goal, its attitude against a
+/// The walk family's root terms: the root's position against the goal, its attitude against a
 /// reference (yaw toward the goal or along a push, pitch toward the goal or along the terrain),
 /// the commanded forward speed and the remaining body velocities.
 
@@ -28,7 +28,7 @@ class BodyTerms {
             std::vector<int> feet, const mjModel* model = nullptr);
 
   /// Prepares one iteration from the start state's qpos.
-  /// @param goal trunk goal (world) [m]; @param speed commanded forward speed [m/s].
+  /// @param goal root goal (world) [m]; @param speed commanded forward speed [m/s].
   /// @param push_yaw if not null, the yaw to face [rad] (pushing); else the goal's direction.
   /// @param terrain_pitch if not null, the pitch reference [rad]; else minus the goal's elevation.
   /// @param face_goal false: hold the yaw (and no goal pitch) however far the goal is.
@@ -40,7 +40,7 @@ class BodyTerms {
 
   /// Orientation reference (w, x, y, z) of the last Prepare().
   const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
-  /// Measured trunk pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).
+  /// Measured root pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).
   static double Pitch(const double* q);
 
  private:

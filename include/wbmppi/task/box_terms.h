@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The walk family's box terms: the box's horizontal distance to its target, and the trunk's
+/// The walk family's box terms: the box's horizontal distance to its target, and the root's
 /// offset from the line along which it pushes the box there.
 
 #include <mujoco/mujoco.h>
@@ -27,7 +27,7 @@ class BoxTerms {
 
   /// Scales both residuals by the current phase's box weight.
   void Prepare(double weight) { weight_ = weight; }
-  /// Writes residual `kind` of state d into r; `root` is the trunk's position [m]. Returns its
+  /// Writes residual `kind` of state d into r; `root` is the root's position [m]. Returns its
   /// size.
   int Residual(WalkResidual kind, const mjData* d, const double* root, double* r) const;
 

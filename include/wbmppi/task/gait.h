@@ -38,14 +38,14 @@ struct GaitConfig {
   std::vector<double> phase_offsets;
   /// Adapt each leg's stance depth to the ground under it (rays onto geom group 0 of the planner
   /// model): a leg over higher ground gets a shorter reference, one over lower ground a longer one,
-  /// so the trunk keeps `stance_height` above the mean ground under its feet. For steps, boxes and
+  /// so the root keeps `stance_height` above the mean ground under its feet. For steps, boxes and
   /// rough ground.
   bool terrain_aware = false;
   double terrain_lookahead = 0.15;  ///< ground is also probed this far ahead of each thigh [m]
-  /// Foot references along gravity instead of along the trunk's z axis: the (x ahead, z down)
-  /// foot positions are rotated into the trunk frame by the trunk's measured pitch, so a pitched
-  /// trunk (stairs, a box) still stands on legs under its hips and lifts its swing feet straight
-  /// up. Off (the paper's reference) the legs tilt with the trunk.
+  /// Foot references along gravity instead of along the root's z axis: the (x ahead, z down)
+  /// foot positions are rotated into the root frame by the root's measured pitch, so a pitched
+  /// root (stairs, a box) still stands on legs under its hips and lifts its swing feet straight
+  /// up. Off (the paper's reference) the legs tilt with the root.
   bool level_feet = false;
 };
 
@@ -70,7 +70,7 @@ void Visit(V& v, GaitConfig& c) {
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
 /// @param x foot centre ahead of the thigh joint [m]; @param z foot centre below it (positive down)
 /// [m]; @param knee -1: the knee bends backwards (calf angle < 0), +1: forwards (calf > 0).
-/// Returns (thigh, calf) angles about the trunk's +y axis. Out-of-reach targets are projected onto
+/// Returns (thigh, calf) angles about the root's +y axis. Out-of-reach targets are projected onto
 /// the reachable annulus.
 std::array<double, 2> LegIk(double x, double z, double thigh_length, double calf_length,
                             double knee = -1);
@@ -81,7 +81,7 @@ std::array<double, 2> LegFk(double thigh, double calf, double thigh_length, doub
 /// One trot leg as the model has it (ResolveGait).
 struct TrotLeg {
   std::array<int, kJointsPerLeg> actuator{};  ///< abduction, thigh, calf actuators
-  /// +1 if the joint's hinge axis is the trunk's +y axis, -1 if it is -y (thigh, calf).
+  /// +1 if the joint's hinge axis is the root's +y axis, -1 if it is -y (thigh, calf).
   std::array<double, 2> axis_sign{1.0, 1.0};
   double thigh_length = 0, calf_length = 0;  ///< [m]
   double stance_height = 0;                  ///< foot depth below the thigh joint in stance [m]
@@ -106,10 +106,6 @@ class TrotGait {
  public:
   /// `timing` gives cycle, duty, swing height and level_feet; `model` the legs and pose.
   TrotGait(const GaitConfig& timing, GaitModel model);
-  /// A Go1-layout quadruped (four legs of three actuators in order FR, FL, RR, RL, knees
-  /// backwards) from a resolved config: positive leg lengths and stance height, three home angles.
-  /// Throws ConfigError otherwise.
-  explicit TrotGait(const GaitConfig& config);
 
   /// Phase in [0, 1) of leg `leg` at time t [s] since the gait started; stance is [0, duty).
   double Phase(int leg, double t) const;
@@ -124,7 +120,7 @@ class TrotGait {
 
   /// Joint targets at time t for forward speed v [m/s], with optional per-leg stance depth
   /// offsets [m] (one per leg, or nullptr). With `level_feet` the feet are placed in the
-  /// gravity-aligned frame of a trunk pitched by `pitch` [rad] (about its y axis, positive = nose
+  /// gravity-aligned frame of a root pitched by `pitch` [rad] (about its y axis, positive = nose
   /// down); otherwise `pitch` is ignored.
   JointTargets Targets(double t, double v, const double* depth_offsets = nullptr,
                        double pitch = 0) const;

@@ -26,7 +26,7 @@ enum class GoalTarget {
   kBox,  ///< the box centre (x, y) as observed, moved back by `box_offset` along the push direction
          ///< (box -> box target), at `position` z. Offset 0: walk into the box (paper); > 0: an
          ///< approach point behind the box
-  kHold,  ///< the trunk position (x, y) when the phase began, at `position` z (stay where you are)
+  kHold,  ///< the root position (x, y) when the phase began, at `position` z (stay where you are)
 };
 
 inline const EnumNames<GoalTarget>& GoalTargetNames() {
@@ -35,7 +35,7 @@ inline const EnumNames<GoalTarget>& GoalTargetNames() {
   return names;
 }
 
-/// What the trunk's yaw reference faces.
+/// What the root's yaw reference faces.
 enum class Facing {
   kGoal,  ///< the phase goal (while farther than task.face_goal_distance)
   kPush,  ///< along the line from the box to the box target: the direction to push in
@@ -48,7 +48,7 @@ inline const EnumNames<Facing>& FacingNames() {
 
 /// Which distance ends a phase.
 enum class DoneWhen {
-  kRobot,  ///< the trunk within `threshold` of the phase goal (horizontal)
+  kRobot,  ///< the root within `threshold` of the phase goal (horizontal)
   kBox,    ///< the box within `threshold` of the box target (horizontal)
 };
 
@@ -60,7 +60,7 @@ inline const EnumNames<DoneWhen>& DoneWhenNames() {
 /// One phase. It is reached when its `done_when` distance falls below `threshold`; `dwell_s` after
 /// that the next phase starts. The last phase never ends.
 struct GoalPhase {
-  std::vector<double> position = {0.0, 0.0, 0.27};  ///< trunk goal in the world [m]
+  std::vector<double> position = {0.0, 0.0, 0.27};  ///< root goal in the world [m]
   GoalTarget target = GoalTarget::kFixed;
   Facing face = Facing::kGoal;
   double speed = 0.0;  ///< commanded forward speed [m/s]
@@ -93,7 +93,7 @@ class GoalSequence {
   /// @param phases at least one phase. @param box_target where the box should go (x, y) [m].
   GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target = {0, 0});
 
-  /// Advances phases given the observed trunk position (x, y, z) and box position (x, y, z; nullptr
+  /// Advances phases given the observed root position (x, y, z) and box position (x, y, z; nullptr
   /// if the scene has no box) at time t [s].
   void Update(const double* trunk, const double* box, double t);
 
@@ -123,7 +123,7 @@ class GoalSequence {
   std::array<double, 2> box_target_;
   int index_ = 0;
   double reached_time_ = -1;          // time the current phase was first reached, -1 if not yet
-  std::array<double, 2> hold_{0, 0};  // trunk xy when the current phase began
+  std::array<double, 2> hold_{0, 0};  // root xy when the current phase began
   bool started_ = false;
 };
 

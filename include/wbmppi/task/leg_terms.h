@@ -17,7 +17,7 @@ namespace wbmppi {
 
 /// The gait against the model. The standing pose is every actuated joint's angle in keyframe
 /// `keyframe` (trot legs' angles replaced by gait.home when it is set). The robot can trot when
-/// every leg has three actuated joints whose thigh and knee hinges lie along the trunk's y axis.
+/// every leg has three actuated joints whose thigh and knee hinges lie along the root's y axis.
 /// Then each leg gets its own lengths (gait.thigh_length / calf_length, else the knee body's
 /// offset from the thigh body and the foot geom's from the knee body), axis signs, knee direction
 /// (the sign of its knee angle in the keyframe; backwards without one), stance height (gait field,
@@ -37,7 +37,7 @@ class LegTerms {
            const std::string& keyframe, int max_horizon);
 
   /// Joint-target reference at time t [s]: the trot at forward speed v [m/s] with per-leg stance
-  /// depth offsets [m] and the trunk's measured pitch [rad], or the standing pose.
+  /// depth offsets [m] and the root's measured pitch [rad], or the standing pose.
   JointTargets Reference(bool trot, double t, double v, const double* depth_offsets,
                          double trunk_pitch) const;
 

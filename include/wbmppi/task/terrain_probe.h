@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Ground heights under a legged robot's legs, probed with rays: the stance depth offsets that keep
-/// the trunk at stance height over uneven ground, and the ground's slope under the legs.
+/// the root at stance height over uneven ground, and the ground's slope under the legs.
 
 #include <mujoco/mujoco.h>
 
@@ -20,7 +20,7 @@ class TerrainProbe {
  public:
   /// @param thigh_bodies each leg's upper-leg body (probed under its origin); 2 to kMaxFeet.
   /// @param lookahead the ground is also probed this far ahead along the heading [m].
-  /// @param pitch_with_terrain the trunk pitches with the slope (front thighs half the front-rear
+  /// @param pitch_with_terrain the root pitches with the slope (front thighs half the front-rear
   ///        rise higher, rear ones lower); else it stays level over the mean ground.
   TerrainProbe(const std::vector<int>& thigh_bodies, double lookahead, bool pitch_with_terrain);
 
@@ -29,7 +29,7 @@ class TerrainProbe {
 
   /// Per-leg stance depth offsets [m] of the last Update() (entries past the leg count are 0).
   const std::array<double, kMaxFeet>& depth_offsets() const { return depth_offsets_; }
-  /// Ground slope [rad] under the legs, positive = nose down (about the trunk's y axis).
+  /// Ground slope [rad] under the legs, positive = nose down (about the root's y axis).
   double pitch() const { return pitch_; }
 
  private:

@@ -16,7 +16,7 @@ namespace wbmppi {
 
 /// Residuals of the walk task. Dimensions in brackets.
 enum class WalkResidual {
-  kBasePosition,   ///< [3] trunk position - goal position (world, m)
+  kBasePosition,   ///< [3] root position - goal position (world, m)
   kOrientation,    ///< [1] 1 - |<q, q_ref>|, q_ref = yaw toward the goal, pitch = -elevation to it
   kJointPosition,  ///< [joints] joint angles - gait reference u_ref(t) (rad)
   kControl,        ///< [joints] controls - gait reference u_ref(t) (servos: rad)
@@ -26,7 +26,7 @@ enum class WalkResidual {
   kEffort,       ///< [joints] joint torque: servos kp (u - q) - kd qdot (the PD estimate), motors
                  ///< gain * gear * u, in N m
   kBoxPosition,  ///< [2] box centre - box target, horizontal (m); scaled by the phase's box_weight
-  kPushAlignment,  ///< [1] trunk's horizontal distance from the line through the box along the push
+  kPushAlignment,  ///< [1] root's horizontal distance from the line through the box along the push
                    ///< direction (box -> target) (m); scaled by the phase's box_weight
   kUpright,  ///< [1] 1 - (world z of the root body's z axis): 0 upright, 1 on its side, 2 upside
              ///< down

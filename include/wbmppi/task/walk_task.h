@@ -25,10 +25,10 @@ namespace wbmppi {
 
 /// Where the orientation residual's pitch reference comes from.
 enum class PitchReference {
-  kGoal,     ///< minus the elevation angle from the trunk to the goal (paper code)
+  kGoal,     ///< minus the elevation angle from the root to the goal (paper code)
   kTerrain,  ///< the ground's slope under the legs: front vs rear ground heights under the thighs
              ///< over their spacing (needs gait.terrain_aware); the stance depths then place each
-             ///< thigh where the pitched trunk puts it
+             ///< thigh where the pitched root puts it
 };
 
 inline const EnumNames<PitchReference>& PitchReferenceNames() {
@@ -117,7 +117,7 @@ class WalkTask : public Task, public TaskProgram {
     return terrain_ ? terrain_->depth_offsets() : kNoOffsets;
   }
   /// Ground slope pitch [rad] under the legs in the last iteration (positive = nose down, as a
-  /// rotation about the trunk's y axis; 0 unless gait.terrain_aware).
+  /// rotation about the root's y axis; 0 unless gait.terrain_aware).
   double terrain_pitch() const { return terrain_ ? terrain_->pitch() : 0.0; }
 
   /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
@@ -147,7 +147,7 @@ class WalkTask : public Task, public TaskProgram {
   std::optional<TerrainProbe> terrain_;  // only with gait.terrain_aware
   std::vector<int> term_site_;           // per cost term: its site id, -1 for non-site residuals
   std::vector<TermSet> term_set_;        // per cost term: TermSetOf(residual)
-  double trunk_pitch_ = 0;               // measured trunk pitch at the iteration start [rad]
+  double root_pitch_ = 0;                // measured root pitch at the iteration start [rad]
 };
 
 }  // namespace wbmppi

@@ -21,11 +21,11 @@ namespace wbmppi {
 /// (OdeWorld), whose state is mirrored into data() so every reader sees the same layout.
 /// plant.perturb changes the plant model (payload, gains, friction, ...: ApplyPerturbation) and
 /// delays the actuators' commands (actuation_delay_s); its state_delay_s is the loops' business.
-class MujocoPlant {
+class SimulatedPlant {
  public:
   /// Loads config.model.plant, resets to config.model.keyframe. Throws ConfigError.
-  explicit MujocoPlant(const RunConfig& config);
-  ~MujocoPlant();
+  explicit SimulatedPlant(const RunConfig& config);
+  ~SimulatedPlant();
 
   /// One plant step with the plan's controls (plant.control_timing: at the plant's time, or held
   /// per planner step as the rollouts saw them). `lead_s` > 0 sends the command the plan gives
@@ -53,9 +53,9 @@ class MujocoPlant {
   const mjData* data() const { return data_.get(); }
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
-  /// Trunk position (x, y, z) [m] in the world.
-  const double* trunk_position() const { return data_->qpos + robot_.root_qpos; }
-  double trunk_height() const { return data_->xpos[3 * robot_.root_body + 2]; }
+  /// Root position (x, y, z) [m] in the world.
+  const double* root_position() const { return data_->qpos + robot_.root_qpos; }
+  double root_height() const { return data_->xpos[3 * robot_.root_body + 2]; }
   /// MuJoCo warnings raised by plant steps so far (bad accelerations, contact buffer full, ...),
   /// counted from mjData::warning, and the text of the first one ("" if none).
   long warnings() const { return warnings_; }
@@ -66,8 +66,8 @@ class MujocoPlant {
   const double* box_position() const {
     return robot_.object_qpos >= 0 ? data_->qpos + robot_.object_qpos : nullptr;
   }
-  /// World z component of the trunk's z axis (1 = upright).
-  double trunk_upright() const { return data_->xmat[9 * robot_.root_body + 8]; }
+  /// World z component of the root's z axis (1 = upright).
+  double root_upright() const { return data_->xmat[9 * robot_.root_body + 8]; }
 
  private:
   void Delay();    // the command in data_->ctrl goes into the ring; the delayed one comes out

@@ -1,4 +1,4 @@
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 namespace wbmppi {
 
-MujocoPlant::MujocoPlant(const RunConfig& config)
+SimulatedPlant::SimulatedPlant(const RunConfig& config)
     : push_(config.run.push),
       hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner.dt
                                                                           : 0.0) {
@@ -48,9 +48,9 @@ MujocoPlant::MujocoPlant(const RunConfig& config)
   }
 }
 
-MujocoPlant::~MujocoPlant() = default;
+SimulatedPlant::~SimulatedPlant() = default;
 
-void MujocoPlant::Step(const Plan& plan, double lead_s) {
+void SimulatedPlant::Step(const Plan& plan, double lead_s) {
   double t = data_->time + lead_s;
   if (hold_dt_ > 0) {  // the start of the planner step this time falls in (rollout convention)
     const double k = std::floor((t - plan.start_time()) / hold_dt_ + kKnotTimeTolerance / hold_dt_);
@@ -61,7 +61,7 @@ void MujocoPlant::Step(const Plan& plan, double lead_s) {
   Advance();
 }
 
-void MujocoPlant::Delay() {
+void SimulatedPlant::Delay() {
   if (delay_steps_ == 0) return;
   const int nu = model_->nu;
   double* slot = ring_.data() + ring_pos_ * nu;
@@ -71,7 +71,7 @@ void MujocoPlant::Delay() {
   ring_pos_ = (ring_pos_ + 1) % delay_steps_;
 }
 
-void MujocoPlant::StepPd(const PdCommand& c) {
+void SimulatedPlant::StepPd(const PdCommand& c) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   for (int i = 0; i < m->nu; ++i) {
@@ -87,12 +87,12 @@ void MujocoPlant::StepPd(const PdCommand& c) {
   Advance();
 }
 
-double MujocoPlant::JointTorque(int i) const {
+double SimulatedPlant::JointTorque(int i) const {
   const int dof = model_->jnt_dofadr[model_->actuator_trnid[2 * i]];
   return data_->actuator_force[i] + data_->qfrc_passive[dof] + data_->qfrc_applied[dof];
 }
 
-void MujocoPlant::Advance() {
+void SimulatedPlant::Advance() {
   mjData* d = data_.get();
   if (push_body_ >= 0) {
     const bool on = d->time >= push_.start_s && d->time < push_.start_s + push_.duration_s;
@@ -106,7 +106,7 @@ void MujocoPlant::Advance() {
   CountWarnings();
 }
 
-void MujocoPlant::CountWarnings() {
+void SimulatedPlant::CountWarnings() {
   mjData* d = data_.get();
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number == 0) continue;

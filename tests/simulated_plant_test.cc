@@ -1,5 +1,5 @@
 // The plant's PD path used by the robot bridge: same physics as the plan path for the same gains.
-#include "wbmppi/plant/mujoco_plant.h"
+#include "wbmppi/plant/simulated_plant.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -24,11 +24,11 @@ namespace fs = std::filesystem;
 
 const std::string kWalk = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
 
-TEST(MujocoPlantTest, ReportsItsOwnMujocoWarnings) {
+TEST(SimulatedPlantTest, ReportsItsOwnMujocoWarnings) {
   // The planner no longer silences MuJoCo's warnings process-wide: the plant counts its own from
   // mjData::warning, whatever handler the program installed.
   const RunConfig config = LoadRunConfig(kWalk);
-  MujocoPlant p(config);
+  SimulatedPlant p(config);
   const SplineBasis basis(Interpolation::kZero, {0.0});
   Plan plan(basis, p.model()->nu);
   std::copy(p.data()->ctrl, p.data()->ctrl + p.model()->nu, plan.knot_values());
@@ -40,9 +40,9 @@ TEST(MujocoPlantTest, ReportsItsOwnMujocoWarnings) {
   EXPECT_NE(p.first_warning().find("QVEL"), std::string::npos) << p.first_warning();
 }
 
-TEST(MujocoPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
+TEST(SimulatedPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
   const RunConfig config = LoadRunConfig(kWalk);
-  MujocoPlant a(config), b(config);
+  SimulatedPlant a(config), b(config);
   const SplineBasis basis(Interpolation::kZero, {0.0, 0.13, 0.26, 0.39});
   Plan plan(basis, 12);
   std::vector<double> u(a.data()->ctrl, a.data()->ctrl + 12);
@@ -59,9 +59,9 @@ TEST(MujocoPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
   for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
 }
 
-TEST(MujocoPlantTest, DampingCommandAppliesNoServoTorque) {
+TEST(SimulatedPlantTest, DampingCommandAppliesNoServoTorque) {
   const RunConfig config = LoadRunConfig(kWalk);
-  MujocoPlant p(config);
+  SimulatedPlant p(config);
   p.StepPd(DampingCommand(3.0));  // the legs start to fold: joint velocities
   const int dof = p.model()->jnt_dofadr[p.model()->actuator_trnid[2 * 2]];
   const double qd = p.data()->qvel[dof];
@@ -72,7 +72,7 @@ TEST(MujocoPlantTest, DampingCommandAppliesNoServoTorque) {
   EXPECT_NEAR(p.JointTorque(2), -3.0 * qd, 1e-9);
 }
 
-TEST(MujocoPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
+TEST(SimulatedPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
   // configs/walk_one_model.yaml: models/go1/flat.xml (no <option>) for both models, physics from
   // model.planner_solver / model.plant_solver. Same options, same plant trajectory and the same
   // plans as configs/walk.yaml's two files.
@@ -123,7 +123,7 @@ TEST(MujocoPlantTest, OneMjcfWithPhysicsOverridesRunsExactlyTheTwoFileModels) {
   fs::remove_all(dir);
 }
 
-TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
+TEST(SimulatedPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
   const std::string path = std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml";
   ModelPtr keep = LoadModel(path, "planner"), trade = LoadModel(path, "planner");
   ApplySolver(keep.get(), SolverConfig{});
@@ -161,7 +161,7 @@ TEST(MujocoPlantTest, SolverOverridesSetTheOptionsAndTheDisableFlags) {
   EXPECT_GT(diff, 0.0);
 }
 
-TEST(MujocoPlantTest, SparseAndDenseJacobiansSimulateTheSameMotion) {
+TEST(SimulatedPlantTest, SparseAndDenseJacobiansSimulateTheSameMotion) {
   // The layout changes only the order of the arithmetic: the robot and box of the push scene,
   // dropped from their keyframe and stepped 1 s on the planner's 4-iteration Newton solve, end
   // in the same state to far below anything the task can see (1e-9 m, 1e-9 rad).
@@ -186,10 +186,10 @@ TEST(MujocoPlantTest, SparseAndDenseJacobiansSimulateTheSameMotion) {
   EXPECT_LT(diff, 1e-9);
 }
 
-TEST(MujocoPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {
+TEST(SimulatedPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {
   auto message = [](const std::string& set) {
     try {
-      MujocoPlant p(LoadRunConfig(kWalk, {set}));
+      SimulatedPlant p(LoadRunConfig(kWalk, {set}));
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }
