@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/sampling_planner.h"
@@ -122,15 +124,16 @@ BenchmarkResult MeasurePlannerOnStates(const mjModel* model, TaskProgram& task,
                                        const std::vector<PlanningStart>& starts,
                                        const double* ctrl0,
                                        const std::vector<const mjModel*>& rollout_models) {
-  if (starts.empty()) throw std::invalid_argument("MeasurePlannerOnStates: no start states");
+  if (starts.empty()) throw IoError("bench --states: the run's log has no states to plan from");
   std::unique_ptr<Planner> owned = MakePlanner(model, config, task.cost(), rollout_models);
   owned->ResetPlan(ctrl0, starts.front().time);
   IterationMeter meter(*owned, config);
   for (const PlanningStart& s : starts) {
     if (static_cast<int>(s.qpos.size()) != model->nq ||
         static_cast<int>(s.qvel.size()) != model->nv)
-      throw std::invalid_argument(
-          "MeasurePlannerOnStates: a start state's size is not the model's");
+      throw ConfigError(
+          "bench --states: a logged state's size is not the planner model's (another config's "
+          "run?)");
     task.Observe(s.qpos.data(), s.time);
     meter.Measure(s.qpos.data(), s.qvel.data(), s.time, true);
   }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "wbmppi/config/io_error.h"
+
 namespace wbmppi {
 
 struct OffscreenRenderer::Impl {
@@ -30,11 +32,11 @@ OffscreenRenderer::OffscreenRenderer(mjModel* m, const VideoConfig& config, int 
   Impl& r = *impl_;
   r.model = m;
   r.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!r.gl) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+  if (!r.gl) throw IoError("render: OSMesaCreateContextExt failed");
   // The default window buffer only hosts the context; MuJoCo draws into its offscreen buffer.
   r.buffer.assign(static_cast<std::size_t>(config.width) * config.height * 4, 0);
   if (!OSMesaMakeCurrent(r.gl, r.buffer.data(), GL_UNSIGNED_BYTE, config.width, config.height))
-    throw std::runtime_error("render: OSMesaMakeCurrent failed");
+    throw IoError("render: OSMesaMakeCurrent failed");
   mjv_defaultScene(&r.scene);
   mjv_defaultCamera(&r.camera);
   mjv_defaultOption(&r.option);
@@ -45,8 +47,7 @@ OffscreenRenderer::OffscreenRenderer(mjModel* m, const VideoConfig& config, int 
   m->vis.global.offheight = std::max(m->vis.global.offheight, config.height);
   mjr_makeContext(m, &r.context, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
-  if (r.context.currentBuffer != mjFB_OFFSCREEN)
-    throw std::runtime_error("render: no offscreen framebuffer");
+  if (r.context.currentBuffer != mjFB_OFFSCREEN) throw IoError("render: no offscreen framebuffer");
   r.camera.type = track_body >= 0 ? mjCAMERA_TRACKING : mjCAMERA_FREE;
   r.camera.trackbodyid = track_body;
   r.camera.distance = config.distance;

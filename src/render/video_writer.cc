@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "wbmppi/config/io_error.h"
+
 namespace wbmppi {
 
 namespace {
@@ -22,15 +24,15 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                           "-crf " +
                           std::to_string(crf) + " -pix_fmt yuv420p " + Quote(path);
   pipe_ = popen(cmd.c_str(), "w");
-  if (!pipe_) throw std::runtime_error("video: cannot start ffmpeg (apt-get install ffmpeg)");
+  if (!pipe_) throw IoError("video: cannot start ffmpeg (apt-get install ffmpeg)");
 }
 
 VideoWriter::~VideoWriter() { Close(); }
 
 void VideoWriter::Write(const std::vector<std::uint8_t>& rgb) {
-  if (!pipe_ || rgb.size() != frame_bytes_) throw std::runtime_error("video: bad frame");
+  if (!pipe_ || rgb.size() != frame_bytes_) throw IoError("video: bad frame");
   if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size())
-    throw std::runtime_error("video: ffmpeg stopped accepting frames");
+    throw IoError("video: ffmpeg stopped accepting frames");
   ++frames_;
 }
 

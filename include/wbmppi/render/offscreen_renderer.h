@@ -26,7 +26,7 @@ class OffscreenRenderer {
  public:
   /// @param model enlarges its offscreen buffer size (vis.global.offwidth/offheight) to the frame.
   /// @param track_body body the camera follows (-1: a free camera, see SetFixedCamera).
-  /// Throws std::runtime_error if no OpenGL context can be made.
+  /// Throws IoError if no OpenGL context can be made.
   OffscreenRenderer(mjModel* model, const VideoConfig& config, int track_body);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;

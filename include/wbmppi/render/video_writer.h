@@ -11,7 +11,7 @@ namespace wbmppi {
 
 class VideoWriter {
  public:
-  /// Starts `ffmpeg` writing `path`. Throws std::runtime_error if ffmpeg cannot be started.
+  /// Starts `ffmpeg` writing `path`. Throws IoError if ffmpeg cannot be started.
   VideoWriter(const std::string& path, int width, int height, double fps, int crf);
   ~VideoWriter();  ///< Close()s
   VideoWriter(const VideoWriter&) = delete;
