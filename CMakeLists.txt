@@ -109,7 +109,8 @@ add_custom_target(wbmppi_lcmtypes DEPENDS ${WBMPPI_LCM_HEADERS})
 
 # The robot bridge: LCM messages, controller node and simulated robot node.
 wbmppi_module(bridge
-  SOURCES src/bridge/messages.cc src/bridge/controller_node.cc src/bridge/sim_robot_node.cc
+  SOURCES src/bridge/messages.cc src/bridge/lcm_transport.cc src/bridge/controller_node.cc
+          src/bridge/sim_robot_node.cc
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)

@@ -1,16 +1,13 @@
 #include "wbmppi/bridge/controller_node.h"
 
-#include <poll.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "wbmppi/bridge/messages.h"
+#include "wbmppi/bridge/transport.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
@@ -61,12 +58,12 @@ std::string ToJson(const ControllerReport& r) {
   return j.dump(2) + "\n";
 }
 
-struct ControllerNode::Impl {
+struct ControllerNode::Impl final : ControllerEvents {
   explicit Impl(const RunConfig& c)
       : config(c),
         bc(c.bridge),
         stack(BuildPlanningStack(c)),
-        lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
+        transport(MakeControllerTransport(c.bridge, stack.model.get())),
         estimator(stack.model.get(), c.estimator,
                   RobotDescription::FromModel(stack.model.get(), c.robot, "estimator")),
         supervisor(c.bridge.safety),
@@ -77,17 +74,11 @@ struct ControllerNode::Impl {
         clamp(JointLimitClamp::FromModel(stack.model.get(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
-        limits(MessageLimits::FromModel(stack.model.get())),
         layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
-    if (!lcm.good()) throw IoError("field 'bridge.url': cannot open LCM URL '" + bc.url + "'");
     const mjModel* m = stack.model.get();
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
     q_init.assign(m->nu, 0.0);
-    lcm.subscribe(channel::kLegData, &Impl::OnLeg, this);
-    lcm.subscribe(channel::kStateEstimator, &Impl::OnImu, this);
-    lcm.subscribe(channel::kMocap, &Impl::OnMocap, this);
-    lcm.subscribe(channel::kCommand, &Impl::OnCommand, this);
   }
 
   double Now() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
@@ -104,19 +95,34 @@ struct ControllerNode::Impl {
     have_estimate = true;
   }
 
-  void OnLeg(const lcm::ReceiveBuffer*, const std::string&, const leg_control_data_lcmt* msg) {
-    if (const char* bad = Check(*msg, limits)) {
-      ++report.rejected_leg;
-      report.last_error = std::string("leg_control_data.") + bad;
-      return;
+  void OnRejected(StateChannel channel, const char* field) override {
+    switch (channel) {
+      case StateChannel::kJoints:
+        ++report.rejected_leg;
+        break;
+      case StateChannel::kImu:
+        ++report.rejected_imu;
+        break;
+      case StateChannel::kMocap:
+        ++report.rejected_mocap;
+        break;
+      case StateChannel::kOperator:
+        ++report.rejected_command;
+        break;
     }
+    report.last_error = field;
+  }
+
+  void OnJoints(const SensorSample& part, std::int64_t stamp_us) override {
     const double t_prev = sample.time;
-    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) {
+    if (bc.lock_step && have_estimate && stamp_us <= last_leg_us) {
       ControlStep(Now());  // a resent state: answer it again, estimate unchanged
       return;
     }
-    last_leg_us = msg->timestamp_us;
-    FromMessage(*msg, &sample);
+    last_leg_us = stamp_us;
+    sample.time = part.time;
+    sample.q = part.q;
+    sample.qd = part.qd;
     ++report.states_received;
     if (!have_imu || !have_mocap) return;  // the first estimate needs every sensor once
     if (!have_estimate) {
@@ -164,39 +170,29 @@ struct ControllerNode::Impl {
     inline_planning_s += inline_plan->planning_ms * 1e-3;
   }
 
-  void OnImu(const lcm::ReceiveBuffer*, const std::string&, const state_estimator_lcmt* msg) {
-    if (const char* bad = Check(*msg, limits)) {
-      ++report.rejected_imu;
-      report.last_error = std::string("state_estimator_data.") + bad;
-      return;
-    }
-    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) return;  // resent
-    FromMessage(*msg, &sample);
+  void OnImu(const SensorSample& part, std::int64_t stamp_us) override {
+    if (bc.lock_step && have_estimate && stamp_us <= last_leg_us) return;  // resent
+    sample.gyro = part.gyro;
+    sample.accel = part.accel;
+    sample.contact = part.contact;
     have_imu = true;
     ++report.imu_received;
   }
 
-  void OnMocap(const lcm::ReceiveBuffer*, const std::string&, const mocap_pose_lcmt* msg) {
-    if (const char* bad = Check(*msg, limits)) {
-      ++report.rejected_mocap;
-      report.last_error = std::string("wbmppi_mocap.") + bad;
-      return;
+  void OnMocap(const SensorSample& part, bool box_valid, std::int64_t stamp_us) override {
+    if (bc.lock_step && have_estimate && stamp_us <= last_leg_us) return;  // resent
+    for (SensorSample* s : {&sample, &mocap}) {
+      s->mocap = true;
+      s->mocap_position = part.mocap_position;
+      s->mocap_quat = part.mocap_quat;
+      if (box_valid) s->box_position = part.box_position;
     }
-    if (bc.lock_step && have_estimate && msg->timestamp_us <= last_leg_us) return;  // resent
-    FromMessage(*msg, &sample);
-    FromMessage(*msg, &mocap);
     have_mocap = true;
     ++report.mocap_received;
   }
 
-  void OnCommand(const lcm::ReceiveBuffer*, const std::string&,
-                 const controller_command_lcmt* msg) {
-    if (const char* bad = Check(*msg)) {
-      ++report.rejected_command;
-      report.last_error = std::string("wbmppi_command.") + bad;
-      return;
-    }
-    switch (static_cast<OperatorCommand>(msg->command)) {
+  void OnOperator(OperatorCommand command) override {
+    switch (command) {
       case OperatorCommand::kDamp:
         supervisor.RequestDamp(Now());
         break;
@@ -224,20 +220,22 @@ struct ControllerNode::Impl {
   }
 
   void PublishTargets(const PdCommand& c) {
-    ToMessage(c, ToMicros(sample.time), report.targets_published, &targets_msg);
     const int n = bc.controller.corrupt_every;
-    if (n > 0 && (report.targets_published + 1) % n == 0) {
-      targets_msg.q_des[report.targets_published % kMessageJoints] = std::nan("");
+    if (n > 0 && (report.targets_published + 1) % n == 0) {  // fault injection
+      PdCommand bad = c;
+      bad.q_des[report.targets_published % layout.joints()] = std::nan("");
+      transport->SendTargets(bad, ToMicros(sample.time), report.targets_published);
       ++report.targets_corrupted;
+    } else {
+      transport->SendTargets(c, ToMicros(sample.time), report.targets_published);
     }
-    lcm.publish(channel::kTargets, &targets_msg);
     ++report.targets_published;
   }
 
   void PublishStatus(double now) {
-    controller_status_lcmt s;
+    ControllerStatus s;
     s.timestamp_us = ToMicros(now);
-    s.mode = static_cast<std::int8_t>(supervisor.mode());
+    s.mode = static_cast<int>(supervisor.mode());
     s.reason = supervisor.transitions().empty() ? "" : supervisor.transitions().back().reason;
     s.planning_rate_hz = report.planning_rate_hz;
     s.iterations = Iterations();
@@ -246,7 +244,7 @@ struct ControllerNode::Impl {
     s.phase = phase;
     s.phases_completed = completed;
     s.last_error = report.last_error;
-    lcm.publish(channel::kStatus, &s);
+    transport->SendStatus(s);
   }
 
   void ControlStep(double now) {
@@ -341,7 +339,6 @@ struct ControllerNode::Impl {
     const double period = 1.0 / bc.controller.control_rate_hz;
     const double status_period = 1.0 / bc.controller.status_rate_hz;
     double next_tick = 0, next_status = 0, stop_until = -1;
-    const int fd = lcm.getFileno();
     for (;;) {
       const double now = Now();
       if (stop && stop->load() && supervisor.mode() != SafetyMode::kStopped) {
@@ -366,10 +363,7 @@ struct ControllerNode::Impl {
         if (stop_until < 0) stop_until = now + 0.1;
         if (now >= stop_until) break;
       }
-      const double wait = std::max(0.0, std::min(next_tick, next_status) - Now());
-      timespec ts{static_cast<time_t>(wait), static_cast<long>((wait - std::floor(wait)) * 1e9)};
-      pollfd pfd{fd, POLLIN, 0};
-      if (ppoll(&pfd, 1, &ts, nullptr) > 0 && (pfd.revents & POLLIN)) lcm.handle();
+      transport->Poll(std::max(0.0, std::min(next_tick, next_status) - Now()), *this);
     }
     PublishStatus(Now());
     planner->Stop();
@@ -385,13 +379,12 @@ struct ControllerNode::Impl {
   RunConfig config;
   const BridgeConfig& bc;
   PlanningStack stack;
-  lcm::LCM lcm;
+  std::unique_ptr<ControllerTransport> transport;
   StateEstimator estimator;
   SafetySupervisor supervisor;
   Watchdog state_watchdog;
   JointLimitClamp clamp;
   TorqueLimit torque;
-  MessageLimits limits;
   RobotDescription layout;
   Clock::time_point wall0 = Clock::now();
 
@@ -402,7 +395,6 @@ struct ControllerNode::Impl {
   std::vector<double> q_init;  // joint targets at the start of the running epoch (nu)
   PdCommand last_command;
   long epoch = 0;
-  pd_tau_targets_lcmt targets_msg{};
   std::ofstream log;
   ControllerReport report;
 

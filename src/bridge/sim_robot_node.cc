@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "wbmppi/bridge/messages.h"
+#include "wbmppi/bridge/transport.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/sensors.h"
@@ -55,25 +54,20 @@ std::string ToJson(const RobotReport& r) {
   return j.dump(2) + "\n";
 }
 
-struct SimRobotNode::Impl {
+struct SimRobotNode::Impl final : RobotEvents {
   explicit Impl(const RunConfig& c)
       : config(c),
         rc(c.bridge.robot),
         plant(c),
         sensors(plant.model(), c.estimator.sensors,
                 RobotDescription::FromModel(plant.model(), c.robot, "sensors")),
-        lcm((CheckBridgeUrl(c.bridge.url), c.bridge.url)),
+        transport(MakeRobotTransport(c.bridge, plant.model())),
         watchdog(c.bridge.robot.command_timeout_s),
         clamp(JointLimitClamp::FromModel(plant.model(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(plant.model(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
-        limits(MessageLimits::FromModel(plant.model())),
         faults(c.bridge.robot.seed, 0, 0),
         layout(RobotDescription::FromModel(plant.model(), c.robot, "plant")) {
-    if (!lcm.good())
-      throw IoError("field 'bridge.url': cannot open LCM URL '" + c.bridge.url + "'");
-    lcm.subscribe(channel::kTargets, &Impl::OnTargets, this);
-    lcm.subscribe(channel::kStatus, &Impl::OnStatus, this);
     // Until the first targets: hold the keyframe pose with the controller's gains.
     const mjData* d = plant.data();
     for (int j = 0; j < layout.joints(); ++j) {
@@ -85,15 +79,13 @@ struct SimRobotNode::Impl {
 
   double Wall() const { return watch.Elapsed(); }  // the watchdog's clock, never restarted
 
-  void OnTargets(const lcm::ReceiveBuffer*, const std::string&, const pd_tau_targets_lcmt* msg) {
-    if (Check(*msg, limits)) {
-      ++report->targets_rejected;
-      return;
-    }
+  void OnTargetsRejected(const char*) override { ++report->targets_rejected; }
+
+  void OnTargets(const PdCommand& targets, std::int64_t stamp_us) override {
     ++report->targets_received;
-    reply_stamp_us = std::max(reply_stamp_us, msg->timestamp_us);
+    reply_stamp_us = std::max(reply_stamp_us, stamp_us);
     if (tripped) return;  // latched: nothing applied after the watchdog tripped
-    command = FromMessage(*msg);
+    command = targets;
     have_command = true;
     watchdog.Feed(Wall());
     last_target_time = plant.time();
@@ -102,15 +94,12 @@ struct SimRobotNode::Impl {
     if (!command.IsDamping() && report->first_damping_command_s) ++report->stiff_after_damping;
   }
 
-  void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const controller_status_lcmt* msg) {
-    phase = std::max(0, msg->phase);
-    completed = std::max(0, msg->phases_completed);
+  void OnStatus(const ControllerStatus& status) override {
+    phase = std::max(0, status.phase);
+    completed = std::max(0, status.phases_completed);
   }
 
-  void Drain() {
-    while (lcm.handleTimeout(0) > 0) {
-    }
-  }
+  void Drain() { transport->Poll(0, *this); }
 
   // Publishes this step's sensor messages, with the configured drops, pause and corruption.
   // force_mocap: also send the newest mocap sample when none is due (while paused).
@@ -126,18 +115,13 @@ struct SimRobotNode::Impl {
       sample.mocap_quat = last_mocap.mocap_quat;
       sample.box_position = last_mocap.box_position;
     }
-    double tau[kMaxJoints] = {};
-    for (int j = 0; j < layout.joints(); ++j) tau[j] = plant.JointTorque(j);
-    leg_control_data_lcmt leg;
-    state_estimator_lcmt imu;
-    mocap_pose_lcmt mocap;
-    ToMessages(sample, tau, d->qpos + layout.root_qpos + 3, report->steps, &leg, &imu, &mocap);
-    mocap.box_valid = layout.object_qpos >= 0 ? 1 : 0;
-    sent_stamp_us = leg.timestamp_us;  // lock step: the reply must answer this state
-    clean_leg = leg;                   // what a resend sends (never corrupted)
-    clean_imu = imu;
-    clean_mocap = mocap;
-    clean_has_mocap = sample.mocap;
+    // What this step sends, and what a resend sends again (never corrupted).
+    clean_tau.fill(0);
+    for (int j = 0; j < layout.joints(); ++j) clean_tau[j] = plant.JointTorque(j);
+    std::copy(d->qpos + layout.root_qpos + 3, d->qpos + layout.root_qpos + 7, clean_quat.begin());
+    clean = sample;
+    clean_id = report->steps;
+    sent_stamp_us = ToMicros(sample.time);  // lock step: the reply must answer this state
     const double t = d->time;
     if (rc.state_pause_start_s >= 0 && t >= rc.state_pause_start_s &&
         t < rc.state_pause_start_s + rc.state_pause_s) {
@@ -154,40 +138,40 @@ struct SimRobotNode::Impl {
       mocap_corruption_pending = false;
       victim = 2;
     }
+    SensorSample sent = sample;
+    std::array<double, 4> quat = clean_quat;
     if (victim == 0) {
-      leg.q[report->steps % kMessageJoints] = std::nanf("");
+      sent.q[report->steps % layout.joints()] = std::nan("");
       ++report->corrupted_leg;
     } else if (victim == 1) {
-      imu.quat[0] = 3.0f;  // not a unit quaternion
+      quat[0] = 3.0;  // not a unit quaternion
       ++report->corrupted_imu;
     } else if (victim == 2) {
-      mocap.position[0] = std::nan("");
+      sent.mocap_position[0] = std::nan("");
       ++report->corrupted_mocap;
     }
-    auto send = [&](const char* ch, const auto* msg) {
+    auto dropped = [&] {
       if (rc.state_drop_probability > 0 && faults.Uniform() < rc.state_drop_probability) {
         ++report->states_dropped;
-        return;
+        return true;
       }
-      lcm.publish(ch, msg);
+      return false;
     };
-    if (sample.mocap) send(channel::kMocap, &mocap);
-    send(channel::kStateEstimator, &imu);
-    send(channel::kLegData, &leg);
+    if (sample.mocap && !dropped()) transport->SendMocap(sent, layout.object_qpos >= 0);
+    if (!dropped()) transport->SendImu(sent, quat.data(), clean_id);
+    if (!dropped()) transport->SendJoints(sent, clean_tau.data(), clean_id);
     ++report->states_sent;
   }
 
   // Lock step: the last state's messages once more, each dropped with the configured probability
   // (its own stream, so the first sends' faults do not depend on how many resends there were).
   void Resend(bool count = true) {
-    auto send = [&](const char* ch, const auto* msg) {
-      if (rc.state_drop_probability > 0 && resend_faults.Uniform() < rc.state_drop_probability)
-        return;
-      lcm.publish(ch, msg);
+    auto dropped = [&] {
+      return rc.state_drop_probability > 0 && resend_faults.Uniform() < rc.state_drop_probability;
     };
-    if (clean_has_mocap) send(channel::kMocap, &clean_mocap);
-    send(channel::kStateEstimator, &clean_imu);
-    send(channel::kLegData, &clean_leg);
+    if (clean.mocap && !dropped()) transport->SendMocap(clean, layout.object_qpos >= 0);
+    if (!dropped()) transport->SendImu(clean, clean_quat.data(), clean_id);
+    if (!dropped()) transport->SendJoints(clean, clean_tau.data(), clean_id);
     if (count) ++report->states_resent;
   }
 
@@ -205,7 +189,7 @@ struct SimRobotNode::Impl {
         Resend();
         sent = now;
       }
-      lcm.handleTimeout(1);
+      transport->Poll(0.001, *this);
     }
     Drain();
     return true;
@@ -239,7 +223,7 @@ struct SimRobotNode::Impl {
           Resend(false);
         else
           PublishState(true);
-        lcm.handleTimeout(2);
+        transport->Poll(0.002, *this);
       }
     }
     clock.Start();
@@ -318,21 +302,20 @@ struct SimRobotNode::Impl {
   const RobotNodeConfig& rc;
   SimulatedPlant plant;
   SimulatedSensors sensors;
-  lcm::LCM lcm;
+  std::unique_ptr<RobotTransport> transport;
   Watchdog watchdog;
   JointLimitClamp clamp;
   TorqueLimit torque;
-  MessageLimits limits;
   NoiseStream faults;
   RobotDescription layout;
   WallClock clock{plant.timestep()};
   WallClock watch{plant.timestep()};  // Wall(): the watchdog's clock
   std::int64_t sent_stamp_us = 0;     // the last state sent (leg_control_data's stamp)
   std::int64_t reply_stamp_us = -1;   // the newest valid targets' stamp
-  leg_control_data_lcmt clean_leg{};
-  state_estimator_lcmt clean_imu{};
-  mocap_pose_lcmt clean_mocap{};
-  bool clean_has_mocap = false;
+  SensorSample clean;                 // the last state sent, as it was sampled
+  std::array<double, kMaxJoints> clean_tau{};
+  std::array<double, 4> clean_quat{1, 0, 0, 0};
+  long clean_id = 0;
   NoiseStream resend_faults{config.bridge.robot.seed, 1, 0};
   SensorSample sample, last_mocap;
   PdCommand command;

@@ -65,7 +65,16 @@ void Visit(V& v, ControllerNodeConfig& c) {
   v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
 }
 
+/// What carries the bridge's messages.
+enum class TransportKind { kLcm };
+inline const EnumNames<TransportKind>& TransportKindNames() {
+  static const EnumNames<TransportKind> names = {{"lcm", TransportKind::kLcm}};
+  return names;
+}
+
 struct BridgeConfig {
+  /// lcm: the Go1 driver's LCM messages (lcm/*.lcm) on `url`.
+  TransportKind transport = TransportKind::kLcm;
   /// LCM URL. ttl=0 keeps multicast on this host.
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   /// Simulated robot only (a real robot never waits): the robot steps when the controller's
@@ -83,6 +92,7 @@ void CheckBridgeUrl(const std::string& url);
 
 template <class V>
 void Visit(V& v, BridgeConfig& c) {
+  v.Enum("transport", c.transport, TransportKindNames());
   v.String("url", c.url);
   v.Bool("lock_step", c.lock_step);
   v.Struct("robot", c.robot);

@@ -16,6 +16,7 @@
 #include "pd_tau_targets_lcmt.hpp"
 #include "state_estimator_lcmt.hpp"
 #include "wbmppi/bridge/bridge_config.h"
+#include "wbmppi/bridge/transport.h"
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/safety/pd_command.h"
 
@@ -39,9 +40,6 @@ inline constexpr int kMessageFeet =
     static_cast<int>(sizeof(state_estimator_lcmt::contact_estimate) /
                      sizeof(state_estimator_lcmt::contact_estimate[0]));
 static_assert(kMessageJoints <= kMaxJoints && kMessageFeet <= kMaxFeet);
-
-/// Operator commands on channel::kCommand.
-enum class OperatorCommand : std::int8_t { kDamp = 1, kStop = 2, kResume = 3 };
 
 /// What a valid message may hold. Anything else (NaN, inf, out of range) is rejected.
 struct MessageLimits {
@@ -82,9 +80,5 @@ void FromMessage(const leg_control_data_lcmt& m, SensorSample* s);
 void FromMessage(const state_estimator_lcmt& m, SensorSample* s);
 /// Fills the mocap fields and sets s->mocap.
 void FromMessage(const mocap_pose_lcmt& m, SensorSample* s);
-
-inline std::int64_t ToMicros(double seconds) {
-  return static_cast<std::int64_t>(seconds * 1e6 + (seconds >= 0 ? 0.5 : -0.5));
-}
 
 }  // namespace wbmppi
