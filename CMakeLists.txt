@@ -71,18 +71,19 @@ wbmppi_module(safety
   SOURCES src/safety/pd_command.cc src/safety/joint_limit_clamp.cc src/safety/torque_limit.cc
           src/safety/watchdog.cc src/safety/tilt_check.cc src/safety/safety_supervisor.cc
   DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
-wbmppi_module(run_config SOURCES src/config/run_config.cc
-  DEPS wbmppi_task wbmppi_estimation wbmppi_planner wbmppi_config Eigen3::Eigen)
 wbmppi_module(plant
   SOURCES src/plant/mujoco_model.cc src/plant/scene.cc src/plant/state_map.cc src/plant/simulated_plant.cc src/plant/perturbation.cc
           src/plant/contact_pairs.cc
           src/plant/ode_world.cc
-  DEPS wbmppi_run_config wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
+  DEPS wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
 target_include_directories(wbmppi_plant PRIVATE ${ODE_INCLUDE_DIR})
 wbmppi_module(eval
   SOURCES src/eval/run_log.cc src/eval/log_reader.cc src/eval/run_monitor.cc src/eval/run_summary.cc
           src/eval/planner_benchmark.cc
   DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
+wbmppi_module(run_config SOURCES src/config/run_config.cc
+  DEPS wbmppi_task wbmppi_estimation wbmppi_planner wbmppi_plant wbmppi_eval wbmppi_config
+       Eigen3::Eigen)
 wbmppi_module(loop
   SOURCES src/loop/control_step.cc src/loop/planner_thread.cc src/loop/planning_stack.cc
           src/loop/estimation_loop.cc src/loop/closed_loop.cc src/loop/closed_loop_cost.cc

@@ -67,15 +67,12 @@ def reach(m):
             if d.startswith("wbmppi_"): closure[m] |= reach(d)
     return closure[m]
 # Includes that break the rule, each named: RunConfig's header gathers every config section,
-# including those of modules above it (the per-module config refactor removes these), and the
+# including those of bridge and render, which sit above it (bridge's nodes and render's frames
+# take the whole RunConfig), and the
 # planner knows a task only through the abstract interface task/task.h, which the task module
 # implements (by design, docs/ARCHITECTURE.md). Any other violation fails.
 known = {
     ("wbmppi_run_config", "wbmppi/bridge/bridge_config.h"),
-    ("wbmppi_run_config", "wbmppi/plant/contact_pairs.h"),
-    ("wbmppi_run_config", "wbmppi/plant/ode_world.h"),
-    ("wbmppi_run_config", "wbmppi/plant/perturbation.h"),
-    ("wbmppi_run_config", "wbmppi/plant/scene.h"),
     ("wbmppi_run_config", "wbmppi/render/video_config.h"),
     ("wbmppi_planner", "wbmppi/task/task.h"),
 }

@@ -31,11 +31,11 @@ DataPtr ForwardCopy(const SimulatedPlant& p) {
 }
 
 TEST(PerturbationTest, PayloadAddsItsMassAndItsInertiaAboutTheRootJoint) {
-  const SimulatedPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
+  const SimulatedPlant nominal(PlantSetupOf(LoadRunConfig(kDir + "walk.yaml")));
   const double m = 1.5, p[3] = {0.1, -0.03, 0.05};
-  const SimulatedPlant loaded(LoadRunConfig(
+  const SimulatedPlant loaded(PlantSetupOf(LoadRunConfig(
       kDir + "walk.yaml",
-      {"plant.perturb.payload_kg=1.5", "plant.perturb.payload_offset=[0.1, -0.03, 0.05]"}));
+      {"plant.perturb.payload_kg=1.5", "plant.perturb.payload_offset=[0.1, -0.03, 0.05]"})));
   const mjModel* a = nominal.model();
   const mjModel* b = loaded.model();
   EXPECT_NEAR(mj_getTotalmass(b) - mj_getTotalmass(a), m, 1e-12);
@@ -67,9 +67,9 @@ TEST(PerturbationTest, PayloadAddsItsMassAndItsInertiaAboutTheRootJoint) {
 }
 
 TEST(PerturbationTest, GainAndForceLimitScalesChangeTheServoForce) {
-  const SimulatedPlant nominal(LoadRunConfig(kDir + "walk.yaml"));
-  const SimulatedPlant weak(LoadRunConfig(
-      kDir + "walk.yaml", {"plant.perturb.kp_scale=0.85", "plant.perturb.force_limit_scale=0.5"}));
+  const SimulatedPlant nominal(PlantSetupOf(LoadRunConfig(kDir + "walk.yaml")));
+  const SimulatedPlant weak(PlantSetupOf(LoadRunConfig(
+      kDir + "walk.yaml", {"plant.perturb.kp_scale=0.85", "plant.perturb.force_limit_scale=0.5"})));
   DataPtr da = ForwardCopy(nominal), db = ForwardCopy(weak);
   const mjModel* m = nominal.model();
   for (int i = 0; i < m->nu; ++i) {  // a small error: force kp e, 85 % of it
@@ -92,7 +92,8 @@ TEST(PerturbationTest, GainAndForceLimitScalesChangeTheServoForce) {
 
 TEST(PerturbationTest, FloorFrictionIsTheFrictionOfEveryGroundContact) {
   // The feet's own friction is 0.8: without priority MuJoCo would keep 0.8 for a floor of 0.4.
-  const SimulatedPlant p(LoadRunConfig(kDir + "walk.yaml", {"plant.perturb.floor_friction=0.4"}));
+  const SimulatedPlant p(
+      PlantSetupOf(LoadRunConfig(kDir + "walk.yaml", {"plant.perturb.floor_friction=0.4"})));
   DataPtr d = ForwardCopy(p);
   const int floor = mj_name2id(p.model(), mjOBJ_GEOM, "floor");
   int n = 0;
@@ -107,7 +108,7 @@ TEST(PerturbationTest, FloorFrictionIsTheFrictionOfEveryGroundContact) {
 
 // Distance a free box slides from 1 m/s on the box_push floor (the robot stands still, far away).
 double SlidingDistance(const std::vector<std::string>& sets) {
-  const SimulatedPlant p(LoadRunConfig(kDir + "box_push_forward.yaml", sets));
+  const SimulatedPlant p(PlantSetupOf(LoadRunConfig(kDir + "box_push_forward.yaml", sets)));
   const mjModel* m = p.model();
   DataPtr d = ForwardCopy(p);
   const int box = p.robot().object_qpos,
@@ -133,8 +134,8 @@ TEST(PerturbationTest, FloorFrictionSetsHowFarAPushedBoxSlides) {
 TEST(PerturbationTest, ObjectFrictionIsTheFrictionOfEveryContactWithTheBox) {
   // The box resting on the root: root geoms have 0.6, the box 0.1 (scene.box.robot_friction),
   // MuJoCo's rule would give 0.6, the perturbation makes it 0.3.
-  const SimulatedPlant p(
-      LoadRunConfig(kDir + "box_push_forward.yaml", {"plant.perturb.object_friction=0.3"}));
+  const SimulatedPlant p(PlantSetupOf(
+      LoadRunConfig(kDir + "box_push_forward.yaml", {"plant.perturb.object_friction=0.3"})));
   DataPtr d = ForwardCopy(p);
   const mjModel* m = p.model();
   const int root = p.robot().root_body, q = p.robot().object_qpos;
@@ -219,7 +220,7 @@ TEST(PerturbationTest, ObservationDelayReturnsTheStateFromExactlyThatManyStepsAg
 TEST(PerturbationTest, BadValuesAreRejectedWithTheFieldAndItsRange) {
   auto message = [](const std::string& cfg, const std::string& set) {
     try {
-      SimulatedPlant p(LoadRunConfig(kDir + cfg, {set}));
+      SimulatedPlant p(PlantSetupOf(LoadRunConfig(kDir + cfg, {set})));
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

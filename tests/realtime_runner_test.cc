@@ -70,7 +70,7 @@ TEST(PlannerThreadTest, PublishesExactlyThePlanThePlannerComputesFromTheNewestSt
   // The thread's plan for a state must be bit for bit what the same planner computes from that
   // state synchronously (same seed, first iteration): the hand-over carries the planner's output.
   RunConfig config = LoadRunConfig(kWalk, {"planner.threads=1"});
-  SimulatedPlant plant(config);
+  SimulatedPlant plant(PlantSetupOf(config));
   PlanningStack threaded = BuildPlanningStack(config, plant);
   PlanningStack reference = BuildPlanningStack(config, plant);
   StateSample x;

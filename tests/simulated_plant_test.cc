@@ -28,7 +28,7 @@ TEST(SimulatedPlantTest, ReportsItsOwnMujocoWarnings) {
   // The planner no longer silences MuJoCo's warnings process-wide: the plant counts its own from
   // mjData::warning, whatever handler the program installed.
   const RunConfig config = LoadRunConfig(kWalk);
-  SimulatedPlant p(config);
+  SimulatedPlant p(PlantSetupOf(config));
   const SplineBasis basis(Interpolation::kZero, {0.0});
   Plan plan(basis, p.model()->nu);
   std::copy(p.data()->ctrl, p.data()->ctrl + p.model()->nu, plan.knot_values());
@@ -42,7 +42,7 @@ TEST(SimulatedPlantTest, ReportsItsOwnMujocoWarnings) {
 
 TEST(SimulatedPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
   const RunConfig config = LoadRunConfig(kWalk);
-  SimulatedPlant a(config), b(config);
+  SimulatedPlant a(PlantSetupOf(config)), b(PlantSetupOf(config));
   const SplineBasis basis(Interpolation::kZero, {0.0, 0.13, 0.26, 0.39});
   Plan plan(basis, 12);
   std::vector<double> u(a.data()->ctrl, a.data()->ctrl + 12);
@@ -61,7 +61,7 @@ TEST(SimulatedPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
 
 TEST(SimulatedPlantTest, DampingCommandAppliesNoServoTorque) {
   const RunConfig config = LoadRunConfig(kWalk);
-  SimulatedPlant p(config);
+  SimulatedPlant p(PlantSetupOf(config));
   p.StepPd(DampingCommand(3.0));  // the legs start to fold: joint velocities
   const int dof = p.model()->jnt_dofadr[p.model()->actuator_trnid[2 * 2]];
   const double qd = p.data()->qvel[dof];
@@ -189,7 +189,7 @@ TEST(SimulatedPlantTest, SparseAndDenseJacobiansSimulateTheSameMotion) {
 TEST(SimulatedPlantTest, WrongNamesAreRejectedNamingModelFileFieldAndWhatTheModelHas) {
   auto message = [](const std::string& set) {
     try {
-      SimulatedPlant p(LoadRunConfig(kWalk, {set}));
+      SimulatedPlant p(PlantSetupOf(LoadRunConfig(kWalk, {set})));
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

@@ -58,7 +58,7 @@ struct SimRobotNode::Impl final : RobotEvents {
   explicit Impl(const RunConfig& c)
       : config(c),
         rc(c.bridge.robot),
-        plant(c),
+        plant(PlantSetupOf(c)),
         sensors(plant.model(), c.estimator.sensors,
                 RobotDescription::FromModel(plant.model(), c.robot, "sensors")),
         transport(MakeRobotTransport(c.bridge, plant.model())),

@@ -13,7 +13,7 @@ namespace wbmppi {
 ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
     : config_(config),
       settings_(settings),
-      plant_(config),
+      plant_(PlantSetupOf(config)),
       stack_(BuildPlanningStack(config, plant_, settings.max_horizon)),
       seen_(std::make_unique<MappedState>(*stack_.from_plant)),
       clock_(plant_.timestep(), settings.max_lag_s) {

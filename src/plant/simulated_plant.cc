@@ -8,9 +8,9 @@
 
 namespace wbmppi {
 
-SimulatedPlant::SimulatedPlant(const RunConfig& config)
-    : push_(config.run.push),
-      hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner.dt
+SimulatedPlant::SimulatedPlant(const PlantSetup& config)
+    : push_(config.push),
+      hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner_dt
                                                                           : 0.0) {
   model_ =
       LoadScene(config.model.plant, "plant", config.scene, KeyframeXml(config.model.keyframes));

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_settings.h"
 #include "wbmppi/eval/run_summary.h"
 #include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/task/task_program.h"

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "wbmppi/config/run_config.h"
 #include "wbmppi/planner/plan.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/ode_world.h"
+#include "wbmppi/plant/plant_config.h"
 #include "wbmppi/robot/robot_description.h"
 #include "wbmppi/safety/pd_command.h"
 
@@ -23,8 +23,9 @@ namespace wbmppi {
 /// delays the actuators' commands (actuation_delay_s); its state_delay_s is the loops' business.
 class SimulatedPlant {
  public:
-  /// Loads config.model.plant, resets to config.model.keyframe. Throws ConfigError.
-  explicit SimulatedPlant(const RunConfig& config);
+  /// Loads config.model.plant, resets to config.model.keyframe (PlantSetupOf(run config) gives
+  /// the sections). Throws ConfigError.
+  explicit SimulatedPlant(const PlantSetup& config);
   ~SimulatedPlant();
 
   /// One plant step with the plan's controls (plant.control_timing: at the plant's time, or held
