@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
+#include <memory>
 
 #include "commands.h"
 #include "wbmppi/bridge/controller_node.h"
@@ -50,12 +51,23 @@ void Write(const std::filesystem::path& path, const std::string& text) {
   if (!f.good()) throw IoError("cannot write '" + path.string() + "'");
 }
 
+// Builds a node; a model-dependent config error (names, sizes, gains) names the config file.
+template <class Node>
+std::unique_ptr<Node> MakeNode(const NodeOptions& o, const RunConfig& config) {
+  try {
+    return std::make_unique<Node>(config);
+  } catch (const ConfigError& e) {
+    throw ConfigError(o.config + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 int ControlCommand(const NodeOptions& o) {
   RunConfig config;
   const auto out = PrepareOut(o, "-control", &config);
-  ControllerNode node(config);
+  std::unique_ptr<ControllerNode> made = MakeNode<ControllerNode>(o, config);
+  ControllerNode& node = *made;
   std::fprintf(stderr, "wbmppi control %s on %s -> %s\n", o.config.c_str(),
                config.bridge.url.c_str(), out.c_str());
   const ControllerReport r = node.Run(&g_stop, (out / "transitions.csv").string());
@@ -71,7 +83,8 @@ int ControlCommand(const NodeOptions& o) {
 int SimRobotCommand(const NodeOptions& o) {
   RunConfig config;
   const auto out = PrepareOut(o, "-robot", &config);
-  SimRobotNode node(config);
+  std::unique_ptr<SimRobotNode> made = MakeNode<SimRobotNode>(o, config);
+  SimRobotNode& node = *made;
   RunLog log((out / "log.csv").string(), node.plant_model(), false);
   std::fprintf(stderr, "wbmppi sim-robot %s on %s -> %s\n", o.config.c_str(),
                config.bridge.url.c_str(), out.c_str());

@@ -66,6 +66,13 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   const Result every = RunCli("bench --config " + kWalk + " --states /tmp --every 0");
   EXPECT_EQ(every.code, 2) << every.output;
   EXPECT_NE(every.output.find("--every"), std::string::npos) << every.output;
+  // Bridge gains: none (the model's), one, or one per actuator; anything else names the config.
+  const Result gains =
+      RunCli("sim-robot " + kWalk + " --set bridge.controller.kp=[1,2] --out " + TempDir("gains"));
+  EXPECT_EQ(gains.code, 2) << gains.output;
+  EXPECT_NE(gains.output.find(kWalk + ": field 'bridge.controller.kp': 2 values"),
+            std::string::npos)
+      << gains.output;
   EXPECT_NE(RunCli("").code, 0);
   EXPECT_NE(RunCli("run").code, 0);
   EXPECT_NE(RunCli("fly " + kWalk).code, 0);

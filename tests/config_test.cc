@@ -98,7 +98,7 @@ TEST(ConfigTest, BadBridgeAndSafetyValuesAreRejected) {
   ExpectError(kWalk, {"bridge.robot.command_timeout_s=-1"}, {"bridge.robot.command_timeout_s"});
   ExpectError(kWalk, {"bridge.robot.state_drop_probability=1"},
               {"bridge.robot.state_drop_probability", "[0, 0.95]"});
-  ExpectError(kWalk, {"bridge.controller.kp=500"}, {"bridge.controller.kp", "[0, 200]"});
+  ExpectError(kWalk, {"bridge.controller.kp=[2000]"}, {"bridge.controller.kp[0]", "[0, 1000]"});
   ExpectError(kWalk, {"bridge.safty.hold_s=1"}, {"unknown field 'bridge.safty'"});
 }
 

@@ -79,6 +79,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
     q_init.assign(m->nu, 0.0);
+    BridgeGains(bc.controller, layout, &kp, &kd);
   }
 
   double Now() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
@@ -290,8 +291,8 @@ struct ControllerNode::Impl final : ControllerEvents {
           p.plan.Evaluate(robot_time + lead, c.q_des.data());
         else
           std::copy(q_init.begin(), q_init.end(), c.q_des.begin());
-        c.kp.fill(bc.controller.kp);
-        c.kd.fill(bc.controller.kd);
+        c.kp = kp;
+        c.kd = kd;
         report.joints_clamped += clamp.Apply(&c);
         report.torques_limited += torque.Apply(&c, sample.q.data(), sample.qd.data());
         last_command = c;
@@ -407,6 +408,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     return inline_planning_s > 0 ? inline_iterations / inline_planning_s : 0;
   }
 
+  std::array<double, kMaxJoints> kp{}, kd{};  // sent with the targets (BridgeGains)
   std::unique_ptr<PlannerThread> planner;
   int phase = 0, completed = 0;  // of the newest plan
   // bridge.lock_step: the planner inline.

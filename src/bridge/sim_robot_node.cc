@@ -70,11 +70,8 @@ struct SimRobotNode::Impl final : RobotEvents {
         layout(RobotDescription::FromModel(plant.model(), c.robot, "plant")) {
     // Until the first targets: hold the keyframe pose with the controller's gains.
     const mjData* d = plant.data();
-    for (int j = 0; j < layout.joints(); ++j) {
-      command.q_des[j] = d->qpos[layout.joint_qpos[j]];
-      command.kp[j] = c.bridge.controller.kp;
-      command.kd[j] = c.bridge.controller.kd;
-    }
+    BridgeGains(c.bridge.controller, layout, &command.kp, &command.kd);
+    for (int j = 0; j < layout.joints(); ++j) command.q_des[j] = d->qpos[layout.joint_qpos[j]];
   }
 
   double Wall() const { return watch.Elapsed(); }  // the watchdog's clock, never restarted

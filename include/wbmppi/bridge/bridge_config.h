@@ -2,10 +2,14 @@
 /// @file
 /// Settings of the LCM robot bridge: transport, robot node, controller node and safety layer.
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/config/fields.h"
+#include "wbmppi/robot/robot_description.h"
 #include "wbmppi/safety/safety_supervisor.h"
 
 namespace wbmppi {
@@ -47,8 +51,10 @@ void Visit(V& v, RobotNodeConfig& c) {
 
 /// The controller node (`wbmppi control`).
 struct ControllerNodeConfig {
-  double kp = 55.0;              ///< joint stiffness sent with the targets [N m/rad]
-  double kd = 3.0;               ///< joint damping sent with the targets [N m s/rad]
+  /// Joint stiffness [N m/rad] and damping [N m s/rad] sent with the targets: empty, each joint's
+  /// own servo gains from the model (RobotDescription kp, kd: the Go1's 55 and 3); one value,
+  /// every joint; one per actuator, in actuator order.
+  std::vector<double> kp, kd;
   double control_rate_hz = 500;  ///< targets published at this rate
   double status_rate_hz = 10;    ///< status published at this rate (and on every mode change)
   double duration_s = 0;         ///< exit after this much wall time (0 = run until stopped)
@@ -57,12 +63,31 @@ struct ControllerNodeConfig {
 
 template <class V>
 void Visit(V& v, ControllerNodeConfig& c) {
-  v.Double("kp", c.kp, 0.0, 200.0);
-  v.Double("kd", c.kd, 0.0, 20.0);
+  v.Doubles("kp", c.kp, 0, kMaxJoints, 0.0, 1000.0);
+  v.Doubles("kd", c.kd, 0, kMaxJoints, 0.0, 100.0);
   v.Double("control_rate_hz", c.control_rate_hz, 1.0, 5000.0);
   v.Double("status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
   v.Double("duration_s", c.duration_s, 0.0, 1e6);
   v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
+}
+
+/// The gains bridge.controller.kp / kd give each of `robot`'s joints. Throws ConfigError naming
+/// the field unless it has 0, 1 or robot.joints() values.
+inline void BridgeGains(const ControllerNodeConfig& c, const RobotDescription& robot,
+                        std::array<double, kMaxJoints>* kp, std::array<double, kMaxJoints>* kd) {
+  const int n = robot.joints();
+  auto fill = [n](const std::vector<double>& given, const std::vector<double>& model,
+                  const char* field, std::array<double, kMaxJoints>* out) {
+    const int size = static_cast<int>(given.size());
+    if (size != 0 && size != 1 && size != n)
+      throw ConfigError(std::string("field 'bridge.controller.") + field + "': " +
+                        std::to_string(size) + " values; allowed: none (the model's gains), one " +
+                        "(every joint) or " + std::to_string(n) + " (one per actuator)");
+    out->fill(0);
+    for (int j = 0; j < n; ++j) (*out)[j] = size == 0 ? model[j] : given[size == 1 ? 0 : j];
+  };
+  fill(c.kp, robot.kp, "kp", kp);
+  fill(c.kd, robot.kd, "kd", kd);
 }
 
 /// What carries the bridge's messages.
