@@ -115,6 +115,12 @@ wbmppi_module(bridge
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
+# Debian's lcm-cpp (1.3.1) subscriptions fail UBSan's vptr check and then crash in their callback
+# (reproduced with a ten-line program: subscribe, publish on memq://, handle); every other UB check
+# stays on for the bridge.
+if(WBMPPI_SANITIZE STREQUAL "address")
+  target_compile_options(wbmppi_bridge PRIVATE -fno-sanitize=vptr)
+endif()
 target_include_directories(wbmppi_bridge PUBLIC $<BUILD_INTERFACE:${WBMPPI_LCM_DIR}>
                            $<BUILD_INTERFACE:${LCM_INCLUDE_DIR}>)
 

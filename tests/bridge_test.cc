@@ -273,11 +273,13 @@ TEST_F(BridgeTest, StaleStateHoldsAndResumesCleanly) {
   EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
   EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());  // the controller kept sending (hold)
   const auto t = Transitions(r.controller);
+  // The pause's hold is the first; once the robot has finished, its states stop and the
+  // controller may hold again before it is stopped (later on a slow or loaded machine).
   double hold = -1, back = -1;
   for (const auto& [from, to, reason, time] : t) {
     EXPECT_NE(to, "damping") << reason;
-    if (to == "hold") hold = time;
-    if (from == "hold" && to == "running") back = time;
+    if (to == "hold" && hold < 0) hold = time;
+    if (from == "hold" && to == "running" && back < 0) back = time;
   }
   ASSERT_GT(hold, 0);
   ASSERT_GT(back, hold);
