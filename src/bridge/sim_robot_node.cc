@@ -162,14 +162,14 @@ struct SimRobotNode::Impl final : RobotEvents {
 
   // Lock step: the last state's messages once more, each dropped with the configured probability
   // (its own stream, so the first sends' faults do not depend on how many resends there were).
-  void Resend(bool count = true) {
+  void Resend() {
     auto dropped = [&] {
       return rc.state_drop_probability > 0 && resend_faults.Uniform() < rc.state_drop_probability;
     };
     if (clean.mocap && !dropped()) transport->SendMocap(clean, layout.object_qpos >= 0);
     if (!dropped()) transport->SendImu(clean, clean_quat.data(), clean_id);
     if (!dropped()) transport->SendJoints(clean, clean_tau.data(), clean_id);
-    if (count) ++report->states_resent;
+    ++report->states_resent;
   }
 
   // Lock step: handles messages until the targets answering the last state arrive (true), *stop
@@ -217,7 +217,7 @@ struct SimRobotNode::Impl final : RobotEvents {
         // Lock step: the same first state again (sampling anew would draw sensor noise as many
         // times as the controller took to start).
         if (config.bridge.lock_step && report->states_sent > 0)
-          Resend(false);
+          Resend();
         else
           PublishState(true);
         transport->Poll(0.002, *this);

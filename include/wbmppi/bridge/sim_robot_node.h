@@ -34,7 +34,8 @@ struct RobotReport {
   long states_sent = 0, states_dropped = 0;
   long corrupted_leg = 0, corrupted_imu = 0, corrupted_mocap = 0;  ///< fault injection
   bool no_controller = false;  ///< wait_for_controller timed out
-  /// bridge.lock_step: states sent again for want of a reply, and the plant time the robot gave up
+  /// bridge.lock_step: states sent again for want of a reply (while waiting for the controller's
+  /// first targets too), and the plant time the robot gave up
   /// waiting (lock_step_timeout_s) and went on on the wall clock (null: it never did).
   long states_resent = 0;
   std::optional<double> lock_step_given_up_s;
