@@ -155,15 +155,8 @@ struct ControllerNode::Impl final : ControllerEvents {
     if (x.time < next_plan_s - 1e-9) return;
     while (next_plan_s <= x.time + 1e-9) next_plan_s += 1.0 / config.planner.rate_hz;
     const auto a = Clock::now();
-    if (predictor) {
-      const double ahead = config.planner.compensation.given_ahead_s();
-      predictor->Predict(x.qpos.data(), x.qvel.data(), x.time, stack.planner->plan(), ahead);
-      PlanStep(*stack.task, *stack.planner, predictor->qpos(), predictor->qvel(), x.time + ahead,
-               inline_plan.get());
-    } else {
-      PlanStep(*stack.task, *stack.planner, x.qpos.data(), x.qvel.data(), x.time,
-               inline_plan.get());
-    }
+    PlanStepAhead(predictor.get(), config.planner.compensation.given_ahead_s(), *stack.task,
+                  *stack.planner, x.qpos.data(), x.qvel.data(), x.time, inline_plan.get());
     inline_plan->epoch = inline_epoch;
     inline_plan->state_time = x.time;
     inline_plan->planning_ms = std::chrono::duration<double, std::milli>(Clock::now() - a).count();

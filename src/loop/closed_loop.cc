@@ -122,13 +122,8 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
       if (!thread) {
         const StateView x = planner_state();
         const auto t0 = std::chrono::steady_clock::now();
-        if (predictor) {
-          predictor->Predict(x.qpos, x.qvel, d->time, stack_.planner->plan(), ahead);
-          PlanStep(*stack_.task, *stack_.planner, predictor->qpos(), predictor->qvel(),
-                   d->time + ahead, &inline_step);
-        } else {
-          PlanStep(*stack_.task, *stack_.planner, x.qpos, x.qvel, d->time, &inline_step);
-        }
+        PlanStepAhead(predictor.get(), ahead, *stack_.task, *stack_.planner, x.qpos, x.qvel,
+                      d->time, &inline_step);
         inline_step.state_time = d->time;
         inline_step.planning_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)

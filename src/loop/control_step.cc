@@ -15,6 +15,13 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
   out->cost_best = planner.best_cost();
 }
 
+void PlanStepAhead(StatePredictor* predictor, double ahead, TaskProgram& task, Planner& planner,
+                   const double* qpos, const double* qvel, double time, PlanSample* out) {
+  if (!predictor) return PlanStep(task, planner, qpos, qvel, time, out);
+  predictor->Predict(qpos, qvel, time, planner.plan(), ahead);
+  PlanStep(task, planner, predictor->qpos(), predictor->qvel(), time + ahead, out);
+}
+
 LogRow MakeLogRow(const mjData* d, const PlanSample& p, double* u, const double* estimate) {
   p.plan.Evaluate(d->time, u);
   LogRow row;

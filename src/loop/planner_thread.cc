@@ -75,16 +75,15 @@ void PlannerThread::Loop() {
       planned_epoch = x.epoch;
     }
     PlanSample& out = plans_.back();
-    if (predictor_) {  // plan from where the robot will be when this plan acts
+    double ahead = 0;  // plan from where the robot will be when this plan acts
+    if (predictor_) {
       const CompensationConfig& c = compensation_;
-      double ahead = c.given_ahead_s();
+      ahead = c.given_ahead_s();
       if (c.measure_latency && latency_mean_s_ > 0) ahead += latency_mean_s_;
-      predictor_->Predict(x.qpos.data(), x.qvel.data(), x.time, planner_->plan(), ahead);
       ahead_s_.store(ahead, std::memory_order_relaxed);
-      PlanStep(task_, *planner_, predictor_->qpos(), predictor_->qvel(), x.time + ahead, &out);
-    } else {
-      PlanStep(task_, *planner_, x.qpos.data(), x.qvel.data(), x.time, &out);
     }
+    PlanStepAhead(predictor_.get(), ahead, task_, *planner_, x.qpos.data(), x.qvel.data(), x.time,
+                  &out);
     const Clock::time_point b = Clock::now();
     out.epoch = planned_epoch;
     out.state_time = x.time;

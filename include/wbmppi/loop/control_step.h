@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wbmppi/eval/run_log.h"
+#include "wbmppi/loop/state_predictor.h"
 #include "wbmppi/planner/plan.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/task/task_program.h"
@@ -43,6 +44,13 @@ struct PlanSample {
 /// `out` (planning_ms left to the caller). Allocation-free (the plan's shape never changes).
 void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const double* qvel,
               double time, PlanSample* out);
+
+/// PlanStep from the state predicted `ahead` seconds past `time` under the planner's current plan
+/// (delay compensation) when `predictor` is given, else PlanStep from the state itself. The one
+/// place the prediction is applied, for the inline planner, the planner thread and the lock-step
+/// controller.
+void PlanStepAhead(StatePredictor* predictor, double ahead, TaskProgram& task, Planner& planner,
+                   const double* qpos, const double* qvel, double time, PlanSample* out);
 
 /// A log row of the plant state `d` at its time under plan sample `p`; `u` (nu) receives the plan
 /// evaluated at that time, `estimate` (10 values or nullptr) the estimator's root state.
