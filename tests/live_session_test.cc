@@ -157,9 +157,9 @@ TEST(LiveSessionTest, TheViewerRunsTheEstimatorAndDelayCompensationLikeEveryLoop
   // (it used to reject the estimator), plans from the estimate and runs without an error on either
   // thread. Whether it reaches the goal depends on the planning rate, so the goal is checked by
   // the xvfb runs in the closing notes, not here; here only that plant time and planning advance.
-  LiveSession session(LoadRunConfig(kWalk, {"planner.threads=1", "estimator.enabled=true",
-                                            "planner.compensation.enabled=true",
-                                            "planner.compensation.actuation_delay_s=0.004"}));
+  LiveSession session(LoadRunConfig(
+      kWalk, {"planner.threads=1", "estimator.enabled=true", "planner.compensation.enabled=true",
+              "planner.compensation.actuation_delay_s=0.004"}));
   session.Start();
   ASSERT_TRUE(WaitFor([&] { return session.Snapshot().time >= 0.5; }));
   EXPECT_TRUE(WaitFor([&] { return session.Snapshot().iterations >= 5; }));

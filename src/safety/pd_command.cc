@@ -1,6 +1,5 @@
 #include "wbmppi/safety/pd_command.h"
 
-
 namespace wbmppi {
 
 bool PdCommand::IsDamping() const {

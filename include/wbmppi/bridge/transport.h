@@ -3,7 +3,7 @@
 /// The two ends of the robot bridge, whatever carries its messages: what the controller node and
 /// the simulated robot node send and receive, as wbmppi values. A transport converts them to and
 /// from its wire types and validates what arrives (an invalid message is reported, never
-/// delivered). LCM (the Go1 driver's messages, lcm_transport.h) is the one transport today;
+/// delivered). LCM (the Go1 driver's messages, lcm_transport.h) is the one transport today, and
 /// `MakeControllerTransport` / `MakeRobotTransport` build the one `bridge.transport` names.
 
 #include <cstdint>
@@ -38,7 +38,7 @@ struct ControllerStatus {
 };
 
 /// What a controller transport delivers, on the thread that calls Poll(). Each part fills only
-/// its own fields of a SensorSample: joints the time, q and qd; IMU gyro, accel and contact;
+/// its own fields of a SensorSample: joints the time, q and qd, IMU gyro, accel and contact,
 /// mocap the mocap pose (and sets `mocap`) and, if `box_valid`, the box's position.
 class ControllerEvents {
  public:

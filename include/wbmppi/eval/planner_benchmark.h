@@ -47,8 +47,8 @@ struct PlanningStart {
 /// As MeasurePlanner, but from the states of a run (e.g. its log, `wbmppi bench --states`):
 /// iteration i lets the task program observe starts[i] (its goal phases advance as in the run)
 /// and plans from it, each start once, in order, none unmeasured. The plan starts from `ctrl0`
-/// (nu) at the first start's time. Throws IoError for no starts (an empty log) and ConfigError for a
-/// start whose size is not the model's.
+/// (nu) at the first start's time. Throws IoError for no starts (an empty log) and ConfigError for
+/// a start whose size is not the model's.
 BenchmarkResult MeasurePlannerOnStates(const mjModel* model, TaskProgram& task,
                                        const MppiConfig& config,
                                        const std::vector<PlanningStart>& starts,

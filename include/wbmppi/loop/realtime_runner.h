@@ -14,7 +14,7 @@ namespace wbmppi {
 
 /// Two threads, as on hardware:
 /// - the plant thread (the caller) steps the plant every plant timestep of wall-clock time,
-///   applying the newest plan, and publishes the state each step;
+///   applying the newest plan, and publishes the state each step, and
 /// - the planner thread takes the newest state, advances the goal phases, runs one iteration,
 ///   publishes the plan, and starts the next iteration at the next multiple of 1/rate_hz (at once
 ///   if it overran).

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Annealed MPPI (DIAL-MPC style; docs/PLANNERS.md): several MPPI refinements per control step, the noise
-/// shrinking with the refinement and growing along the horizon.
+/// Annealed MPPI (DIAL-MPC style; docs/PLANNERS.md): several MPPI refinements per control step, the
+/// noise shrinking with the refinement and growing along the horizon.
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The cross-entropy method over spline knots (docs/PLANNERS.md): sample around a mean with a per-knot,
-/// per-actuator std; the elite samples' mean and std become the next ones, smoothed with the old
-/// and floored.
+/// The cross-entropy method over spline knots (docs/PLANNERS.md): sample around a mean with a
+/// per-knot, per-actuator std; the elite samples' mean and std become the next ones, smoothed with
+/// the old and floored.
 
 #include <vector>
 

@@ -56,8 +56,8 @@ void Visit(V& v, CemConfig& c) {
 
 /// Annealed MPPI (planner.annealed): refinement r = 0..n-1 of a control step samples knot j with
 /// std sigma * exp(-iteration_rate * r / n - horizon_rate * (1 - tau_j / tau_last)), the
-/// DIAL-MPC schedule (docs/PLANNERS.md) with iteration_rate = 1 / beta1 and horizon_rate = 1 / beta2: the noise
-/// shrinks over the refinements and grows along the horizon. Both rates 0: flat.
+/// DIAL-MPC schedule (docs/PLANNERS.md) with iteration_rate = 1 / beta1 and horizon_rate = 1 /
+/// beta2: the noise shrinks over the refinements and grows along the horizon. Both rates 0: flat.
 struct AnnealedConfig {
   int iterations = 3;           ///< n, MPPI refinements per control step (each N rollouts)
   double iteration_rate = 1.0;  ///< 1 / beta1

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Predictive sampling (as in MJPC; docs/PLANNERS.md): the nominal plus N-1 noisy samples; the single
-/// lowest-cost one becomes the new nominal. No averaging, no temperature.
+/// Predictive sampling (as in MJPC; docs/PLANNERS.md): the nominal plus N-1 noisy samples; the
+/// single lowest-cost one becomes the new nominal. No averaging, no temperature.
 
 #include "wbmppi/planner/sampling_planner.h"
 

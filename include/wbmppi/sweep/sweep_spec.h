@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// A parameter sweep: base configs x plant engines x a grid of config overrides x seeds (README, "Ablation sweeps").
+/// A parameter sweep: base configs x plant engines x a grid of config overrides x seeds (README,
+/// "Ablation sweeps").
 
 #include <cstdint>
 #include <string>
