@@ -136,7 +136,7 @@ wbmppi_module(render
 add_executable(wbmppi_cli apps/wbmppi_main.cc apps/run_command.cc apps/bench_command.cc
                apps/eval_command.cc apps/bridge_command.cc apps/sweep_command.cc
                apps/child_process.cc apps/process_pool.cc apps/plot_command.cc apps/view_command.cc
-               apps/data_dir.cc)
+               apps/data_dir.cc apps/progress_line.cc apps/slurm_array.cc)
 set_target_properties(wbmppi_cli PROPERTIES OUTPUT_NAME wbmppi)
 target_compile_options(wbmppi_cli PRIVATE ${WBMPPI_WARNINGS})
 target_link_libraries(wbmppi_cli PRIVATE wbmppi wbmppi_bridge wbmppi_render CLI11::CLI11 glfw

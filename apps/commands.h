@@ -52,7 +52,10 @@ struct SweepOptions {
   std::string sweep;  ///< the sweep file
   int jobs = 0;       ///< parallel runs; 0 = one per core
   std::string out;
-  std::string emit;  ///< "parallel" or "slurm": print the job list instead of running
+  std::string emit;                ///< "parallel" or "slurm": print the job list instead of running
+  std::string executor = "local";  ///< "local" (child processes) or "slurm" (one job array)
+  std::string slurm_args;          ///< extra sbatch options, whitespace-separated
+  double poll_s = 2.0;             ///< with slurm: squeue period, s
 };
 int SweepCommand(const SweepOptions& options);
 

@@ -15,6 +15,7 @@
 #include "child_process.h"
 #include "commands.h"
 #include "process_pool.h"
+#include "progress_line.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
 
@@ -107,20 +108,29 @@ int EvalCommand(const EvalOptions& o) {
                o.config.c_str(), o.trials, static_cast<unsigned long long>(o.seed0),
                static_cast<unsigned long long>(o.seed0 + o.trials - 1), jobs, threads, out.c_str());
   int finished = 0, successes = 0;
-  const bool tty = isatty(STDERR_FILENO);
   std::vector<ChildJob> children;
   for (const Trial& t : trials) children.push_back(Job(o, t, threads));
+  ProgressLine line(trials.size(), "trials");
+  Progress progress;
+  auto start = [&](std::size_t) {
+    ++progress.running;
+    line.Update(progress);
+  };
   auto finish = [&](std::size_t i, int status) {
     Trial& t = trials[i];
     t.status = status;
     t.done = true;
     ++finished;
-    if (TrialResult(t)["success"].get<bool>()) ++successes;
-    if (tty)
-      std::fprintf(stderr, "\r  %d/%d trials done, %d successes   ", finished, o.trials, successes);
+    const auto result = TrialResult(t);
+    if (result["success"].get<bool>()) ++successes;
+    --progress.running;
+    ++progress.done;
+    // failed: the trial did not end with a summary of an uninterrupted run (not: the task failed)
+    if (result["status"] != "ok" && result["status"] != "failed") ++progress.failed;
+    line.Update(progress);
   };
-  const bool completed = RunChildren(children, jobs, nullptr, finish);
-  if (tty) std::fprintf(stderr, "\n");
+  const bool completed = RunChildren(children, jobs, start, finish);
+  line.Finish();
 
   nlohmann::ordered_json eval;
   eval["config"] = o.config;

@@ -1,5 +1,6 @@
 // `wbmppi sweep`: a grid of config overrides x seeds, each run as its own `wbmppi run` process,
-// resumable, with one CSV row per run; or the same runs as a job list for another scheduler.
+// resumable, with one CSV row per run, on this machine or as one Slurm job array; or the same runs
+// as a job list for another scheduler.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,8 @@
 #include "child_process.h"
 #include "commands.h"
 #include "process_pool.h"
+#include "progress_line.h"
+#include "slurm_array.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/sweep/sweep_spec.h"
 
@@ -113,13 +116,26 @@ void WriteMeta(const SweepSpec& spec, const fs::path& out) {
   std::ofstream(out / "sweep.json") << j.dump(2) << "\n";
 }
 
-std::string Duration(double s) {
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof(buf), "%dh%02dm", int(s / 3600), int(s / 60) % 60);
-  else
-    std::snprintf(buf, sizeof(buf), "%dm%02ds", int(s / 60), int(s) % 60);
-  return buf;
+// The command line of run `r` as an array task: its folder made, its output in DIR/stdout.txt.
+std::string TaskCommand(const SweepRun& r, const fs::path& dir) {
+  std::string line = "mkdir -p " + Quote(dir.string()) + " && exec " + Quote(SelfPath());
+  for (const std::string& a : RunArgs(r, dir)) line += ' ' + Quote(a);
+  return line + " > " + Quote((dir / "stdout.txt").string()) + " 2>&1";
+}
+
+std::vector<std::string> SplitWords(const std::string& s) {
+  std::vector<std::string> words;
+  std::string w;
+  for (char c : s) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      if (!w.empty()) words.push_back(w);
+      w.clear();
+    } else {
+      w += c;
+    }
+  }
+  if (!w.empty()) words.push_back(w);
+  return words;
 }
 
 }  // namespace
@@ -153,17 +169,20 @@ int SweepCommand(const SweepOptions& o) {
     if (o.emit == "parallel") {
       for (const std::string& l : lines) std::printf("%s\n", l.c_str());
     } else if (o.emit == "slurm") {
-      std::printf("#!/bin/bash\n#SBATCH --job-name=wbmppi-sweep\n#SBATCH --cpus-per-task=1\n");
-      std::printf("#SBATCH --array=0-%d\n", std::max(0, static_cast<int>(lines.size()) - 1));
-      std::printf("# %zu runs of %s; collect with: wbmppi sweep %s --out %s\nset -e\nRUNS=(\n",
-                  lines.size(), o.sweep.c_str(), o.sweep.c_str(), out.c_str());
-      for (const std::string& l : lines) std::printf("  %s\n", Quote(l).c_str());
-      std::printf(")\neval \"${RUNS[$SLURM_ARRAY_TASK_ID]}\"\n");
+      std::vector<std::string> directives = {"--job-name=wbmppi-sweep", "--cpus-per-task=1"};
+      directives.insert(directives.end(), spec.slurm.begin(), spec.slurm.end());
+      std::printf("%s", ArrayScript(lines, directives,
+                                    std::to_string(lines.size()) + " runs of " + o.sweep +
+                                        "; collect with: wbmppi sweep " + o.sweep + " --out " +
+                                        out.string())
+                            .c_str());
     } else {
       throw ConfigError("--emit '" + o.emit + "' is not one of: parallel, slurm");
     }
     return 0;
   }
+  if (o.executor != "local" && o.executor != "slurm")
+    throw ConfigError("--executor '" + o.executor + "' is not one of: local, slurm");
 
   std::vector<const SweepRun*> todo;
   for (const SweepRun& r : runs) {
@@ -172,42 +191,77 @@ int SweepCommand(const SweepOptions& o) {
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = o.jobs > 0 ? o.jobs : cores;
-  std::fprintf(
-      stderr, "wbmppi sweep %s: %zu runs, %zu finished before, %zu to run on %d jobs -> %s\n",
-      o.sweep.c_str(), runs.size(), runs.size() - todo.size(), todo.size(), jobs, out.c_str());
-  const bool tty = isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<ChildJob> children;
-  for (const SweepRun* r : todo) {
-    const fs::path dir = out / "runs" / r->id;
-    children.push_back({RunArgs(*r, dir), (dir / "stdout.txt").string()});
-  }
-  std::size_t done = 0, failed = 0;
-  auto start = [&](std::size_t i) {
-    const fs::path dir = out / "runs" / todo[i]->id;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  };
-  auto finish = [&](std::size_t i, int) {
+  std::fprintf(stderr, "wbmppi sweep %s: %zu runs, %zu finished before, %zu to run %s -> %s\n",
+               o.sweep.c_str(), runs.size(), runs.size() - todo.size(), todo.size(),
+               o.executor == "slurm" ? "as one Slurm job array"
+                                     : ("on " + std::to_string(jobs) + " jobs").c_str(),
+               out.c_str());
+  ProgressLine line(todo.size(), "runs");
+  Progress progress;
+  std::vector<std::string> failures;
+  auto finished = [&](std::size_t i) {
     nlohmann::json s;
-    if (!Finished(out / "runs" / todo[i]->id, &s)) ++failed;
-    ++done;
-    WriteCsv(spec, runs, out);
-    if (tty) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const int width = 30, fill = static_cast<int>(width * done / todo.size());
-      std::fprintf(stderr, "\r  [%s%s] %zu/%zu  elapsed %s  ETA %s   ",
-                   std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done,
-                   todo.size(), Duration(el).c_str(),
-                   Duration(el / done * (todo.size() - done)).c_str());
-    }
+    return Finished(out / "runs" / todo[i]->id, &s);
   };
-  const bool completed = RunChildren(children, jobs, start, finish);
-  if (tty) std::fprintf(stderr, "\n");
+  auto ended = [&](std::size_t i, bool ok, const std::string& how) {
+    ++progress.done;
+    if (!ok) {
+      ++progress.failed;
+      failures.push_back((out / "runs" / todo[i]->id).string() + " (" + how + ")");
+    }
+    WriteCsv(spec, runs, out);
+  };
+  bool completed = true;
+  if (o.executor == "slurm") {
+    // Each unfinished run's folder is cleared here, before the array starts (the nodes share it).
+    std::vector<std::string> commands;
+    for (const SweepRun* r : todo) {
+      const fs::path dir = fs::absolute(out / "runs" / r->id);
+      fs::remove_all(dir);
+      commands.push_back(TaskCommand(*r, dir));
+    }
+    SlurmArrayOptions so;
+    so.sbatch_args = spec.slurm;
+    for (const std::string& a : SplitWords(o.slurm_args)) so.sbatch_args.push_back(a);
+    so.job_name = "wbmppi-sweep-" + fs::path(o.sweep).stem().string();
+    so.work = fs::absolute(out / "slurm");
+    so.poll_s = o.poll_s;
+    completed = RunSlurmArray(
+        commands, so, finished,
+        [&](std::size_t i, const TaskEnd& e) {
+          ended(i, e.finished,
+                "Slurm task " + std::to_string(i) + " ended " +
+                    (e.state.empty() ? std::string("unlisted") : e.state) + ", run unfinished");
+        },
+        &line);
+  } else {
+    std::vector<ChildJob> children;
+    for (const SweepRun* r : todo) {
+      const fs::path dir = out / "runs" / r->id;
+      children.push_back({RunArgs(*r, dir), (dir / "stdout.txt").string()});
+    }
+    auto start = [&](std::size_t i) {
+      const fs::path dir = out / "runs" / todo[i]->id;
+      fs::remove_all(dir);
+      fs::create_directories(dir);
+      ++progress.running;
+      line.Update(progress);
+    };
+    auto finish = [&](std::size_t i, int status) {
+      --progress.running;
+      const bool ok = finished(i);
+      ended(i, ok,
+            WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
+                              : "signal " + std::to_string(WTERMSIG(status)));
+      line.Update(progress);
+    };
+    completed = RunChildren(children, jobs, start, finish);
+    line.Finish();
+  }
   const int rows = WriteCsv(spec, runs, out);
+  for (const std::string& f : failures) std::printf("failed: %s\n", f.c_str());
   std::printf("sweep: %d/%zu runs finished (%zu failed this time)  results: %s\n", rows,
-              runs.size(), failed, (out / "results.csv").c_str());
+              runs.size(), failures.size(), (out / "results.csv").c_str());
   if (!completed) return 130;
   return rows == static_cast<int>(runs.size()) ? 0 : 1;
 }

@@ -89,6 +89,16 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-<name>)");
   sweep_cmd->add_option("--emit", sweep.emit,
                         "print the unfinished runs as a job list instead: parallel | slurm");
+  sweep_cmd
+      ->add_option("--executor", sweep.executor,
+                   "where the runs run: local (child processes) | slurm (one job array, watched "
+                   "until done)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep_cmd->add_option("--slurm-args", sweep.slurm_args,
+                        "extra sbatch options, e.g. \"--partition=cpu --time=00:30:00\" (after "
+                        "the sweep file's slurm list)");
+  sweep_cmd->add_option("--poll", sweep.poll_s, "with --executor slurm: squeue period, s")
+      ->check(CLI::Range(0.1, 600.0));
 
   PlotOptions plot;
   CLI::App* plot_cmd = app.add_subcommand(

@@ -14,6 +14,7 @@ PACKAGES=(
   libode-dev                      # the second plant engine (plant.engine: ode)
   libosmesa6-dev ffmpeg           # headless video (wbmppi run --video, wbmppi render)
   libglfw3-dev libgl-dev xvfb xauth  # wbmppi view (and its test under xvfb-run, which needs xauth)
+  slurmctld slurmd slurm-client munge  # sweep --executor slurm: its test starts a one-node Slurm
 )
 
 missing=()

@@ -48,6 +48,10 @@ wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
 add_dependencies(bridge_test wbmppi_cli)
 wbmppi_add_test(sweep_test LABELS integration SOURCES sweep_test.cc)
 add_dependencies(sweep_test wbmppi_cli)
+wbmppi_add_test(slurm_array_test LABELS unit
+                SOURCES slurm_array_test.cc ${PROJECT_SOURCE_DIR}/apps/slurm_array.cc
+                        ${PROJECT_SOURCE_DIR}/apps/progress_line.cc
+                        ${PROJECT_SOURCE_DIR}/apps/child_process.cc)
 wbmppi_add_test(ode_world_test LABELS unit SOURCES ode_world_test.cc)
 wbmppi_add_test(render_test LABELS integration SOURCES render_test.cc LIBS wbmppi_render)
 add_dependencies(render_test wbmppi_cli)
@@ -68,6 +72,14 @@ add_test(NAME InstallTest.ExampleBuildsAgainstTheInstalledPackage
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallTest.ExampleBuildsAgainstTheInstalledPackage PROPERTIES
                      LABELS integration TIMEOUT 600)
+
+# `wbmppi sweep --executor slurm` against a real one-node Slurm (munge, slurmctld, slurmd) started by
+# the test in a private network namespace; skipped (77) without root or Debian's slurm-wlm.
+add_test(NAME SlurmSweepTest.ACancelledArrayTaskIsRefilledAndResultsMatchLocal
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm_sweep_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(SlurmSweepTest.ACancelledArrayTaskIsRefilledAndResultsMatchLocal PROPERTIES
+                     LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The module graph and the include check (scripts/module_graph.sh), and a bad include rejected.
 add_test(NAME ModuleGraphTest.IncludesFollowTheDeclaredGraphAndABadOneIsRejected

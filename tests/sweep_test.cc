@@ -56,6 +56,9 @@ TEST(SweepSpecTest, BadSweepFilesAreRejectedNamingTheField) {
   ExpectError("grid: {planner.samples: [5]}\nplants: [bullet]\n", {"plants[0]", "'bullet'"});
   ExpectError("grid: {planner.samples: [5]}\nsamples: 3\n", {"unknown field", "samples"});
   ExpectError("grid: {planner.samples: [5]}\nset: [planner.lambda=-1]\n", {"planner.lambda"});
+  ExpectError("grid: {planner.samples: [5]}\nslurm: --time=1\n", {"field 'slurm'", "list"});
+  ExpectError("grid: {planner.samples: [5]}\nslurm: [time=1]\n", {"slurm[0]", "sbatch option"});
+  ExpectError("grid: {planner.samples: [5]}\nslurm: [--array=0-3]\n", {"slurm[0]", "array"});
   const fs::path d = Dir("missing");
   std::ofstream(d / "s.yaml") << "configs: {walk: nowhere.yaml}\ngrid: {planner.samples: [5]}\n";
   EXPECT_THROW(LoadSweep((d / "s.yaml").string()), ConfigError);

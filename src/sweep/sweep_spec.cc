@@ -57,13 +57,14 @@ SweepSpec LoadSweep(const std::string& path) {
     throw ConfigError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw ConfigError(path + ": expected a map with configs, grid, ...");
-  static const std::set<std::string> kKeys = {"configs", "seeds",    "seed0",  "set",
-                                              "plants",  "variants", "levels", "grid"};
+  static const std::set<std::string> kKeys = {"configs",  "seeds",  "seed0", "set",  "plants",
+                                              "variants", "levels", "grid",  "slurm"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!kKeys.count(k))
       Fail(s, k,
-           "unknown field (allowed: configs, seeds, seed0, set, plants, variants, levels, grid)");
+           "unknown field (allowed: configs, seeds, seed0, set, plants, variants, levels, grid, "
+           "slurm)");
   }
   const fs::path base = fs::absolute(path).parent_path();
 
@@ -108,6 +109,18 @@ SweepSpec LoadSweep(const std::string& path) {
     }
   }
   s.sets = Overrides(s, root["set"], "set");
+  if (const YAML::Node slurm = root["slurm"]) {
+    if (!slurm.IsSequence()) Fail(s, "slurm", "expected a list of sbatch options (--time=1:00:00)");
+    for (std::size_t i = 0; i < slurm.size(); ++i) {
+      const std::string field = "slurm[" + std::to_string(i) + "]";
+      const std::string a = Scalar(s, slurm[i], field);
+      if (a.rfind("-", 0) != 0)
+        Fail(s, field, "'" + a + "' is not an sbatch option (-x or --name=value)");
+      if (a.rfind("--array", 0) == 0 || a.rfind("-a", 0) == 0 || a.rfind("--wrap", 0) == 0)
+        Fail(s, field, "'" + a + "': the sweep sets the array and the script itself");
+      s.slurm.push_back(a);
+    }
+  }
   if (const YAML::Node plants = root["plants"]) {
     if (!plants.IsSequence() || plants.size() == 0) Fail(s, "plants", "expected a non-empty list");
     s.plants.clear();

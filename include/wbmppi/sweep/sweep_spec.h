@@ -17,7 +17,8 @@ namespace wbmppi {
 /// (swept as one column `variant`, e.g. planners at equal rollout budgets), `levels` likewise
 /// (column `level`, e.g. plant perturbations; a level's list may be empty), and `grid` maps config
 /// key paths to value lists. The product of variants, levels and grid values is swept; at least
-/// one of the three is required.
+/// one of the three is required. `slurm` lists sbatch options for `wbmppi sweep --executor slurm`
+/// (e.g. `[--partition=cpu, --time=00:30:00]`), never --array (the sweep sets it).
 struct SweepSpec {
   std::string path;                                          ///< the sweep file
   std::vector<std::pair<std::string, std::string>> configs;  ///< (task, absolute config path)
@@ -29,6 +30,7 @@ struct SweepSpec {
   std::vector<std::pair<std::string, std::vector<std::string>>> variants;  ///< (name, overrides)
   std::vector<std::pair<std::string, std::vector<std::string>>> levels;    ///< (name, overrides)
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;      ///< (key, values)
+  std::vector<std::string> slurm;  ///< sbatch options of --executor slurm
 };
 
 /// One run of a sweep.
