@@ -20,14 +20,24 @@ done
 
 # A private network namespace: the daemons' ports never reach the host. Slurm resolves addresses
 # with AI_ADDRCONFIG, which needs one configured non-loopback interface: a veth pair, both ends here.
+# Where a namespace or veth cannot be made, the daemons use two free loopback ports of the host.
 if [ -z "${WBMPPI_SLURM_NETNS:-}" ]; then
-  exec unshare -n env WBMPPI_SLURM_NETNS=1 bash "$0" "$@"
+  if unshare -n bash -c 'ip link add wbslurm0 type veth peer name wbslurm1' 2>/dev/null; then
+    exec unshare -n env WBMPPI_SLURM_NETNS=1 bash "$0" "$@"
+  fi
+  for _ in $(seq 100); do
+    port=$((20000 + RANDOM % 10000))
+    [ -z "$(ss -Hltn "( sport = :$port or sport = :$((port + 1)) )" 2>/dev/null)" ] && break
+  done
+  export WBMPPI_SLURM_PORT=$port
+  echo "note: no private network namespace with a veth pair; Slurm on loopback ports $port, $((port + 1))"
+else
+  ip link set lo up
+  ip link add wbslurm0 type veth peer name wbslurm1
+  ip addr add 10.253.0.1/30 dev wbslurm0
+  ip link set wbslurm0 up
+  ip link set wbslurm1 up
 fi
-ip link set lo up
-ip link add wbslurm0 type veth peer name wbslurm1
-ip addr add 10.253.0.1/30 dev wbslurm0
-ip link set wbslurm0 up
-ip link set wbslurm1 up
 
 T=$(mktemp -d /tmp/wbmppi_slurm_test.XXXXXX)
 chmod 755 "$T"
@@ -66,7 +76,7 @@ finished_runs() {  # the run folders of $1 holding a summary of an uninterrupted
 
 echo "== 1. the sweep on Slurm; one running array task cancelled on purpose"
 "$wbmppi" sweep "$T/sweep.yaml" --executor slurm --out "$T/slurm" --poll 0.5 \
-  >"$T/first.out" 2>"$T/first.err" &
+  --slurm-args "--comment=wbmppi-test --time=00:09:00" >"$T/first.out" 2>"$T/first.err" &
 sweep_pid=$!
 victim=""
 for _ in $(seq 1200); do
@@ -75,6 +85,8 @@ for _ in $(seq 1200); do
     victim=$(squeue -h -r -j "$job" -t running -o "%K" 2>/dev/null | head -n1 || true)
     if [ -n "$victim" ]; then
       scancel "${job}_${victim}"
+      # The sweep file's sbatch option and --slurm-args reached sbatch (the later --time wins).
+      limits=$(squeue -h -r -j "$job" -o "%l|%k" | sort -u)
       break
     fi
   fi
@@ -82,6 +94,7 @@ for _ in $(seq 1200); do
   sleep 0.1
 done
 [ -n "$victim" ] || fail "no array task was seen running"
+[ "$limits" = "9:00|wbmppi-test" ] || fail "sbatch options not applied: time|comment = '$limits'"
 rc=0
 wait "$sweep_pid" || rc=$?
 cat "$T/first.err" "$T/first.out"
