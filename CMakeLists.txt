@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(wbmppi VERSION 0.1.0 LANGUAGES CXX)
+project(wbmppi VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,6 +30,7 @@ find_library(ODE_LIBRARY ode REQUIRED)  # Debian libode-dev, double precision
 find_path(ODE_INCLUDE_DIR ode/ode.h REQUIRED)
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)
+find_package(CycloneDDS REQUIRED)  # Debian cyclonedds-dev (the C API) + cyclonedds-tools (idlc)
 
 set(WBMPPI_WARNINGS -Wall -Wextra)
 
@@ -108,12 +109,17 @@ add_custom_command(OUTPUT ${WBMPPI_LCM_HEADERS}
   DEPENDS ${WBMPPI_LCM_TYPES} COMMENT "lcm-gen: LCM message types")
 add_custom_target(wbmppi_lcmtypes DEPENDS ${WBMPPI_LCM_HEADERS})
 
-# The robot bridge: LCM messages, controller node and simulated robot node.
+# DDS message types (idl/*.idl) -> C types and descriptors in the build tree, by Cyclone's idlc.
+idlc_generate(TARGET wbmppi_ddstypes DEFAULT_EXTENSIBILITY final
+              FILES ${CMAKE_SOURCE_DIR}/idl/unitree_go.idl ${CMAKE_SOURCE_DIR}/idl/unitree_hg.idl
+                    ${CMAKE_SOURCE_DIR}/idl/ros2_msgs.idl)
+
+# The robot bridge: LCM and DDS transports, controller node and simulated robot node.
 wbmppi_module(bridge
   SOURCES src/bridge/messages.cc src/bridge/lcm_transport.cc src/bridge/controller_node.cc
-          src/bridge/sim_robot_node.cc
+          src/bridge/sim_robot_node.cc src/bridge/dds_transport.cc src/bridge/unitree_messages.cc
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
 # Debian's lcm-cpp (1.3.1) subscriptions fail UBSan's vptr check and then crash in their callback
 # (reproduced with a ten-line program: subscribe, publish on memq://, handle); every other UB check
@@ -190,7 +196,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Whole-body MPPI control of legged robots 
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3, python3-numpy, python3-matplotlib")
+    "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libddsc0debian, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3, python3-numpy, python3-matplotlib")
 include(CPack)
 
 include(CTest)

@@ -25,6 +25,14 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop.store(true); }
 
+// Where the node's messages go, for its first line.
+std::string Where(const BridgeConfig& b) {
+  if (b.transport == TransportKind::kLcm) return "LCM " + b.url;
+  return std::string("DDS domain ") + std::to_string(b.dds.domain_id) + " (" +
+         (b.dds.profile == DdsProfile::kUnitreeHg ? "unitree_hg" : "unitree_go") + ", " +
+         b.dds.lowstate_topic + " / " + b.dds.lowcmd_topic + ")";
+}
+
 std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunConfig* config) {
   namespace fs = std::filesystem;
   std::vector<std::string> sets = o.sets;
@@ -32,6 +40,8 @@ std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunCo
   if (o.duration) sets.push_back("run.duration_s=" + std::to_string(*o.duration));
   if (o.threads) sets.push_back("planner.threads=" + std::to_string(*o.threads));
   if (!o.url.empty()) sets.push_back("bridge.url=" + o.url);
+  if (!o.transport.empty()) sets.push_back("bridge.transport=" + o.transport);
+  if (!o.profile.empty()) sets.push_back("bridge.dds.profile=" + o.profile);
   *config = LoadRunConfig(o.config, sets);
   const fs::path out = o.out.empty()
                            ? fs::path("runs") / (fs::path(o.config).stem().string() + suffix)
@@ -69,7 +79,7 @@ int ControlCommand(const NodeOptions& o) {
   std::unique_ptr<ControllerNode> made = MakeNode<ControllerNode>(o, config);
   ControllerNode& node = *made;
   std::fprintf(stderr, "wbmppi control %s on %s -> %s\n", o.config.c_str(),
-               config.bridge.url.c_str(), out.c_str());
+               Where(config.bridge).c_str(), out.c_str());
   const ControllerReport r = node.Run(&g_stop, (out / "transitions.csv").string());
   Write(out / "controller.json", ToJson(r));
   std::printf(
@@ -87,7 +97,7 @@ int SimRobotCommand(const NodeOptions& o) {
   SimRobotNode& node = *made;
   RunLog log((out / "log.csv").string(), node.plant_model(), false);
   std::fprintf(stderr, "wbmppi sim-robot %s on %s -> %s\n", o.config.c_str(),
-               config.bridge.url.c_str(), out.c_str());
+               Where(config.bridge).c_str(), out.c_str());
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
   double last = -1;
   auto progress = [&](const Progress& p) {

@@ -84,7 +84,9 @@ struct NodeOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   std::optional<int> threads;
-  std::string url;  ///< bridge.url override
+  std::string url;        ///< bridge.url override
+  std::string transport;  ///< bridge.transport override (lcm, dds)
+  std::string profile;    ///< bridge.dds.profile override (unitree_go, unitree_hg)
   std::string out;
   bool quiet = false;
 };

@@ -66,9 +66,9 @@ int main(int argc, char** argv) {
 
   NodeOptions control, robot;
   CLI::App* control_cmd = app.add_subcommand(
-      "control", "controller node: LCM state in -> estimator, MPPI, safety -> PD targets out");
+      "control", "controller node: robot state in (LCM or DDS) -> estimator, MPPI, safety -> PD targets out");
   CLI::App* robot_cmd = app.add_subcommand(
-      "sim-robot", "robot node backed by the plant, speaking the Go1 LCM driver's messages");
+      "sim-robot", "robot node backed by the plant: the Go1 LCM driver's messages or Unitree's DDS ones");
   for (auto [cmd, o] : {std::pair{control_cmd, &control}, std::pair{robot_cmd, &robot}}) {
     cmd->add_option("config", o->config, "task config (YAML)")->required();
     cmd->add_option("--set", o->sets, "override a field: key.path=value (repeatable)");
@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
     cmd->add_option("--duration", o->duration, "plant seconds to run (run.duration_s)");
     cmd->add_option("--threads", o->threads, "rollout threads (planner.threads)");
     cmd->add_option("--url", o->url, "LCM URL (bridge.url)");
+    cmd->add_option("--transport", o->transport, "lcm | dds (bridge.transport)");
+    cmd->add_option("--profile", o->profile,
+                    "DDS robot profile: unitree_go | unitree_hg (bridge.dds.profile)");
     cmd->add_option("--out", o->out, "output folder");
     cmd->add_flag("--quiet", o->quiet, "no progress line");
   }

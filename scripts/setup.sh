@@ -15,6 +15,7 @@ PACKAGES=(
   libosmesa6-dev ffmpeg           # headless video (wbmppi run --video, wbmppi render)
   libglfw3-dev libgl-dev xvfb xauth  # wbmppi view (and its test under xvfb-run, which needs xauth)
   slurmctld slurmd slurm-client munge  # sweep --executor slurm: its test starts a one-node Slurm
+  cyclonedds-dev cyclonedds-tools      # DDS transport (Unitree unitree_sdk2 topics, ROS 2 messages); idlc
 )
 
 missing=()

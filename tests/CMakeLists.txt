@@ -93,3 +93,8 @@ add_test(NAME PythonTest.BindingsMatchTheCppBehaviour
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python_test.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(PythonTest.BindingsMatchTheCppBehaviour PROPERTIES LABELS integration
                      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 300)
+# Unitree's crc and message layout; the DDS transport's two ends in one process (private netns).
+wbmppi_add_test(dds_transport_test LABELS unit SOURCES dds_transport_test.cc test_models.cc
+                LIBS wbmppi_bridge CycloneDDS::ddsc PROPS RUN_SERIAL TRUE)
+target_include_directories(dds_transport_test PRIVATE ${CMAKE_SOURCE_DIR}/src/bridge
+                           ${CMAKE_BINARY_DIR})

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "wbmppi/bridge/dds_transport.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 
@@ -166,6 +167,8 @@ std::unique_ptr<ControllerTransport> MakeControllerTransport(const BridgeConfig&
   switch (config.transport) {
     case TransportKind::kLcm:
       return std::make_unique<LcmControllerTransport>(config.url, MessageLimits::FromModel(model));
+    case TransportKind::kDds:
+      return MakeDdsControllerTransport(config, model);
   }
   throw ConfigError("field 'bridge.transport': unknown transport");
 }
@@ -175,6 +178,8 @@ std::unique_ptr<RobotTransport> MakeRobotTransport(const BridgeConfig& config,
   switch (config.transport) {
     case TransportKind::kLcm:
       return std::make_unique<LcmRobotTransport>(config.url, MessageLimits::FromModel(model));
+    case TransportKind::kDds:
+      return MakeDdsRobotTransport(config, model);
   }
   throw ConfigError("field 'bridge.transport': unknown transport");
 }

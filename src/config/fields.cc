@@ -152,6 +152,28 @@ void FieldReader::Doubles(const char* key, std::vector<double>& value, int min_s
   value = std::move(out);
 }
 
+void FieldReader::Ints(const char* key, std::vector<int>& value, int min_size, int max_size, int lo,
+                       int hi) {
+  YAML::Node n = Take(key);
+  if (!n) return;
+  if (!n.IsSequence()) Fail(key, "must be a list of integers");
+  const int size = static_cast<int>(n.size());
+  if (size < min_size || size > max_size)
+    Fail(key, "has " + std::to_string(size) + " entries; allowed " + std::to_string(min_size) +
+                  (max_size == min_size ? "" : ".." + std::to_string(max_size)));
+  std::vector<int> out;
+  for (int i = 0; i < size; ++i) {
+    const std::string item = std::string(key) + "[" + std::to_string(i) + "]";
+    YAML::Node wrap;
+    wrap[item] = n[i];
+    FieldReader sub(wrap, path_, source_);
+    int v = 0;
+    sub.Int(item.c_str(), v, lo, hi);
+    out.push_back(v);
+  }
+  value = std::move(out);
+}
+
 void FieldReader::Finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Settings of the LCM robot bridge: transport, robot node, controller node and safety layer.
+/// Settings of the robot bridge: transport (LCM or DDS), robot node, controller node and safety
+/// layer.
 
 #include <array>
 #include <cstdint>
@@ -91,14 +92,63 @@ inline void BridgeGains(const ControllerNodeConfig& c, const RobotDescription& r
 }
 
 /// What carries the bridge's messages.
-enum class TransportKind { kLcm };
+enum class TransportKind { kLcm, kDds };
 inline const EnumNames<TransportKind>& TransportKindNames() {
-  static const EnumNames<TransportKind> names = {{"lcm", TransportKind::kLcm}};
+  static const EnumNames<TransportKind> names = {{"lcm", TransportKind::kLcm},
+                                                 {"dds", TransportKind::kDds}};
   return names;
 }
 
+/// Which robot's low-level messages the DDS transport speaks on its lowstate / lowcmd topics.
+enum class DdsProfile { kUnitreeGo, kUnitreeHg };
+inline const EnumNames<DdsProfile>& DdsProfileNames() {
+  static const EnumNames<DdsProfile> names = {{"unitree_go", DdsProfile::kUnitreeGo},
+                                              {"unitree_hg", DdsProfile::kUnitreeHg}};
+  return names;
+}
+
+/// bridge.transport: dds (Eclipse Cyclone DDS; docs/DEPLOY.md). Topic names are DDS names: ROS 2
+/// topic /x is DDS topic rt/x.
+struct DdsConfig {
+  DdsProfile profile = DdsProfile::kUnitreeGo;  ///< unitree_go: Go2, B2; unitree_hg: G1, H1-2
+  int domain_id = 0;  ///< DDS domain (Unitree's robots and ROS 2 default to 0)
+  std::string
+      interface;  ///< network interface (e.g. eth0, lo); empty: CYCLONEDDS_URI or Cyclone's choice
+  bool reliable = true;    ///< reliable (ROS 2's default QoS) or best effort
+  int history_depth = 10;  ///< keep-last depth (ROS 2's default 10)
+  /// The motor slot (index into motor_cmd / motor_state) of each actuator, in actuator order;
+  /// empty: actuator i in slot i (the Go2's FR, FL, RR, RL x hip, thigh, calf).
+  std::vector<int> motor_slots;
+  int contact_threshold = 20;  ///< LowState_.foot_force above this counts as contact (raw units)
+  std::string lowstate_topic = "rt/lowstate";
+  std::string lowcmd_topic = "rt/lowcmd";
+  std::string mocap_topic = "rt/mocap/robot/pose";  ///< the root's pose (geometry_msgs/PoseStamped)
+  std::string box_topic = "rt/mocap/box/pose";      ///< the task object's pose, if it has one
+  std::string status_topic = "rt/wbmppi/status";    ///< diagnostic_msgs/DiagnosticArray
+  /// Fault injection (controller): every n-th LowCmd_ is sent with a wrong crc (0 = never).
+  int corrupt_crc_every = 0;
+};
+
+template <class V>
+void Visit(V& v, DdsConfig& c) {
+  v.Enum("profile", c.profile, DdsProfileNames());
+  v.Int("domain_id", c.domain_id, 0, 232);
+  v.String("interface", c.interface);
+  v.Bool("reliable", c.reliable);
+  v.Int("history_depth", c.history_depth, 1, 1000);
+  v.Ints("motor_slots", c.motor_slots, 0, kMaxJoints, 0, 34);
+  v.Int("contact_threshold", c.contact_threshold, 0, 32767);
+  v.String("lowstate_topic", c.lowstate_topic);
+  v.String("lowcmd_topic", c.lowcmd_topic);
+  v.String("mocap_topic", c.mocap_topic);
+  v.String("box_topic", c.box_topic);
+  v.String("status_topic", c.status_topic);
+  v.Int("corrupt_crc_every", c.corrupt_crc_every, 0, 1000000);
+}
+
 struct BridgeConfig {
-  /// lcm: the Go1 driver's LCM messages (lcm/*.lcm) on `url`.
+  /// lcm: the Go1 driver's LCM messages (lcm/*.lcm) on `url`; dds: Unitree's DDS messages and
+  /// ROS 2 messages (`dds`).
   TransportKind transport = TransportKind::kLcm;
   /// LCM URL. ttl=0 keeps multicast on this host.
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
@@ -107,6 +157,7 @@ struct BridgeConfig {
   /// planning inline every 1/planner.rate_hz of robot time. Closed-loop results then do not depend
   /// on the machine's speed or load (tests). Both nodes must agree.
   bool lock_step = false;
+  DdsConfig dds;
   RobotNodeConfig robot;
   ControllerNodeConfig controller;
   SafetyConfig safety;
@@ -120,6 +171,7 @@ void Visit(V& v, BridgeConfig& c) {
   v.Enum("transport", c.transport, TransportKindNames());
   v.String("url", c.url);
   v.Bool("lock_step", c.lock_step);
+  v.Struct("dds", c.dds);
   v.Struct("robot", c.robot);
   v.Struct("controller", c.controller);
   v.Struct("safety", c.safety);

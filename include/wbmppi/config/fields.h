@@ -44,6 +44,8 @@ class FieldReader {
   /// A list of doubles with `min_size..max_size` entries, each in [lo, hi].
   void Doubles(const char* key, std::vector<double>& value, int min_size, int max_size, double lo,
                double hi);
+  /// A list of integers with `min_size..max_size` entries, each in [lo, hi].
+  void Ints(const char* key, std::vector<int>& value, int min_size, int max_size, int lo, int hi);
 
   template <class E>
   void Enum(const char* key, E& value, const EnumNames<E>& names) {
@@ -127,6 +129,9 @@ class FieldWriter {
   }
   void Strings(const char* key, std::vector<std::string>& value, int, int);
   void Doubles(const char* key, std::vector<double>& value, int, int, double, double);
+  void Ints(const char* key, std::vector<int>& value, int, int, int, int) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << value;
+  }
 
   template <class E>
   void Enum(const char* key, E& value, const EnumNames<E>& names) {
