@@ -43,6 +43,12 @@ task:
     - {position: [1.1, 0, 0.51], gait: stand, threshold: 0.2, dwell_s: 1.0}
     - {position: [2.3, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.1}           # off the far side
     - {position: [2.3, 0, 0.27], gait: stand, threshold: 0.2}
+bridge:
+  safety:
+    # Stepping onto a box of its own height pitches the trunk by about asin(0.24 / 0.38) = 0.68 rad
+    # (hips 0.38 m apart); 0.62 rad measured in the synchronous climb. The default 0.5 would damp the
+    # climb halfway; 0.9 rad still catches a fall over.
+    tilt_max_rad: 0.9
 run:
   duration_s: 18.0
   success: final_goal

@@ -1,6 +1,6 @@
-// The controller and simulated robot as two processes over LCM, inside a private network
-// namespace that each test creates for itself (multicast routed on its own loopback): nothing
-// reaches the host's interfaces. Skipped where network namespaces cannot be created.
+// The controller and simulated robot as two processes over LCM and over DDS, inside a private
+// network namespace that each test creates for itself (multicast routed on its own loopback):
+// nothing reaches the host's interfaces. Skipped where network namespaces cannot be created.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -333,6 +333,117 @@ TEST_F(BridgeTest, TiltBeyondTheThresholdDamps) {
   EXPECT_GE(damp, 2.0);  // the push starts at 2 s
   EXPECT_LE(damp, 2.6);
   EXPECT_EQ(r.robot["stiff_after_damping"], 0);  // latched: damping only from then on
+}
+
+// --- over DDS (bridge.transport: dds, Unitree's unitree_go profile on the namespace's loopback)
+// ---
+
+std::vector<std::string> Dds(std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"bridge.transport=dds", "bridge.dds.interface=lo"});
+  return sets;
+}
+
+// In lock step, as over LCM: each result independent of the machine's load.
+void ExpectCleanGoalOverDds(const Result& r) {
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_EQ(r.controller_exit, 130);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_FALSE(r.summary["fell"]);
+  EXPECT_EQ(r.robot["targets_rejected"], 0);
+  EXPECT_EQ(r.controller["rejected"]["total"], 0);
+  EXPECT_TRUE(r.robot["lock_step_given_up_s"].is_null());
+  EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());
+}
+
+TEST_F(BridgeTest, OverDdsTheGo2WalksToTheGoal) {
+  ExpectCleanGoalOverDds(
+      RunPair("go2_walk.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"})));
+}
+
+TEST_F(BridgeTest, OverDdsTheGo2PushesTheBoxToItsTarget) {
+  ExpectCleanGoalOverDds(RunPair("go2_box_push_forward.yaml", Dds({"bridge.lock_step=true"}),
+                                 Dds({"bridge.lock_step=true"})));
+}
+
+TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
+  const Result r =
+      RunPair("go2_box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
+  ExpectCleanGoalOverDds(r);
+  EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
+}
+
+TEST_F(BridgeTest, OverDdsAWrongCrcIsRejectedByTheRobotAndNeverApplied) {
+  // Every 25th LowCmd_ goes out with a wrong crc: the robot rejects those and nothing else, and
+  // the walk still reaches its goal. The first few commands may be lost before discovery has
+  // matched the robot's reader (volatile QoS, as ROS 2's default) and the last after it finished:
+  // a handful of the corrupted ones never reach it.
+  const Result r = RunPair("go2_walk.yaml", Dds({"bridge.lock_step=true"}),
+                           Dds({"bridge.lock_step=true", "bridge.dds.corrupt_crc_every=25"}));
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  const long sent = r.controller["targets_published"], rejected = r.robot["targets_rejected"];
+  EXPECT_GT(rejected, 100);
+  EXPECT_LE(rejected, sent / 25);
+  EXPECT_GE(rejected, sent / 25 - 10);
+  EXPECT_EQ(r.robot["rejected_by"]["lowcmd.crc"], rejected) << r.robot["rejected_by"].dump();
+}
+
+TEST_F(BridgeTest, OverDdsTwentyPercentOfStatesDroppedStillReachesTheGoal) {
+  const Result r = RunPair(
+      "go2_walk.yaml", Dds({"bridge.lock_step=true", "bridge.robot.state_drop_probability=0.2"}),
+      Dds({"bridge.lock_step=true"}));
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_GT(r.robot["states_dropped"].get<long>(), 0);
+}
+
+TEST_F(BridgeTest, OverDdsCorruptedStatesAreRejectedCountedAndNeverApplied) {
+  // NaN fields in LowState_ (joints or IMU) and in the mocap pose: rejected, counted by channel.
+  const Result r =
+      RunPair("go2_walk.yaml", Dds({"bridge.lock_step=true", "bridge.robot.corrupt_every=10"}),
+              Dds({"bridge.lock_step=true"}));
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  const json& sent = r.robot["corrupted"];
+  const json& rejected = r.controller["rejected"];
+  for (const char* ch : {"leg_control_data", "state_estimator_data", "mocap"}) {
+    EXPECT_GT(sent[ch].get<long>(), 10) << ch;
+    EXPECT_EQ(rejected[ch], sent[ch]) << ch;
+  }
+}
+
+TEST_F(BridgeTest, OverDdsAKilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
+  const Result r =
+      RunPair("go2_walk.yaml", Dds({"run.duration_s=4", "run.stop_on_fall=false"}), Dds({}), 2.5);
+  ASSERT_EQ(r.robot_exit, 0);
+  ASSERT_FALSE(r.robot["watchdog_trip_s"].is_null()) << r.robot.dump(2);
+  const double feed = r.robot["trip_feed_wall_s"], trip_wall = r.robot["trip_wall_s"],
+               before = r.robot["check_before_trip_wall_s"];
+  EXPECT_GT(trip_wall - feed, 0.05);
+  EXPECT_LE(before - feed, 0.05);
+  EXPECT_EQ(r.robot["steps_kp_after_trip"], 0);
+}
+
+TEST_F(BridgeTest, OverDdsASecondPublisherOnLowcmdIsRejected) {
+  // A second controller joins a running walk: the robot keeps the first one's commands and rejects
+  // every one of the second's while the first is alive.
+  const std::string cli = WBMPPI_CLI;
+  const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/go2_walk.yaml";
+  pid_t intruder = 0;
+  const std::vector<std::string> lock = Dds({"bridge.lock_step=true"});
+  const Result r = RunPair("go2_walk.yaml", lock, lock, 0, [&] {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    std::vector<std::string> args = {cli, "control", cfg, "--quiet", "--out", out_ / "intruder"};
+    for (const std::string& s : lock) args.insert(args.end(), {"--set", s});
+    intruder = Spawn(args, out_ / "intruder.log");
+  });
+  kill(intruder, SIGTERM);
+  Wait(intruder, 10);
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  EXPECT_GT(r.robot["rejected_by"]["lowcmd: a second publisher"].get<long>(), 100)
+      << r.robot.dump(2);
+  EXPECT_EQ(r.robot["targets_rejected"], r.robot["rejected_by"]["lowcmd: a second publisher"]);
 }
 
 }  // namespace

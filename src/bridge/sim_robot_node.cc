@@ -33,6 +33,7 @@ std::string ToJson(const RobotReport& r) {
   nlohmann::json j;
   j["targets_received"] = r.targets_received;
   j["targets_rejected"] = r.targets_rejected;
+  j["rejected_by"] = r.rejected_by;
   j["steps"] = r.steps;
   j["damping_steps"] = r.damping_steps;
   j["steps_kp_after_trip"] = r.steps_kp_after_trip;
@@ -76,7 +77,10 @@ struct SimRobotNode::Impl final : RobotEvents {
 
   double Wall() const { return watch.Elapsed(); }  // the watchdog's clock, never restarted
 
-  void OnTargetsRejected(const char*) override { ++report->targets_rejected; }
+  void OnTargetsRejected(const char* field) override {
+    ++report->targets_rejected;
+    ++report->rejected_by[field];  // allocates once per kind of fault, never per valid message
+  }
 
   void OnTargets(const PdCommand& targets, std::int64_t stamp_us) override {
     ++report->targets_received;

@@ -5,6 +5,7 @@
 /// command watchdog -> damping) and publishes encoders, IMU and mocap every plant step.
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,8 +19,10 @@ namespace wbmppi {
 
 /// What the robot side saw, for robot.json.
 struct RobotReport {
-  long targets_received = 0;     ///< valid targets
-  long targets_rejected = 0;     ///< failed validation (never applied)
+  long targets_received = 0;  ///< valid targets
+  long targets_rejected = 0;  ///< failed validation (never applied)
+  /// targets_rejected by what was wrong ("lowcmd.crc", "lowcmd: a second publisher", ...)
+  std::map<std::string, long> rejected_by;
   long steps = 0;                ///< plant steps run
   long damping_steps = 0;        ///< plant steps in damping (watchdog or damping command)
   long steps_kp_after_trip = 0;  ///< plant steps with kp > 0 after the watchdog tripped (must be 0)

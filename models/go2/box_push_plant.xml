@@ -1,0 +1,7 @@
+<!-- The Go2 in the Go1's box push scene (../go1/box_push_world.xml: the worlds hold no robot, and the
+     two robots share the standing pose its keyframe sets), plant variant. -->
+<mujoco model="go2_box_push_plant">
+  <include file="../go1/plant_options.xml"/>
+  <include file="go2.xml"/>
+  <include file="../go1/box_push_world.xml"/>
+</mujoco>
