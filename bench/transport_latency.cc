@@ -1,0 +1,123 @@
+// Transport latency: a state sent by the robot's end → the controller's answer back at the robot,
+// at 500 Hz, over LCM or DDS, both ends in this process (one thread each). The controller answers
+// every state at once (no planning), so this is what the transport adds to a control step: a
+// state's trip out plus the targets' trip back. Prints p50 / p99 / max [us].
+//
+//   unshare -n sh -c 'ip link set lo up; ip link set lo multicast on;
+//     ip route add 224.0.0.0/4 dev lo; build/bench/transport_latency dds 10'
+//
+// (in a private network namespace, so that nothing leaves this host).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "wbmppi/bridge/transport.h"
+#include "wbmppi/plant/mujoco_model.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace wbmppi;
+
+struct Answerer : ControllerEvents {
+  std::int64_t stamp = -1;
+  void OnJoints(const SensorSample&, std::int64_t s) override { stamp = s; }
+  void OnImu(const SensorSample&, std::int64_t) override {}
+  void OnMocap(const SensorSample&, bool, std::int64_t) override {}
+  void OnOperator(OperatorCommand) override {}
+  void OnRejected(StateChannel, const char* field) override {
+    std::fprintf(stderr, "rejected: %s\n", field);
+  }
+};
+
+struct Receiver : RobotEvents {
+  std::vector<std::int64_t> answered;
+  void OnTargets(const PdCommand&, std::int64_t stamp) override { answered.push_back(stamp); }
+  void OnTargetsRejected(const char* field) override {
+    std::fprintf(stderr, "targets rejected: %s\n", field);
+  }
+  void OnStatus(const ControllerStatus&) override {}
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || (std::strcmp(argv[1], "lcm") != 0 && std::strcmp(argv[1], "dds") != 0)) {
+    std::fprintf(stderr, "usage: transport_latency lcm|dds [seconds, default 10]\n");
+    return 2;
+  }
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
+  BridgeConfig config;
+  config.transport = argv[1][0] == 'd' ? TransportKind::kDds : TransportKind::kLcm;
+  config.dds.interface = "lo";
+  ModelPtr model = LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go2/flat_plant.xml", "go2");
+  auto robot = MakeRobotTransport(config, model.get());
+  auto controller = MakeControllerTransport(config, model.get());
+
+  std::atomic<bool> done{false};
+  PdCommand command;
+  for (int i = 0; i < model->nu; ++i) command.q_des[i] = model->key_ctrl[i];
+  std::thread answer([&] {
+    Answerer a;
+    while (!done) {
+      a.stamp = -1;
+      controller->Poll(0.01, a);
+      if (a.stamp >= 0) controller->SendTargets(command, a.stamp, 0);
+    }
+  });
+
+  SensorSample s;
+  for (int i = 0; i < model->nu; ++i) s.q[i] = model->key_qpos[7 + i];
+  const double quat[4] = {1, 0, 0, 0};
+  const double tau[kMaxJoints] = {};
+  s.accel = {0, 0, 9.81};
+  Receiver r;
+  std::vector<Clock::time_point> sent;
+  std::vector<double> latency_us;
+  const auto start = Clock::now();
+  const int steps = static_cast<int>(seconds * 500);
+  const int warmup = 500;  // discovery and first-message costs: the first second is not counted
+  for (int k = 0; k < steps + warmup; ++k) {
+    const auto due = start + std::chrono::microseconds(2000 * k);
+    std::this_thread::sleep_until(due);
+    s.time = 0.002 * (k + 1);
+    sent.push_back(Clock::now());
+    robot->SendImu(s, quat, k);
+    robot->SendJoints(s, tau, k);
+    const auto until = due + std::chrono::microseconds(1900);
+    while (Clock::now() < until) {
+      r.answered.clear();
+      robot->Poll(std::chrono::duration<double>(until - Clock::now()).count(), r);
+      bool got = false;
+      for (std::int64_t stamp : r.answered) {
+        const int index = static_cast<int>(std::llround(stamp * 1e-6 / 0.002)) - 1;
+        if (index == k && k >= warmup)
+          latency_us.push_back(
+              std::chrono::duration<double, std::micro>(Clock::now() - sent[index]).count());
+        got |= index == k;
+      }
+      if (got) break;
+    }
+  }
+  done = true;
+  answer.join();
+  if (latency_us.empty()) {
+    std::fprintf(stderr, "no answers arrived\n");
+    return 1;
+  }
+  std::sort(latency_us.begin(), latency_us.end());
+  auto at = [&](double p) {
+    return latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))];
+  };
+  std::printf(
+      "%s: %zu of %d states answered within the 2 ms step; state -> targets round trip "
+      "p50 %.0f us, p99 %.0f us, max %.0f us\n",
+      argv[1], latency_us.size(), steps, at(0.5), at(0.99), latency_us.back());
+  return 0;
+}
