@@ -103,9 +103,12 @@ bool StateEstimator::LegVelocity(const SensorSample& s, Vec3* v_body) {
   for (int f = 0; f < layout_.feet(); ++f) {
     if (!s.contact[f]) continue;
     mj_jacGeom(m, d, jac_.data(), nullptr, layout_.legs[f].foot_geom);
+    // Every actuated joint: the foot's Jacobian is zero in the columns of joints not on its
+    // chain (other legs), so a quadruped's sum is its leg's three, exactly; a humanoid's foot
+    // has six joints, and no order of joints by leg is assumed.
     Vec3 jqd = Vec3::Zero();
     for (int k = 0; k < 3; ++k)
-      for (int j = 3 * f; j < 3 * f + 3; ++j)
+      for (int j = 0; j < layout_.joints(); ++j)
         jqd[k] += jac_[k * m->nv + layout_.joint_dof[j]] * s.qd[j];
     const double* x = d->geom_xpos + 3 * layout_.legs[f].foot_geom;
     const Vec3 r(x[0], x[1], x[2]);
