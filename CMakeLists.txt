@@ -117,7 +117,9 @@ idlc_generate(TARGET wbmppi_ddstypes DEFAULT_EXTENSIBILITY final
 # The robot bridge: LCM and DDS transports, controller node and simulated robot node.
 wbmppi_module(bridge
   SOURCES src/bridge/messages.cc src/bridge/lcm_transport.cc src/bridge/controller_node.cc
-          src/bridge/sim_robot_node.cc src/bridge/dds_transport.cc src/bridge/unitree_messages.cc
+          src/bridge/sim_robot_node.cc src/bridge/dds_endpoints.cc src/bridge/dds_transport.cc
+          src/bridge/ros2_control_transport.cc
+          src/bridge/unitree_messages.cc
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes)
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)

@@ -28,9 +28,14 @@ void OnSignal(int) { g_stop.store(true); }
 // Where the node's messages go, for its first line.
 std::string Where(const BridgeConfig& b) {
   if (b.transport == TransportKind::kLcm) return "LCM " + b.url;
-  return std::string("DDS domain ") + std::to_string(b.dds.domain_id) + " (" +
-         (b.dds.profile == DdsProfile::kUnitreeHg ? "unitree_hg" : "unitree_go") + ", " +
-         b.dds.lowstate_topic + " / " + b.dds.lowcmd_topic + ")";
+  std::string where = "DDS domain " + std::to_string(b.dds.domain_id) + " (";
+  for (const auto& [name, profile] : DdsProfileNames())
+    if (profile == b.dds.profile) where.append(name).append(", ");
+  if (b.dds.profile == DdsProfile::kRos2Control)
+    where.append(b.dds.joint_states_topic + " + " + b.dds.imu_topic + " / " + b.dds.commands_topic);
+  else
+    where.append(b.dds.lowstate_topic + " / " + b.dds.lowcmd_topic);
+  return where.append(")");
 }
 
 std::filesystem::path PrepareOut(const NodeOptions& o, const char* suffix, RunConfig* config) {

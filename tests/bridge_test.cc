@@ -372,6 +372,15 @@ TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
   EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
 }
 
+TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
+  // The Go1 behind ros2_control's topics (JointState + Imu in, a forward position controller's
+  // Float64MultiArray out): positions only, the robot's own servo gains, no foot contact.
+  const std::vector<std::string> sets =
+      Dds({"bridge.lock_step=true", "bridge.dds.profile=ros2_control"});
+  const Result r = RunPair("walk.yaml", sets, sets);
+  ExpectCleanGoalOverDds(r);
+}
+
 TEST_F(BridgeTest, OverDdsAWrongCrcIsRejectedByTheRobotAndNeverApplied) {
   // Every 25th LowCmd_ goes out with a wrong crc: the robot rejects those and nothing else, and
   // the walk still reaches its goal. The first few commands may be lost before discovery has

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "ros2_msgs.h"
 #include "test_models.h"
 #include "unitree_go.h"
 #include "unitree_hg.h"
@@ -467,6 +468,172 @@ TEST_F(DdsTransportTest, NonFiniteOrOutOfRangeStatesAreRejectedNotDelivered) {
   Until([&] { controller->Poll(0.05, cs); }, [&] { return cs.joints.size() > delivered; });
   EXPECT_EQ(cs.rejected.back(), "lowstate.imu_state.quaternion");
   EXPECT_EQ(cs.imu.size(), imu);  // the IMU part rejected, the encoders delivered
+}
+
+// --- the ros2_control profile ------------------------------------------------------------
+
+// A writer of one ROS 2 type on the test's domain, built from the IDL alone (a stand-in for a
+// ROS 2 driver's joint_state_broadcaster), and a reader likewise.
+struct RawEndpoint {
+  dds_entity_t participant = 0, topic = 0, entity = 0;
+  RawEndpoint(int domain, const dds_topic_descriptor_t* type, const char* name, bool writer) {
+    participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+    topic = dds_create_topic(participant, type, name, nullptr, nullptr);
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    entity = writer ? dds_create_writer(participant, topic, qos, nullptr)
+                    : dds_create_reader(participant, topic, qos, nullptr);
+    dds_delete_qos(qos);
+  }
+  ~RawEndpoint() { dds_delete(participant); }
+};
+
+TEST_F(DdsTransportTest, Ros2ControlMatchesJointsByNameAndCarriesTheStampInTheLayout) {
+  config_.dds.profile = DdsProfile::kRos2Control;
+  auto controller = MakeControllerTransport(config_, model_.get());
+  RawEndpoint driver(config_.dds.domain_id, &sensor_msgs_msg_dds__JointState__desc,
+                     "rt/joint_states", true);
+  ASSERT_GT(driver.entity, 0);
+  // The driver lists the joints in its own order (reversed) and one joint the model lacks.
+  const int n = model_->nu;
+  std::vector<std::string> names;
+  std::vector<double> q, qd, tau;
+  names.push_back("lidar_tilt");
+  q.push_back(0.3), qd.push_back(0), tau.push_back(0);
+  for (int i = n - 1; i >= 0; --i) {
+    names.push_back(mj_id2name(model_.get(), mjOBJ_JOINT, model_->actuator_trnid[2 * i]));
+    q.push_back(State(0).q[i]);
+    qd.push_back(State(0).qd[i]);
+    tau.push_back(0);
+  }
+  std::vector<char*> name_ptrs;
+  for (auto& x : names) name_ptrs.push_back(x.data());
+  auto write = [&](std::uint32_t count, std::int32_t sec) {
+    char frame[] = "";
+    sensor_msgs_msg_dds__JointState_ m{};
+    m.header.stamp.sec = sec;
+    m.header.frame_id = frame;
+    auto seq = [&](auto& f, auto* b) {
+      f._maximum = f._length = count;
+      f._buffer = b;
+      f._release = false;
+    };
+    seq(m.name, name_ptrs.data());
+    seq(m.position, q.data());
+    seq(m.velocity, qd.data());
+    seq(m.effort, tau.data());
+    dds_write(driver.entity, &m);
+  };
+  ControllerSide cs;
+  ASSERT_TRUE(Until(
+      [&] {
+        write(static_cast<std::uint32_t>(names.size()), 3);
+        controller->Poll(0.05, cs);
+      },
+      [&] { return !cs.joints.empty(); }));
+  EXPECT_EQ(cs.joint_stamps.back(), 3000000);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_DOUBLE_EQ(cs.joints.back().q[i], State(0).q[i]) << i;
+    EXPECT_DOUBLE_EQ(cs.joints.back().qd[i], State(0).qd[i]) << i;
+  }
+  // A state that lacks one of the model's joints is rejected, not delivered.
+  const std::size_t delivered = cs.joints.size();
+  Until([&] { write(static_cast<std::uint32_t>(names.size()) - 1, 4), controller->Poll(0.05, cs); },
+        [&] { return !cs.rejected.empty(); });
+  EXPECT_EQ(cs.joints.size(), delivered);
+  ASSERT_FALSE(cs.rejected.empty());
+  EXPECT_EQ(cs.rejected.front(), "joint_states.name (a joint of the model is missing)");
+
+  // The targets as a forward position controller reads them: one per joint, actuator order.
+  RawEndpoint commands(config_.dds.domain_id, &std_msgs_msg_dds__Float64MultiArray__desc,
+                       "rt/forward_position_controller/commands", false);
+  const PdCommand c = Command();
+  std_msgs_msg_dds__Float64MultiArray_* got = nullptr;
+  void* samples[1] = {nullptr};
+  dds_sample_info_t info;
+  ASSERT_TRUE(Until(
+      [&] {
+        controller->SendTargets(c, 3000000, 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      },
+      [&] {
+        samples[0] = nullptr;
+        const int k = dds_take(commands.entity, samples, &info, 1, 1);
+        got = static_cast<std_msgs_msg_dds__Float64MultiArray_*>(samples[0]);
+        if (k == 1 && info.valid_data) return true;
+        if (k > 0) dds_return_loan(commands.entity, samples, k);
+        return false;
+      }));
+  ASSERT_EQ(got->data._length, static_cast<std::uint32_t>(n));
+  for (int i = 0; i < n; ++i) EXPECT_DOUBLE_EQ(got->data._buffer[i], c.q_des[i]) << i;
+  EXPECT_EQ(got->layout.data_offset, 0u);
+  ASSERT_EQ(got->layout.dim._length, 1u);
+  EXPECT_STREQ(got->layout.dim._buffer[0].label, "stamp_us=3000000");
+  dds_return_loan(commands.entity, samples, 1);
+}
+
+TEST_F(DdsTransportTest, Ros2ControlRobotAppliesItsOwnGainsAndRejectsWrongLengths) {
+  config_.dds.profile = DdsProfile::kRos2Control;
+  auto robot = MakeRobotTransport(config_, model_.get());
+  auto controller = MakeControllerTransport(config_, model_.get());
+  ControllerSide cs;
+  RobotSide rs;
+  const SensorSample s = State(0.5);
+  ASSERT_TRUE(Until(
+      [&] {
+        robot->SendImu(s, quat_, 0);
+        robot->SendJoints(s, tau_, 0);
+        controller->Poll(0.05, cs);
+      },
+      [&] { return !cs.joints.empty() && !cs.imu.empty(); }));
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(cs.imu.back().contact[k]);  // no contact in ros2_control
+  EXPECT_NEAR(cs.imu.back().gyro[2], s.gyro[2], 1e-12);                // float64 on the wire
+  const PdCommand c = Command();
+  ASSERT_TRUE(Until(
+      [&] {
+        controller->SendTargets(c, 500000, 0);
+        robot->Poll(0.05, rs);
+      },
+      [&] { return !rs.targets.empty(); }));
+  EXPECT_EQ(rs.stamps.back(), 500000);
+  // The Go1 model's servos: kp 55 from the position actuators, kd 3 as joint damping.
+  for (int i = 0; i < model_->nu; ++i) {
+    EXPECT_DOUBLE_EQ(rs.targets.back().q_des[i], c.q_des[i]);
+    EXPECT_DOUBLE_EQ(rs.targets.back().kp[i], 55);
+    EXPECT_DOUBLE_EQ(rs.targets.back().kd[i], 3);
+    EXPECT_EQ(rs.targets.back().tau_ff[i], 0);  // positions only
+  }
+  // Too few targets: rejected, never applied.
+  RawEndpoint other(config_.dds.domain_id, &std_msgs_msg_dds__Float64MultiArray__desc,
+                    "rt/forward_position_controller/commands", true);
+  double three[3] = {0, 0.9, -1.8};
+  std_msgs_msg_dds__Float64MultiArray_ m{};
+  m.data._maximum = m.data._length = 3;
+  m.data._buffer = three;
+  m.data._release = false;
+  const std::size_t applied = rs.targets.size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // the first publisher is idle
+  ASSERT_TRUE(Until(
+      [&] {
+        dds_write(other.entity, &m);
+        robot->Poll(0.05, rs);
+      },
+      [&] { return !rs.rejected.empty(); }));
+  EXPECT_EQ(rs.targets.size(), applied);
+  EXPECT_EQ(rs.rejected.front(), "commands.data (one target per joint, no offset)");
+}
+
+TEST(DdsTransportConfig, Ros2ControlNeedsPositionServos) {
+  BridgeConfig c;
+  c.transport = TransportKind::kDds;
+  c.dds.profile = DdsProfile::kRos2Control;
+  ModelPtr motor = testing::ExplodingModel();  // a plain motor
+  try {
+    MakeRobotTransport(c, motor.get());
+    FAIL() << "a torque motor accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a position servo"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DdsTransportConfig, AModelThatDoesNotFitTheProfileOrSlotsIsAConfigError) {

@@ -100,17 +100,20 @@ inline const EnumNames<TransportKind>& TransportKindNames() {
 }
 
 /// Which robot's low-level messages the DDS transport speaks on its lowstate / lowcmd topics.
-enum class DdsProfile { kUnitreeGo, kUnitreeHg };
+enum class DdsProfile { kUnitreeGo, kUnitreeHg, kRos2Control };
 inline const EnumNames<DdsProfile>& DdsProfileNames() {
   static const EnumNames<DdsProfile> names = {{"unitree_go", DdsProfile::kUnitreeGo},
-                                              {"unitree_hg", DdsProfile::kUnitreeHg}};
+                                              {"unitree_hg", DdsProfile::kUnitreeHg},
+                                              {"ros2_control", DdsProfile::kRos2Control}};
   return names;
 }
 
 /// bridge.transport: dds (Eclipse Cyclone DDS; docs/DEPLOY.md). Topic names are DDS names: ROS 2
 /// topic /x is DDS topic rt/x.
 struct DdsConfig {
-  DdsProfile profile = DdsProfile::kUnitreeGo;  ///< unitree_go: Go2, B2; unitree_hg: G1, H1-2
+  /// unitree_go: Go2, B2; unitree_hg: G1, H1-2; ros2_control: any robot with a ROS 2 driver
+  /// (JointState and Imu in, a forward position controller's Float64MultiArray out)
+  DdsProfile profile = DdsProfile::kUnitreeGo;
   int domain_id = 0;  ///< DDS domain (Unitree's robots and ROS 2 default to 0)
   std::string
       interface;  ///< network interface (e.g. eth0, lo); empty: CYCLONEDDS_URI or Cyclone's choice
@@ -125,6 +128,16 @@ struct DdsConfig {
   std::string mocap_topic = "rt/mocap/robot/pose";  ///< the root's pose (geometry_msgs/PoseStamped)
   std::string box_topic = "rt/mocap/box/pose";      ///< the task object's pose, if it has one
   std::string status_topic = "rt/wbmppi/status";    ///< diagnostic_msgs/DiagnosticArray
+  /// ros2_control: joint_state_broadcaster's sensor_msgs/JointState (joints matched by the model's
+  /// joint names), an IMU broadcaster's sensor_msgs/Imu, and the joint position targets as
+  /// std_msgs/Float64MultiArray in actuator order (the controller's `joints` parameter).
+  std::string joint_states_topic = "rt/joint_states";
+  std::string imu_topic = "rt/imu_sensor_broadcaster/imu";
+  std::string commands_topic = "rt/forward_position_controller/commands";
+  /// Validation bounds on both ends (a sample outside them is rejected, never applied): gains
+  /// and |torque| [N m] (targets' feed-forward, states' estimate). Wide enough for humanoids
+  /// (H1's knees: 360 N m); they catch garbage, the safety layer limits what is applied.
+  double kp_max = 500, kd_max = 50, tau_max = 400;
   /// Fault injection (controller): every n-th LowCmd_ is sent with a wrong crc (0 = never).
   int corrupt_crc_every = 0;
 };
@@ -143,6 +156,12 @@ void Visit(V& v, DdsConfig& c) {
   v.String("mocap_topic", c.mocap_topic);
   v.String("box_topic", c.box_topic);
   v.String("status_topic", c.status_topic);
+  v.String("joint_states_topic", c.joint_states_topic);
+  v.String("imu_topic", c.imu_topic);
+  v.String("commands_topic", c.commands_topic);
+  v.Double("kp_max", c.kp_max, 0, 10000);
+  v.Double("kd_max", c.kd_max, 0, 1000);
+  v.Double("tau_max", c.tau_max, 0, 10000);
   v.Int("corrupt_crc_every", c.corrupt_crc_every, 0, 1000000);
 }
 

@@ -1,0 +1,251 @@
+#include "dds_endpoints.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
+
+namespace wbmppi::dds {
+
+namespace {
+
+// Domains created with an interface setting, shared by the transports of one process.
+std::mutex g_domains_mutex;
+std::map<int, std::pair<dds_entity_t, int>> g_domains;  // id -> (domain, users)
+
+std::string Error(const char* what, dds_return_t rc) {
+  return std::string("bridge.dds: ") + what + ": " + dds_strretcode(rc);
+}
+
+}  // namespace
+
+Participant::Participant(const DdsConfig& c) : domain_id_(c.domain_id) {
+  if (!c.interface.empty()) {
+    for (char ch : c.interface)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_'))
+        throw ConfigError("field 'bridge.dds.interface': '" + c.interface +
+                          "' is not an interface name");
+    std::lock_guard<std::mutex> lock(g_domains_mutex);
+    auto it = g_domains.find(domain_id_);
+    if (it == g_domains.end()) {
+      const std::string xml =
+          "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"" +
+          c.interface + "\"/></Interfaces></General></Domain></CycloneDDS>";
+      const dds_entity_t d =
+          dds_create_domain(static_cast<dds_domainid_t>(domain_id_), xml.c_str());
+      if (d < 0) throw IoError(Error(("cannot use interface '" + c.interface + "'").c_str(), d));
+      it = g_domains.emplace(domain_id_, std::make_pair(d, 0)).first;
+    }
+    ++it->second.second;
+    shared_domain_ = true;
+  }
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_id_), nullptr, nullptr);
+  if (participant_ < 0) {
+    Release();
+    throw IoError(Error("cannot create a participant", participant_));
+  }
+}
+
+Participant::~Participant() {
+  dds_delete(participant_);
+  Release();
+}
+
+void Participant::Release() {
+  if (!shared_domain_) return;
+  std::lock_guard<std::mutex> lock(g_domains_mutex);
+  auto it = g_domains.find(domain_id_);
+  if (it != g_domains.end() && --it->second.second == 0) {
+    dds_delete(it->second.first);
+    g_domains.erase(it);
+  }
+  shared_domain_ = false;
+}
+
+Endpoints::Endpoints(const DdsConfig& c) : participant_(c), qos_(dds_create_qos()) {
+  dds_qset_reliability(qos_, c.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+                       DDS_MSECS(100));
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, c.history_depth);
+  dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+  waitset_ = dds_create_waitset(participant_.get());
+  if (waitset_ < 0) throw IoError(Error("cannot create a waitset", waitset_));
+}
+
+Endpoints::~Endpoints() { dds_delete_qos(qos_); }
+
+dds_entity_t Endpoints::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
+  const dds_entity_t t = dds_create_topic(participant_.get(), type, name.c_str(), nullptr, nullptr);
+  if (t < 0) throw IoError(Error(("cannot create topic " + name).c_str(), t));
+  return t;
+}
+
+dds_entity_t Endpoints::Writer(dds_entity_t topic) {
+  const dds_entity_t w = dds_create_writer(participant_.get(), topic, qos_, nullptr);
+  if (w < 0) throw IoError(Error("cannot create a writer", w));
+  return w;
+}
+
+dds_entity_t Endpoints::Reader(dds_entity_t topic) {
+  const dds_entity_t r = dds_create_reader(participant_.get(), topic, qos_, nullptr);
+  if (r < 0) throw IoError(Error("cannot create a reader", r));
+  const dds_entity_t cond = dds_create_readcondition(r, DDS_ANY_STATE);
+  if (cond < 0 || dds_waitset_attach(waitset_, cond, r) < 0)
+    throw IoError(Error("cannot wait on a reader", cond));
+  return r;
+}
+
+void Endpoints::Wait(double timeout_s) {
+  if (timeout_s <= 0) return;
+  dds_waitset_wait(waitset_, nullptr, 0, static_cast<dds_duration_t>(timeout_s * 1e9));
+}
+
+void CheckTopic(const std::string& name, const char* field) {
+  if (name.empty() || name.find_first_of(" \t\n#*?") != std::string::npos)
+    throw ConfigError(std::string("field 'bridge.dds.") + field + "': '" + name +
+                      "' is not a DDS topic name (e.g. rt/lowcmd)");
+}
+
+JointBounds BoundsOf(const DdsConfig& c, const mjModel* m, double tolerance_rad) {
+  JointBounds b;
+  b.joints = m->nu;
+  b.limits.kp_max = c.kp_max;
+  b.limits.kd_max = c.kd_max;
+  b.limits.tau_max = c.tau_max;
+  for (int i = 0; i < m->nu && i < kMaxJoints; ++i) {
+    const int jnt = m->actuator_trnid[2 * i];
+    b.q_lo[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt] : -M_PI) - tolerance_rad;
+    b.q_hi[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt + 1] : M_PI) + tolerance_rad;
+  }
+  return b;
+}
+
+std::int64_t StampOf(const builtin_interfaces_msg_dds__Time_& t) {
+  return std::int64_t(t.sec) * 1000000 + std::int64_t(t.nanosec / 1000);
+}
+
+builtin_interfaces_msg_dds__Time_ TimeOf(std::int64_t stamp_us) {
+  builtin_interfaces_msg_dds__Time_ t;
+  t.sec = static_cast<std::int32_t>(stamp_us / 1000000);
+  t.nanosec = static_cast<std::uint32_t>((stamp_us % 1000000) * 1000);
+  return t;
+}
+
+const char* CheckPose(const geometry_msgs_msg_dds__PoseStamped_& m, const MessageLimits& l) {
+  const double p[3] = {m.pose.position.x, m.pose.position.y, m.pose.position.z};
+  if (!AllWithin(p, 3, -l.position_max, l.position_max)) return "pose.position";
+  const double q[4] = {m.pose.orientation.w, m.pose.orientation.x, m.pose.orientation.y,
+                       m.pose.orientation.z};
+  if (!UnitQuat(q, l.quat_norm_tolerance)) return "pose.orientation";
+  return nullptr;
+}
+
+void WriteStatus(dds_entity_t writer, const ControllerStatus& s) {
+  // Not the hot path (status_rate_hz, and on a mode change): plain strings.
+  const std::string mode = std::to_string(s.mode), rate = std::to_string(s.planning_rate_hz),
+                    iterations = std::to_string(s.iterations),
+                    overruns = std::to_string(s.overruns), rejected = std::to_string(s.rejected),
+                    phase = std::to_string(s.phase), completed = std::to_string(s.phases_completed),
+                    stamp = std::to_string(s.timestamp_us);
+  std::string reason = s.reason, error = s.last_error;
+  char k_mode[] = "mode", k_rate[] = "planning_rate_hz", k_it[] = "iterations",
+       k_over[] = "overruns", k_rej[] = "rejected", k_phase[] = "phase",
+       k_done[] = "phases_completed", k_err[] = "last_error", k_stamp[] = "timestamp_us";
+  diagnostic_msgs_msg_dds__KeyValue_ kv[] = {
+      {k_mode, const_cast<char*>(mode.c_str())},      {k_rate, const_cast<char*>(rate.c_str())},
+      {k_it, const_cast<char*>(iterations.c_str())},  {k_over, const_cast<char*>(overruns.c_str())},
+      {k_rej, const_cast<char*>(rejected.c_str())},   {k_phase, const_cast<char*>(phase.c_str())},
+      {k_done, const_cast<char*>(completed.c_str())}, {k_err, error.data()},
+      {k_stamp, const_cast<char*>(stamp.c_str())}};
+  char name[] = "wbmppi/controller", hw[] = "wbmppi", frame[] = "";
+  diagnostic_msgs_msg_dds__DiagnosticStatus_ status{};
+  status.level = s.mode == 0 ? 0 : (s.mode == 1 ? 1 : 2);  // running OK, damping WARN, else ERROR
+  status.name = name;
+  status.message = reason.data();
+  status.hardware_id = hw;
+  status.values._maximum = status.values._length = sizeof(kv) / sizeof(kv[0]);
+  status.values._buffer = kv;
+  status.values._release = false;
+  diagnostic_msgs_msg_dds__DiagnosticArray_ array{};
+  array.header.stamp = TimeOf(s.timestamp_us);
+  array.header.frame_id = frame;
+  array.status._maximum = array.status._length = 1;
+  array.status._buffer = &status;
+  array.status._release = false;
+  dds_write(writer, &array);
+}
+
+bool ReadStatus(const diagnostic_msgs_msg_dds__DiagnosticArray_& m, ControllerStatus* s) {
+  *s = ControllerStatus();
+  if (m.status._length < 1) return false;
+  const auto& st = m.status._buffer[0];
+  s->reason = st.message ? st.message : "";
+  for (std::uint32_t k = 0; k < st.values._length; ++k) {
+    const std::string key = st.values._buffer[k].key ? st.values._buffer[k].key : "";
+    const char* v = st.values._buffer[k].value ? st.values._buffer[k].value : "";
+    if (key == "mode") s->mode = std::atoi(v);
+    if (key == "planning_rate_hz") s->planning_rate_hz = std::atof(v);
+    if (key == "iterations") s->iterations = std::atoll(v);
+    if (key == "overruns") s->overruns = std::atoll(v);
+    if (key == "rejected") s->rejected = std::atoll(v);
+    if (key == "phase") s->phase = std::atoi(v);
+    if (key == "phases_completed") s->phases_completed = std::atoi(v);
+    if (key == "last_error") s->last_error = v;
+    if (key == "timestamp_us") s->timestamp_us = std::atoll(v);
+  }
+  return true;
+}
+
+MocapIn::MocapIn(Endpoints& dds, const DdsConfig& c) {
+  box_reader_ = dds.Reader(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.box_topic));
+  pose_reader_ = dds.Reader(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.mocap_topic));
+}
+
+int MocapIn::Take(const MessageLimits& l, SensorSample* part, ControllerEvents& events) {
+  auto reject = [&](const char* what, const char* field) {
+    error_ = std::string(what) + field;
+    events.OnRejected(StateChannel::kMocap, error_.c_str());
+  };
+  int n = TakeAll<geometry_msgs_msg_dds__PoseStamped_>(
+      box_reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& m, const dds_sample_info_t&) {
+        if (const char* bad = CheckPose(m, l)) return reject("box.", bad);
+        box_ = {m.pose.position.x, m.pose.position.y, m.pose.position.z};
+        have_box_ = true;
+      });
+  n += TakeAll<geometry_msgs_msg_dds__PoseStamped_>(
+      pose_reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& m, const dds_sample_info_t&) {
+        if (const char* bad = CheckPose(m, l)) return reject("mocap.", bad);
+        part->mocap = true;
+        part->mocap_position = {m.pose.position.x, m.pose.position.y, m.pose.position.z};
+        part->mocap_quat = {m.pose.orientation.w, m.pose.orientation.x, m.pose.orientation.y,
+                            m.pose.orientation.z};
+        part->box_position = box_;
+        events.OnMocap(*part, have_box_, StampOf(m.header.stamp));
+      });
+  return n;
+}
+
+MocapOut::MocapOut(Endpoints& dds, const DdsConfig& c) {
+  box_writer_ = dds.Writer(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.box_topic));
+  pose_writer_ = dds.Writer(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.mocap_topic));
+}
+
+void MocapOut::Write(const SensorSample& s, bool box_valid) {
+  char frame[] = "world";
+  geometry_msgs_msg_dds__PoseStamped_ p{};
+  p.header.stamp = TimeOf(ToMicros(s.time));
+  p.header.frame_id = frame;
+  if (box_valid) {
+    p.pose.position = {s.box_position[0], s.box_position[1], s.box_position[2]};
+    p.pose.orientation = {0, 0, 0, 1};
+    dds_write(box_writer_, &p);
+  }
+  p.pose.position = {s.mocap_position[0], s.mocap_position[1], s.mocap_position[2]};
+  p.pose.orientation = {s.mocap_quat[1], s.mocap_quat[2], s.mocap_quat[3], s.mocap_quat[0]};
+  dds_write(pose_writer_, &p);
+}
+
+}  // namespace wbmppi::dds
