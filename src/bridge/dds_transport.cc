@@ -316,14 +316,16 @@ class DdsRobotTransport final : public RobotTransport {
     for (int i = 0; i < map_.joints; ++i) {
       const auto& mc = m.motor_cmd[map_.slot[i]];
       if (mc.mode == 0) continue;  // motor off: no torque
-      const char* bad = mc.mode != kServoOn                                      ? "motor_cmd.mode"
-                        : !Within(mc.kp, 0.0, l.kp_max)                          ? "motor_cmd.kp"
-                        : !Within(mc.kd, 0.0, l.kd_max)                          ? "motor_cmd.kd"
-                        : !std::isfinite(mc.q)                                   ? "motor_cmd.q"
-                        : mc.kp > 0 && !Within(mc.q, map_.q_lo[i], map_.q_hi[i]) ? "motor_cmd.q"
-                        : !Within(mc.dq, -l.qd_max, l.qd_max)                    ? "motor_cmd.dq"
-                        : !Within(mc.tau, -l.tau_max, l.tau_max)                 ? "motor_cmd.tau"
-                                                                                 : nullptr;
+      const char* bad = mc.mode != kServoOn             ? "motor_cmd.mode"
+                        : !Within(mc.kp, 0.0, l.kp_max) ? "motor_cmd.kp"
+                        : !Within(mc.kd, 0.0, l.kd_max) ? "motor_cmd.kd"
+                        : !std::isfinite(mc.q)          ? "motor_cmd.q"
+                        : mc.kp > 0 && !Within(mc.q, map_.q_lo[i] - l.tau_max / mc.kp,
+                                               map_.q_hi[i] + l.tau_max / mc.kp)
+                            ? "motor_cmd.q"
+                        : !Within(mc.dq, -l.qd_max, l.qd_max)    ? "motor_cmd.dq"
+                        : !Within(mc.tau, -l.tau_max, l.tau_max) ? "motor_cmd.tau"
+                                                                 : nullptr;
       if (bad) {
         error_ = std::string("lowcmd.") + bad;
         return events.OnTargetsRejected(error_.c_str());
