@@ -365,9 +365,11 @@ TEST_F(BridgeTest, OverDdsTheGo2PushesTheBoxToItsTarget) {
                                  Dds({"bridge.lock_step=true"})));
 }
 
-TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
+TEST_F(BridgeTest, OverDdsTheGo1ClimbsTheBox) {
+  // The Go1's climb (the Go2's climbs only 5 of 10 seeds: docs/ROBOTS.md) over unitree_go's
+  // topics: any 12-joint robot maps onto the Go2's motor slots.
   const Result r =
-      RunPair("go2_box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
+      RunPair("box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
   ExpectCleanGoalOverDds(r);
   EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
 }

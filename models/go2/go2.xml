@@ -3,13 +3,17 @@
      calf 0.241), hip positions (+-0.1934, +-0.0465) m, the thigh joint 0.0955 m out along y, thigh
      and calf 0.213 m, foot spheres of 0.022 m, joint ranges (abduction +-1.0472, front thigh
      -1.5708 .. 3.4907, rear thigh -0.5236 .. 4.5379, knee -2.7227 .. -0.83776 rad), torque limits
-     23.7 N*m (hip, thigh) and 45.43 N*m (knee), joint damping 2, armature 0.01, friction loss 0.2,
-     and the standing pose (0, 0.9, -1.8) per leg with the trunk at 0.27 m.
-     Ours, not published: the trunk's collision box (0.30 x 0.12 x 0.11 m: inside the hips, whose motors stick out, as
-     the Go1's) and every inertia (uniform
-     boxes and rods of the published masses; centres of mass near the motors), the capsules' radii,
-     and the servo stiffness kp 55 N*m/rad (the Go1's: the two robots share link lengths and class).
-     kd is the published joint damping (MuJoCo integrates it implicitly: stable at dt = 0.01 s).
+     23.7 N*m (hip, thigh) and 45.43 N*m (knee), armature 0.01, friction loss 0.2, and the standing
+     pose (0, 0.9, -1.8) per leg with the trunk at 0.27 m.
+     Ours, not published: the trunk's collision box (0.30 x 0.12 x 0.11 m: inside the hips, whose
+     motors stick out, as the Go1's), every inertia (uniform boxes and rods of the published masses),
+     the capsules' radii, and the servo gains kp 66 N*m/rad, kd 3.6 N*m*s/rad: the Go1's 55 and 3
+     scaled by the two robots' mass ratio (15.2 / 12.7 kg; same link lengths, so the same stance
+     stiffness per unit weight). kd is modelled as joint damping (MuJoCo integrates it
+     implicitly: stable at dt = 0.01 s) and stands for the published passive damping of 2 plus the
+     servo's. Measured with `wbmppi eval CONFIG --trials 10` (seeds 1-10): kd 2 and kp 55 walked
+     7/10 (slow, short of the goal); the Go1's 55 / 3 walked 8/10, pushed 9/10, climbed 6/10;
+     these gains walk 9/10, push 10/10, climb 5/10 (docs/ROBOTS.md).
      Primitive collision geometry only. Actuator order = Unitree motor order (rt/lowcmd slots 0-11):
      FR, FL, RR, RL x (hip, thigh, calf). -->
 <mujoco model="go2">
@@ -17,9 +21,9 @@
 
   <default>
     <default class="go2">
-      <joint damping="2" armature="0.01" frictionloss="0.2"/>
+      <joint damping="3.6" armature="0.01" frictionloss="0.2"/>
       <geom group="1" contype="1" conaffinity="0" condim="1" friction="0.6 0.005 0.0001" rgba="0.2 0.2 0.22 1"/>
-      <position kp="55"/>
+      <position kp="66"/>
       <default class="hip">
         <joint axis="1 0 0" range="-1.0472 1.0472"/>
         <position ctrlrange="-1.0472 1.0472" forcerange="-23.7 23.7"/>
