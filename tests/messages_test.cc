@@ -7,7 +7,9 @@
 #include <random>
 #include <vector>
 
+#include "controller_status_lcmt.hpp"
 #include "test_models.h"
+#include "wbmppi/bridge/lcm_transport.h"
 #include "wbmppi/config/config_error.h"
 
 namespace wbmppi {
@@ -237,6 +239,40 @@ TEST(MessagesFuzzTest, RandomFieldValuesAreAcceptedExactlyWhenInRange) {
   }
   EXPECT_GT(accepted, 2000);
   EXPECT_LT(accepted, 18000);
+}
+
+}  // namespace
+}  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(MessagesTest, AStatusWithANegativeOrOverlongStringLengthIsRefusedBeforeDecoding) {
+  // lcm-gen's decoder overflows on a negative string length (found by fuzz/lcm_messages_fuzz.cc);
+  // the robot transport checks both lengths first.
+  controller_status_lcmt m{};
+  m.reason = "tilt";
+  m.last_error = "none";
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  ASSERT_GT(m.encode(buf.data(), 0, static_cast<int>(buf.size())), 0);
+  EXPECT_TRUE(StatusStringsFit(buf.data(), static_cast<std::int64_t>(buf.size())));
+  EXPECT_FALSE(StatusStringsFit(buf.data(), static_cast<std::int64_t>(buf.size()) - 1));
+  auto set_length = [](std::vector<std::uint8_t> b, std::size_t at, std::uint32_t v) {
+    const std::uint8_t be[4] = {static_cast<std::uint8_t>(v >> 24),
+                                static_cast<std::uint8_t>(v >> 16),
+                                static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+    std::copy(be, be + 4, b.begin() + static_cast<std::ptrdiff_t>(at));
+    return b;
+  };
+  // reason's length sits after the hash (8), timestamp (8) and mode (1): 5 = "tilt" + NUL.
+  ASSERT_EQ(buf[20], 5);
+  EXPECT_FALSE(StatusStringsFit(set_length(buf, 17, 0x80000000u).data(), buf.size()));
+  EXPECT_FALSE(StatusStringsFit(set_length(buf, 17, 0).data(), buf.size()));
+  EXPECT_FALSE(StatusStringsFit(set_length(buf, 17, 1000).data(), buf.size()));
+  // last_error's length: after reason's 5 bytes and 40 bytes of numbers.
+  const std::size_t error_at = 21 + 5 + 40;
+  ASSERT_EQ(buf[error_at + 3], 5);
+  EXPECT_FALSE(StatusStringsFit(set_length(buf, error_at, 0xFFFFFFFFu).data(), buf.size()));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <cmath>
+#include <exception>
 
 #include "wbmppi/bridge/dds_transport.h"
 #include "wbmppi/config/config_error.h"
@@ -146,8 +147,35 @@ void LcmRobotTransport::OnTargets(const lcm::ReceiveBuffer*, const std::string&,
   events_->OnTargets(FromMessage(*m), m->timestamp_us);
 }
 
-void LcmRobotTransport::OnStatus(const lcm::ReceiveBuffer*, const std::string&,
-                                 const controller_status_lcmt* m) {
+// True if both string lengths of an encoded controller_status_lcmt (8-byte hash, int64, int8,
+// then string reason, 40 bytes of numbers, string last_error; big-endian int32 lengths that count
+// the terminating NUL) are at least 1 and inside the buffer.
+bool StatusStringsFit(const std::uint8_t* d, std::int64_t size) {
+  auto length_at = [&](std::int64_t at) -> std::int64_t {
+    if (at + 4 > size) return -1;
+    return static_cast<std::int32_t>(std::uint32_t(d[at]) << 24 | std::uint32_t(d[at + 1]) << 16 |
+                                     std::uint32_t(d[at + 2]) << 8 | std::uint32_t(d[at + 3]));
+  };
+  const std::int64_t reason = length_at(17);
+  if (reason < 1 || 21 + reason > size) return false;
+  const std::int64_t error_at = 21 + reason + 40;
+  const std::int64_t error = length_at(error_at);
+  return error >= 1 && error_at + 4 + error <= size;
+}
+
+void LcmRobotTransport::OnStatus(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  // Decoded here rather than by lcm-cpp, after checking the string lengths: Debian's lcm-gen
+  // (1.3.1) decodes a negative length with a signed overflow and then throws std::length_error,
+  // which must not unwind through liblcm's C dispatch (both found by fuzz/lcm_messages_fuzz.cc).
+  // A status that does not decode is ignored.
+  if (!StatusStringsFit(static_cast<const std::uint8_t*>(buffer->data), buffer->data_size)) return;
+  controller_status_lcmt msg;
+  try {
+    if (msg.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) return;
+  } catch (const std::exception&) {
+    return;
+  }
+  const controller_status_lcmt* m = &msg;
   ControllerStatus s;
   s.timestamp_us = m->timestamp_us;
   s.mode = m->mode;

@@ -3,6 +3,7 @@
 /// The bridge over LCM: the walk-these-ways / MIT Cheetah Go1 driver's messages (lcm/*.lcm,
 /// channel names in messages.h), validated against the model's joint ranges (MessageLimits).
 
+#include <cstdint>
 #include <lcm/lcm-cpp.hpp>
 #include <string>
 
@@ -10,6 +11,10 @@
 #include "wbmppi/bridge/transport.h"
 
 namespace wbmppi {
+
+/// True if the two string lengths of an encoded controller_status_lcmt (`size` bytes, hash
+/// included) are at least 1 and inside the buffer: lcm-gen's decoder overflows on a negative one.
+bool StatusStringsFit(const std::uint8_t* data, std::int64_t size);
 
 /// The controller's end: states, IMU, mocap and operator commands in; targets and status out.
 class LcmControllerTransport final : public ControllerTransport {
@@ -46,7 +51,7 @@ class LcmRobotTransport final : public RobotTransport {
 
  private:
   void OnTargets(const lcm::ReceiveBuffer*, const std::string&, const pd_tau_targets_lcmt* m);
-  void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const controller_status_lcmt* m);
+  void OnStatus(const lcm::ReceiveBuffer* buffer, const std::string&);
 
   lcm::LCM lcm_;
   MessageLimits limits_;
