@@ -353,6 +353,9 @@ void ExpectCleanGoalOverDds(const Result& r) {
   EXPECT_EQ(r.controller["rejected"]["total"], 0);
   EXPECT_TRUE(r.robot["lock_step_given_up_s"].is_null());
   EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());
+  // The estimate on /tf at 50 Hz of robot time, from the first estimate to the end.
+  EXPECT_NEAR(r.controller["estimates_published"].get<double>(),
+              50 * r.summary["sim_time_s"].get<double>(), 3);
 }
 
 TEST_F(BridgeTest, OverDdsTheGo2WalksToTheGoal) {

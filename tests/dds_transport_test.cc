@@ -623,6 +623,38 @@ TEST_F(DdsTransportTest, Ros2ControlRobotAppliesItsOwnGainsAndRejectsWrongLength
   EXPECT_EQ(rs.rejected.front(), "commands.data (one target per joint, no offset)");
 }
 
+TEST_F(DdsTransportTest, TheEstimateGoesOutOnTfAsRos2ReadsIt) {
+  auto controller = MakeControllerTransport(config_, model_.get());
+  RawEndpoint tf(config_.dds.domain_id, &tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", false);
+  const double p[3] = {1.5, -0.25, 0.27}, q[4] = {std::cos(0.3), 0, 0, std::sin(0.3)};
+  void* samples[1] = {nullptr};
+  dds_sample_info_t info;
+  ASSERT_TRUE(Until(
+      [&] {
+        controller->SendEstimate(p, q, 2500000);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      },
+      [&] {
+        samples[0] = nullptr;
+        const int k = dds_take(tf.entity, samples, &info, 1, 1);
+        if (k == 1 && info.valid_data) return true;
+        if (k > 0) dds_return_loan(tf.entity, samples, k);
+        return false;
+      }));
+  const auto& m = *static_cast<const tf2_msgs_msg_dds__TFMessage_*>(samples[0]);
+  ASSERT_EQ(m.transforms._length, 1u);
+  const auto& t = m.transforms._buffer[0];
+  EXPECT_STREQ(t.header.frame_id, "world");
+  EXPECT_STREQ(t.child_frame_id, "base");
+  EXPECT_EQ(t.header.stamp.sec, 2);
+  EXPECT_EQ(t.header.stamp.nanosec, 500000000u);
+  EXPECT_DOUBLE_EQ(t.transform.translation.x, 1.5);
+  EXPECT_DOUBLE_EQ(t.transform.translation.y, -0.25);
+  EXPECT_DOUBLE_EQ(t.transform.rotation.w, q[0]);  // ROS order x y z w
+  EXPECT_DOUBLE_EQ(t.transform.rotation.z, q[3]);
+  dds_return_loan(tf.entity, samples, 1);
+}
+
 TEST(DdsTransportConfig, Ros2ControlNeedsPositionServos) {
   BridgeConfig c;
   c.transport = TransportKind::kDds;

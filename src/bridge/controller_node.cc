@@ -46,6 +46,7 @@ std::string ToJson(const ControllerReport& r) {
                    {"command", r.rejected_command},
                    {"total", r.rejected()}};
   j["targets_published"] = r.targets_published;
+  j["estimates_published"] = r.estimates_published;
   j["targets_corrupted"] = r.targets_corrupted;
   j["joints_clamped"] = r.joints_clamped;
   j["torques_limited"] = r.torques_limited;
@@ -136,6 +137,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     state_watchdog.Feed(Now());
     last_state_wall = Now();
     PublishEstimate();
+    SendEstimate();
     if (bc.lock_step) {  // answer every state at once; the time spent planning is not staleness
       ControlStep(Now());
       state_watchdog.Feed(Now());
@@ -197,6 +199,17 @@ struct ControllerNode::Impl final : ControllerEvents {
         supervisor.RequestResume();
         break;
     }
+  }
+
+  // The estimated root pose to the transport, every 1/estimate_rate_hz of robot time.
+  void SendEstimate() {
+    const double rate = bc.controller.estimate_rate_hz;
+    if (rate <= 0 || sample.time < next_estimate_s) return;
+    next_estimate_s = sample.time + 1.0 / rate - 1e-9;
+    const Eigen::Quaterniond& a = estimator.attitude();
+    const double quat[4] = {a.w(), a.x(), a.y(), a.z()};
+    transport->SendEstimate(estimator.position().data(), quat, ToMicros(sample.time));
+    ++report.estimates_published;
   }
 
   // Hands the newest estimate to the planner (epoch 0 outside running).
@@ -375,6 +388,7 @@ struct ControllerNode::Impl final : ControllerEvents {
   PlanningStack stack;
   std::unique_ptr<ControllerTransport> transport;
   StateEstimator estimator;
+  double next_estimate_s = -1e300;  // robot time of the next SendEstimate
   SafetySupervisor supervisor;
   Watchdog state_watchdog;
   JointLimitClamp clamp;

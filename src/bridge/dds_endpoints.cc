@@ -248,4 +248,22 @@ void MocapOut::Write(const SensorSample& s, bool box_valid) {
   dds_write(pose_writer_, &p);
 }
 
+TfOut::TfOut(Endpoints& dds, const DdsConfig& c) : world_(c.world_frame), base_(c.base_frame) {
+  writer_ = dds.Writer(dds.Topic(&tf2_msgs_msg_dds__TFMessage__desc, c.tf_topic));
+}
+
+void TfOut::Write(const double* position, const double* quat, std::int64_t stamp_us) {
+  geometry_msgs_msg_dds__TransformStamped_ t{};
+  t.header.stamp = TimeOf(stamp_us);
+  t.header.frame_id = world_.data();
+  t.child_frame_id = base_.data();
+  t.transform.translation = {position[0], position[1], position[2]};
+  t.transform.rotation = {quat[1], quat[2], quat[3], quat[0]};
+  tf2_msgs_msg_dds__TFMessage_ m{};
+  m.transforms._maximum = m.transforms._length = 1;
+  m.transforms._buffer = &t;
+  m.transforms._release = false;
+  dds_write(writer_, &m);
+}
+
 }  // namespace wbmppi::dds

@@ -142,6 +142,17 @@ class MocapOut {
   dds_entity_t box_writer_ = 0, pose_writer_ = 0;
 };
 
+// The estimated root pose out as tf2_msgs/TFMessage (world_frame -> base_frame).
+class TfOut {
+ public:
+  TfOut(Endpoints& dds, const DdsConfig& c);
+  void Write(const double* position, const double* quat, std::int64_t stamp_us);
+
+ private:
+  dds_entity_t writer_ = 0;
+  std::string world_, base_;
+};
+
 // One controller at a time: a command from another publisher is refused while the first is
 // alive (it has written within the last half second of source time).
 class OnePublisher {

@@ -61,6 +61,7 @@ JointMap MapJoints(const DdsConfig& c, const mjModel* m, int slots, double toler
   CheckTopic(c.mocap_topic, "mocap_topic");
   CheckTopic(c.box_topic, "box_topic");
   CheckTopic(c.status_topic, "status_topic");
+  CheckTopic(c.tf_topic, "tf_topic");
   JointMap map;
   map.joints = m->nu;
   map.limits.kp_max = c.kp_max;
@@ -171,6 +172,9 @@ class DdsControllerTransport final : public ControllerTransport {
   }
 
   void SendStatus(const ControllerStatus& s) override { WriteStatus(status_writer_, s); }
+  void SendEstimate(const double* p, const double* q, std::int64_t stamp_us) override {
+    tf_.Write(p, q, stamp_us);
+  }
 
   int Poll(double timeout_s, ControllerEvents& events) override {
     dds_.Wait(timeout_s);
@@ -231,6 +235,7 @@ class DdsControllerTransport final : public ControllerTransport {
   JointMap map_;
   Endpoints dds_;
   MocapIn mocap_{dds_, c_};
+  TfOut tf_{dds_, c_};
   dds_entity_t state_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   typename P::Cmd cmd_{};
   std::array<typename P::State, kBatch> states_{};

@@ -27,6 +27,7 @@ void CheckTopics(const DdsConfig& c) {
   CheckTopic(c.mocap_topic, "mocap_topic");
   CheckTopic(c.box_topic, "box_topic");
   CheckTopic(c.status_topic, "status_topic");
+  CheckTopic(c.tf_topic, "tf_topic");
 }
 
 // The names of the joints the model's actuators drive, in actuator order.
@@ -53,7 +54,11 @@ std::vector<std::string> JointNames(const mjModel* m) {
 class ControllerEnd final : public ControllerTransport {
  public:
   ControllerEnd(const DdsConfig& c, const mjModel* m)
-      : names_((CheckTopics(c), JointNames(m))), bounds_(BoundsOf(c, m)), dds_(c), mocap_(dds_, c) {
+      : names_((CheckTopics(c), JointNames(m))),
+        bounds_(BoundsOf(c, m)),
+        dds_(c),
+        mocap_(dds_, c),
+        tf_(dds_, c) {
     joints_reader_ =
         dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__JointState__desc, c.joint_states_topic));
     imu_reader_ = dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__Imu__desc, c.imu_topic));
@@ -81,6 +86,9 @@ class ControllerEnd final : public ControllerTransport {
   }
 
   void SendStatus(const ControllerStatus& s) override { WriteStatus(status_writer_, s); }
+  void SendEstimate(const double* p, const double* q, std::int64_t stamp_us) override {
+    tf_.Write(p, q, stamp_us);
+  }
 
   int Poll(double timeout_s, ControllerEvents& events) override {
     dds_.Wait(timeout_s);
@@ -183,6 +191,7 @@ class ControllerEnd final : public ControllerTransport {
   JointBounds bounds_;
   Endpoints dds_;
   MocapIn mocap_;
+  TfOut tf_;
   dds_entity_t joints_reader_ = 0, imu_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   std::array<int, kMaxJoints> index_{};
   std::array<Part, kBatch> imu_{}, joints_{};

@@ -58,8 +58,10 @@ struct ControllerNodeConfig {
   std::vector<double> kp, kd;
   double control_rate_hz = 500;  ///< targets published at this rate
   double status_rate_hz = 10;    ///< status published at this rate (and on every mode change)
-  double duration_s = 0;         ///< exit after this much wall time (0 = run until stopped)
-  int corrupt_every = 0;         ///< fault injection: every n-th targets message has a NaN
+  /// The estimated root pose published at this rate of robot time (DDS: /tf); 0 = never.
+  double estimate_rate_hz = 50;
+  double duration_s = 0;  ///< exit after this much wall time (0 = run until stopped)
+  int corrupt_every = 0;  ///< fault injection: every n-th targets message has a NaN
 };
 
 template <class V>
@@ -68,6 +70,7 @@ void Visit(V& v, ControllerNodeConfig& c) {
   v.Doubles("kd", c.kd, 0, kMaxJoints, 0.0, 100.0);
   v.Double("control_rate_hz", c.control_rate_hz, 1.0, 5000.0);
   v.Double("status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
+  v.Double("estimate_rate_hz", c.estimate_rate_hz, 0.0, 1000.0);
   v.Double("duration_s", c.duration_s, 0.0, 1e6);
   v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
 }
@@ -128,6 +131,9 @@ struct DdsConfig {
   std::string mocap_topic = "rt/mocap/robot/pose";  ///< the root's pose (geometry_msgs/PoseStamped)
   std::string box_topic = "rt/mocap/box/pose";      ///< the task object's pose, if it has one
   std::string status_topic = "rt/wbmppi/status";    ///< diagnostic_msgs/DiagnosticArray
+  /// The estimated root pose as tf2_msgs/TFMessage: world_frame -> base_frame.
+  std::string tf_topic = "rt/tf";
+  std::string world_frame = "world", base_frame = "base";
   /// ros2_control: joint_state_broadcaster's sensor_msgs/JointState (joints matched by the model's
   /// joint names), an IMU broadcaster's sensor_msgs/Imu, and the joint position targets as
   /// std_msgs/Float64MultiArray in actuator order (the controller's `joints` parameter).
@@ -156,6 +162,9 @@ void Visit(V& v, DdsConfig& c) {
   v.String("mocap_topic", c.mocap_topic);
   v.String("box_topic", c.box_topic);
   v.String("status_topic", c.status_topic);
+  v.String("tf_topic", c.tf_topic);
+  v.String("world_frame", c.world_frame);
+  v.String("base_frame", c.base_frame);
   v.String("joint_states_topic", c.joint_states_topic);
   v.String("imu_topic", c.imu_topic);
   v.String("commands_topic", c.commands_topic);

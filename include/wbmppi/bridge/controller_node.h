@@ -22,9 +22,10 @@ struct ControllerReport {
   long mocap_received = 0;   ///< valid mocap messages
   long rejected_leg = 0, rejected_imu = 0, rejected_mocap = 0, rejected_command = 0;
   long targets_published = 0;
-  long targets_corrupted = 0;  ///< fault injection (bridge.controller.corrupt_every)
-  long joints_clamped = 0;     ///< joint-limit clamp activations (joint x message)
-  long torques_limited = 0;    ///< torque/power limit activations (joint x message)
+  long estimates_published = 0;  ///< root poses sent (bridge.controller.estimate_rate_hz)
+  long targets_corrupted = 0;    ///< fault injection (bridge.controller.corrupt_every)
+  long joints_clamped = 0;       ///< joint-limit clamp activations (joint x message)
+  long torques_limited = 0;      ///< torque/power limit activations (joint x message)
   long iterations = 0;
   long overruns = 0;            ///< planning iterations that ended after the next period began
   double planning_rate_hz = 0;  ///< iterations / time spent running

@@ -57,6 +57,11 @@ class ControllerTransport {
   /// Joint PD targets answering the state stamped `stamp_us` (robot time).
   virtual void SendTargets(const PdCommand& command, std::int64_t stamp_us, std::int64_t id) = 0;
   virtual void SendStatus(const ControllerStatus& status) = 0;
+  /// The estimated root pose (position [m], attitude w x y z) at robot time `stamp_us`, for
+  /// visualisation (DDS: /tf). Transports without such a message ignore it.
+  virtual void SendEstimate(const double* position, const double* quat, std::int64_t stamp_us) {
+    (void)position, (void)quat, (void)stamp_us;
+  }
   /// Delivers what has arrived to `events`, waiting up to `timeout_s` [s] for the first message
   /// (0: only what is queued). Returns the number of messages handled.
   virtual int Poll(double timeout_s, ControllerEvents& events) = 0;
