@@ -43,8 +43,9 @@ wbmppi_add_test(safety_test LABELS unit SOURCES safety_test.cc)
 wbmppi_add_test(messages_test LABELS unit SOURCES messages_test.cc test_models.cc LIBS wbmppi_bridge)
 # Two processes over LCM in a private network namespace, in real time: run alone.
 wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
-                LIBS wbmppi_bridge nlohmann_json::nlohmann_json
+                LIBS wbmppi_bridge nlohmann_json::nlohmann_json CycloneDDS::ddsc
                 PROPS RUN_SERIAL TRUE TIMEOUT 150)
+target_include_directories(bridge_test PRIVATE ${CMAKE_BINARY_DIR})  # ros2_msgs.h (idlc)
 add_dependencies(bridge_test wbmppi_cli)
 wbmppi_add_test(sweep_test LABELS integration SOURCES sweep_test.cc)
 add_dependencies(sweep_test wbmppi_cli)

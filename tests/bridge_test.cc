@@ -1,6 +1,7 @@
 // The controller and simulated robot as two processes over LCM and over DDS, inside a private
 // network namespace that each test creates for itself (multicast routed on its own loopback):
 // nothing reaches the host's interfaces. Skipped where network namespaces cannot be created.
+#include <dds/dds.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -8,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,11 +18,13 @@
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "pd_tau_targets_lcmt.hpp"
+#include "ros2_msgs.h"
 
 namespace {
 
@@ -384,6 +388,52 @@ TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
       Dds({"bridge.lock_step=true", "bridge.dds.profile=ros2_control"});
   const Result r = RunPair("walk.yaml", sets, sets);
   ExpectCleanGoalOverDds(r);
+}
+
+TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
+  // RViz2's "2D Goal Pose": a PoseStamped on rt/goal_pose, published here every 0.1 s from the
+  // start by a plain DDS writer. Each moves the current phase's goal, so every phase ends up at
+  // (0.5, 0.5) instead of the config's (1, 0).
+  std::atomic<bool> done{false};
+  std::thread publisher([&] {
+    const dds_entity_t domain = dds_create_domain(
+        0,
+        "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
+        "</Interfaces></General></Domain></CycloneDDS>");
+    const dds_entity_t participant = dds_create_participant(0, nullptr, nullptr);
+    const dds_entity_t topic = dds_create_topic(
+        participant, &geometry_msgs_msg_dds__PoseStamped__desc, "rt/goal_pose", nullptr, nullptr);
+    const dds_entity_t writer = dds_create_writer(participant, topic, nullptr, nullptr);
+    char frame[] = "world";
+    geometry_msgs_msg_dds__PoseStamped_ goal{};
+    goal.header.frame_id = frame;
+    goal.pose.position = {0.5, 0.5, 0.0};
+    goal.pose.orientation = {0, 0, 0, 1};
+    while (!done) {
+      dds_write(writer, &goal);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    dds_delete(participant);
+    dds_delete(domain);
+  });
+  const Result r =
+      RunPair("go2_walk.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
+  done = true;
+  publisher.join();
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_GT(r.controller["goals_received"].get<long>(), 10);
+  EXPECT_FALSE(r.summary["fell"]);
+  // Where the robot ended: the last row of its log (root_x, root_y are columns 6 and 7).
+  std::ifstream log(out_ / "robot" / "log.csv");
+  std::string line, last;
+  while (std::getline(log, line)) last = line;
+  std::vector<double> v;
+  std::stringstream row(last);
+  for (std::string cell; std::getline(row, cell, ',') && v.size() < 7;)
+    v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_NEAR(v[5], 0.5, 0.15) << last;
+  EXPECT_NEAR(v[6], 0.5, 0.15) << last;
 }
 
 TEST_F(BridgeTest, OverDdsAWrongCrcIsRejectedByTheRobotAndNeverApplied) {

@@ -101,6 +101,45 @@ TEST(WalkTaskTest, BasePositionL1WithScales) {
   EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), expected, 1e-9);
 }
 
+TEST(GoalSequenceTest, ANavigationGoalWalksThereAndStandsWhateverThePhase) {
+  // stand at the origin, trot to (1, 0), stand there: the walk's phases.
+  auto walk = [] {
+    GoalPhase stand0, trot, stand1;
+    stand0.position = {0, 0, 0.27};
+    stand0.dwell_s = 0.3;
+    trot.position = {1, 0, 0.27};
+    trot.gait = GaitKind::kTrot;
+    trot.threshold = 0.05;
+    stand1.position = {1, 0, 0.27};
+    return GoalSequence({stand0, trot, stand1});
+  };
+  // During the first stand: the trot becomes current, it and the final stand go to the goal.
+  GoalSequence a = walk();
+  a.Navigate(0.5, 0.5);
+  EXPECT_EQ(a.index(), 1);
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_EQ(a.phases()[i].position[0], 0.5) << i;
+    EXPECT_EQ(a.phases()[i].position[1], 0.5) << i;
+    EXPECT_EQ(a.phases()[i].position[2], 0.27) << i;  // height kept
+  }
+  EXPECT_EQ(a.phases()[0].position[0], 0.0);  // a phase already left keeps its goal
+  // Standing at the end: back to the trot, which walks to the new goal, then the stand.
+  GoalSequence b = walk();
+  b.Jump(2);
+  b.Navigate(-1, 2);
+  EXPECT_EQ(b.index(), 1);
+  EXPECT_EQ(b.phases()[2].position[1], 2.0);
+  const double there[3] = {-1.02, 2.0, 0.27};
+  b.Update(there, nullptr, 5.0);
+  EXPECT_EQ(b.index(), 2);  // reached: standing at the goal
+  // No walking phase at all: only the position moves.
+  GoalPhase only;
+  GoalSequence c({only});
+  c.Navigate(3, 4);
+  EXPECT_EQ(c.index(), 0);
+  EXPECT_EQ(c.phases()[0].position[0], 3.0);
+}
+
 TEST(WalkTaskTest, OrientationFacesTheGoal) {
   Fixture f;
   WalkTaskConfig c;

@@ -14,10 +14,12 @@
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/state_predictor.h"
+#include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
+#include "wbmppi/task/goal_sequence.h"
 
 namespace wbmppi {
 
@@ -47,6 +49,7 @@ std::string ToJson(const ControllerReport& r) {
                    {"total", r.rejected()}};
   j["targets_published"] = r.targets_published;
   j["estimates_published"] = r.estimates_published;
+  j["goals_received"] = r.goals_received;
   j["targets_corrupted"] = r.targets_corrupted;
   j["joints_clamped"] = r.joints_clamped;
   j["torques_limited"] = r.torques_limited;
@@ -186,6 +189,17 @@ struct ControllerNode::Impl final : ControllerEvents {
     have_mocap = true;
     ++report.mocap_received;
   }
+
+  // A goal from the transport (GoalSequence::Navigate: walk there and stand): applied at once
+  // when planning inline, else handed to the planner thread, which applies the newest one before
+  // its next iteration (the task is its own then).
+  void OnGoal(double x, double y) override {
+    ++report.goals_received;
+    if (bc.lock_step) return ApplyGoal(x, y);
+    goal_mailbox.back() = {x, y};
+    goal_mailbox.Publish();
+  }
+  void ApplyGoal(double x, double y) { stack.task->mutable_goals().Navigate(x, y); }
 
   void OnOperator(OperatorCommand command) override {
     switch (command) {
@@ -332,6 +346,9 @@ struct ControllerNode::Impl final : ControllerEvents {
     // Delay compensation: the node has no plant clock, so only the given latency and actuation
     // delay are predicted over; commands go out actuation_delay_s early.
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
+    planner->set_between_iterations([this] {
+      if (goal_mailbox.Fetch()) ApplyGoal(goal_mailbox.front()[0], goal_mailbox.front()[1]);
+    });
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
       inline_plan = std::make_unique<PlanSample>(stack.planner->plan());
@@ -389,6 +406,7 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::unique_ptr<ControllerTransport> transport;
   StateEstimator estimator;
   double next_estimate_s = -1e300;  // robot time of the next SendEstimate
+  TripleBuffer<std::array<double, 2>> goal_mailbox{std::array<double, 2>{}};  // OnGoal -> planner
   SafetySupervisor supervisor;
   Watchdog state_watchdog;
   JointLimitClamp clamp;

@@ -248,6 +248,21 @@ void MocapOut::Write(const SensorSample& s, bool box_valid) {
   dds_write(pose_writer_, &p);
 }
 
+GoalIn::GoalIn(Endpoints& dds, const DdsConfig& c) {
+  reader_ = dds.Reader(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.goal_topic));
+}
+
+int GoalIn::Take(const MessageLimits& l, ControllerEvents& events) {
+  return TakeAll<geometry_msgs_msg_dds__PoseStamped_>(
+      reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& m, const dds_sample_info_t&) {
+        if (const char* bad = CheckPose(m, l)) {
+          error_ = std::string("goal.") + bad;
+          return events.OnRejected(StateChannel::kOperator, error_.c_str());
+        }
+        events.OnGoal(m.pose.position.x, m.pose.position.y);
+      });
+}
+
 TfOut::TfOut(Endpoints& dds, const DdsConfig& c) : world_(c.world_frame), base_(c.base_frame) {
   writer_ = dds.Writer(dds.Topic(&tf2_msgs_msg_dds__TFMessage__desc, c.tf_topic));
 }

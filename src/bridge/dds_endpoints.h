@@ -142,6 +142,17 @@ class MocapOut {
   dds_entity_t box_writer_ = 0, pose_writer_ = 0;
 };
 
+// Goals in (PoseStamped on goal_topic): each valid one becomes events.OnGoal(x, y).
+class GoalIn {
+ public:
+  GoalIn(Endpoints& dds, const DdsConfig& c);
+  int Take(const MessageLimits& l, ControllerEvents& events);
+
+ private:
+  dds_entity_t reader_ = 0;
+  std::string error_;
+};
+
 // The estimated root pose out as tf2_msgs/TFMessage (world_frame -> base_frame).
 class TfOut {
  public:

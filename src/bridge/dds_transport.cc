@@ -62,6 +62,7 @@ JointMap MapJoints(const DdsConfig& c, const mjModel* m, int slots, double toler
   CheckTopic(c.box_topic, "box_topic");
   CheckTopic(c.status_topic, "status_topic");
   CheckTopic(c.tf_topic, "tf_topic");
+  CheckTopic(c.goal_topic, "goal_topic");
   JointMap map;
   map.joints = m->nu;
   map.limits.kp_max = c.kp_max;
@@ -186,6 +187,7 @@ class DdsControllerTransport final : public ControllerTransport {
                                          if (states < kBatch) states_[states++] = m;
                                        });
     n += mocap_.Take(map_.limits, &part_, events);
+    n += goals_.Take(map_.limits, events);
     for (int i = 0; i < states; ++i) Deliver(states_[i], events);
     return n;
   }
@@ -236,6 +238,7 @@ class DdsControllerTransport final : public ControllerTransport {
   Endpoints dds_;
   MocapIn mocap_{dds_, c_};
   TfOut tf_{dds_, c_};
+  GoalIn goals_{dds_, c_};
   dds_entity_t state_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   typename P::Cmd cmd_{};
   std::array<typename P::State, kBatch> states_{};

@@ -28,6 +28,7 @@ void CheckTopics(const DdsConfig& c) {
   CheckTopic(c.box_topic, "box_topic");
   CheckTopic(c.status_topic, "status_topic");
   CheckTopic(c.tf_topic, "tf_topic");
+  CheckTopic(c.goal_topic, "goal_topic");
 }
 
 // The names of the joints the model's actuators drive, in actuator order.
@@ -58,7 +59,8 @@ class ControllerEnd final : public ControllerTransport {
         bounds_(BoundsOf(c, m)),
         dds_(c),
         mocap_(dds_, c),
-        tf_(dds_, c) {
+        tf_(dds_, c),
+        goals_(dds_, c) {
     joints_reader_ =
         dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__JointState__desc, c.joint_states_topic));
     imu_reader_ = dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__Imu__desc, c.imu_topic));
@@ -104,6 +106,7 @@ class ControllerEnd final : public ControllerTransport {
           if (joints < kBatch) ReadJoints(m, &joints_[joints++]);
         });
     n += mocap_.Take(bounds_.limits, &part_, events);
+    n += goals_.Take(bounds_.limits, events);
     int i = 0;
     for (int j = 0; j < joints; ++j) {
       for (; i < imus && imu_[i].stamp_us <= joints_[j].stamp_us; ++i) Deliver(imu_[i], events);
@@ -192,6 +195,7 @@ class ControllerEnd final : public ControllerTransport {
   Endpoints dds_;
   MocapIn mocap_;
   TfOut tf_;
+  GoalIn goals_;
   dds_entity_t joints_reader_ = 0, imu_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   std::array<int, kMaxJoints> index_{};
   std::array<Part, kBatch> imu_{}, joints_{};

@@ -61,6 +61,17 @@ void GoalSequence::SetPosition(int index, double x, double y) {
   if (index == index_) reached_time_ = -1;
 }
 
+void GoalSequence::Navigate(double x, double y) {
+  int walk = -1;
+  for (int i = index_; i < size() && walk < 0; ++i)
+    if (phases_[i].gait != GaitKind::kStand) walk = i;
+  for (int i = index_ - 1; i >= 0 && walk < 0; --i)
+    if (phases_[i].gait != GaitKind::kStand) walk = i;
+  if (walk >= 0 && walk != index_) Jump(walk);
+  for (int i = index_; i < size(); ++i)
+    if (phases_[i].target == GoalTarget::kFixed) SetPosition(i, x, y);
+}
+
 void GoalSequence::Update(const double* trunk, const double* box, double t) {
   if (!started_) {
     hold_ = {trunk[0], trunk[1]};

@@ -131,6 +131,9 @@ struct DdsConfig {
   std::string mocap_topic = "rt/mocap/robot/pose";  ///< the root's pose (geometry_msgs/PoseStamped)
   std::string box_topic = "rt/mocap/box/pose";      ///< the task object's pose, if it has one
   std::string status_topic = "rt/wbmppi/status";    ///< diagnostic_msgs/DiagnosticArray
+  /// Goals (geometry_msgs/PoseStamped in world_frame, RViz2's "2D Goal Pose"): walk to its x, y
+  /// and stand there (GoalSequence::Navigate).
+  std::string goal_topic = "rt/goal_pose";
   /// The estimated root pose as tf2_msgs/TFMessage: world_frame -> base_frame.
   std::string tf_topic = "rt/tf";
   std::string world_frame = "world", base_frame = "base";
@@ -162,6 +165,7 @@ void Visit(V& v, DdsConfig& c) {
   v.String("mocap_topic", c.mocap_topic);
   v.String("box_topic", c.box_topic);
   v.String("status_topic", c.status_topic);
+  v.String("goal_topic", c.goal_topic);
   v.String("tf_topic", c.tf_topic);
   v.String("world_frame", c.world_frame);
   v.String("base_frame", c.base_frame);

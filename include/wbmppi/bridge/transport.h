@@ -47,6 +47,8 @@ class ControllerEvents {
   virtual void OnImu(const SensorSample& part, std::int64_t stamp_us) = 0;
   virtual void OnMocap(const SensorSample& part, bool box_valid, std::int64_t stamp_us) = 0;
   virtual void OnOperator(OperatorCommand command) = 0;
+  /// A navigation goal [m] in the world frame (DDS: RViz2's /goal_pose): walk there and stand.
+  virtual void OnGoal(double x, double y) { (void)x, (void)y; }
   /// A message that failed validation; `field` names the message and what was wrong in it.
   virtual void OnRejected(StateChannel channel, const char* field) = 0;
 };

@@ -112,6 +112,11 @@ class GoalSequence {
   /// not yet reached; move phase `index`'s position in x, y [m] (its reach is re-checked).
   void Jump(int index);
   void SetPosition(int index, double x, double y);
+  /// A navigation goal (RViz's "2D Goal Pose"): walk to x, y [m] and stand there. The walking
+  /// phase nearest the current one (the first at or after it, else the last before it) becomes
+  /// current, and it and every later fixed-target phase move to x, y. Without a walking phase,
+  /// only the positions move.
+  void Navigate(double x, double y);
 
   /// True if any phase needs the box (box target or box completion).
   bool uses_box() const;
