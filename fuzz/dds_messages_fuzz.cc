@@ -28,6 +28,7 @@ const dds_topic_descriptor_t* const kTypes[] = {
     &geometry_msgs_msg_dds__PoseStamped__desc,  &diagnostic_msgs_msg_dds__DiagnosticArray__desc,
     &sensor_msgs_msg_dds__JointState__desc,     &sensor_msgs_msg_dds__Imu__desc,
     &std_msgs_msg_dds__Float64MultiArray__desc, &nav_msgs_msg_dds__Path__desc,
+    &tf2_msgs_msg_dds__TFMessage__desc,
 };
 constexpr int kCount = sizeof(kTypes) / sizeof(kTypes[0]);
 
