@@ -304,8 +304,11 @@ class RobotEnd final : public RobotTransport {
       return events.OnTargetsRejected("commands.data (one target per joint, no offset)");
     PdCommand c;
     for (int i = 0; i < bounds_.joints; ++i) {
+      // Within the joint range, widened by what the controller's torque limit may make of a
+      // target while the joint moves (tau_max / kp), as on the Unitree profiles.
       const double q = m.data._buffer[i];
-      if (!Within(q, bounds_.q_lo[i], bounds_.q_hi[i]))
+      const double slack = gains_.kp[i] > 0 ? bounds_.limits.tau_max / gains_.kp[i] : 0.0;
+      if (!Within(q, bounds_.q_lo[i] - slack, bounds_.q_hi[i] + slack))
         return events.OnTargetsRejected("commands.data");
       c.q_des[i] = q;
       c.kp[i] = gains_.kp[i];
