@@ -219,7 +219,10 @@ class DdsTransportTest : public ::testing::Test {
               0);
     config_.transport = TransportKind::kDds;
     config_.dds.interface = "lo";
-    config_.dds.domain_id = 100 + static_cast<int>(getpid() % 100);
+    // 1..100: a domain's ports (7400 + 250 d + ...) then stay below Linux's ephemeral range
+    // (32768..), where a socket Cyclone opened on a kernel-chosen port may already sit (a domain
+    // of 188 once failed to bind 54401 so). ROS 2 advises domain ids up to 101 for this reason.
+    config_.dds.domain_id = 1 + static_cast<int>(getpid() % 100);
     model_ = testing::Go1PlannerModel();
   }
 

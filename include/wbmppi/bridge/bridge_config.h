@@ -117,7 +117,9 @@ struct DdsConfig {
   /// unitree_go: Go2, B2; unitree_hg: G1, H1-2; ros2_control: any robot with a ROS 2 driver
   /// (JointState and Imu in, a forward position controller's Float64MultiArray out)
   DdsProfile profile = DdsProfile::kUnitreeGo;
-  int domain_id = 0;  ///< DDS domain (Unitree's robots and ROS 2 default to 0)
+  /// DDS domain (Unitree's robots and ROS 2 default to 0). Above 101 its ports (7400 + 250 id)
+  /// enter Linux's ephemeral port range and may collide with other sockets, as ROS 2 warns.
+  int domain_id = 0;
   std::string
       interface;  ///< network interface (e.g. eth0, lo); empty: CYCLONEDDS_URI or Cyclone's choice
   bool reliable = true;    ///< reliable (ROS 2's default QoS) or best effort
