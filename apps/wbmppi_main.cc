@@ -66,9 +66,11 @@ int main(int argc, char** argv) {
 
   NodeOptions control, robot;
   CLI::App* control_cmd = app.add_subcommand(
-      "control", "controller node: robot state in (LCM or DDS) -> estimator, MPPI, safety -> PD targets out");
+      "control",
+      "controller node: robot state in (LCM or DDS) -> estimator, MPPI, safety -> PD targets out");
   CLI::App* robot_cmd = app.add_subcommand(
-      "sim-robot", "robot node backed by the plant: the Go1 LCM driver's messages or Unitree's DDS ones");
+      "sim-robot",
+      "robot node backed by the plant: the Go1 LCM driver's messages or Unitree's DDS ones");
   for (auto [cmd, o] : {std::pair{control_cmd, &control}, std::pair{robot_cmd, &robot}}) {
     cmd->add_option("config", o->config, "task config (YAML)")->required();
     cmd->add_option("--set", o->sets, "override a field: key.path=value (repeatable)");

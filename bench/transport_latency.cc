@@ -1,12 +1,9 @@
 // Transport latency: a state sent by the robot's end → the controller's answer back at the robot,
 // at 500 Hz, over LCM or DDS, both ends in this process (one thread each). The controller answers
 // every state at once (no planning), so this is what the transport adds to a control step: a
-// state's trip out plus the targets' trip back. Prints p50 / p99 / max [us].
-//
-//   unshare -n sh -c 'ip link set lo up; ip link set lo multicast on;
-//     ip route add 224.0.0.0/4 dev lo; build/bench/transport_latency dds 10'
-//
-// (in a private network namespace, so that nothing leaves this host).
+// state's trip out plus the targets' trip back. Prints p50 / p99 / max [us]. Arguments: lcm or
+// dds, then seconds. Run it inside a private network namespace whose loopback is up with multicast
+// routed on it (docs/DEPLOY.md, Latency), so that nothing leaves this host.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

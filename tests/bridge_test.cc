@@ -339,7 +339,8 @@ TEST_F(BridgeTest, TiltBeyondTheThresholdDamps) {
   EXPECT_EQ(r.robot["stiff_after_damping"], 0);  // latched: damping only from then on
 }
 
-// --- over DDS (bridge.transport: dds, Unitree's unitree_go profile on the namespace's loopback)
+// Over DDS: Unitree's unitree_go profile unless a test says otherwise, on the namespace's
+// loopback.
 // ---
 
 std::vector<std::string> Dds(std::vector<std::string> sets) {

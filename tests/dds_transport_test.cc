@@ -402,8 +402,8 @@ TEST_F(DdsTransportTest, AWrongCrcIsRejectedAndNeverApplied) {
         robot->Poll(0.05, rs);
       },
       [&] { return rs.targets.size() + rs.rejected.size() >= 4; }));
-  // Linked: now exactly 20 more, alternating good and bad, two at a time (the reader keeps the
-  // last bridge.dds.history_depth = 10 samples, as ROS 2's default QoS).
+  // Linked: now exactly 20 more, alternating good and bad, two at a time: the reader keeps only
+  // the last history_depth samples, 10 by default as in ROS 2's QoS.
   const std::size_t good0 = rs.targets.size(), bad0 = rs.rejected.size();
   for (int k = 0; k < 10; ++k) {
     const std::size_t before = rs.targets.size() + rs.rejected.size();

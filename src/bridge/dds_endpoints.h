@@ -96,16 +96,6 @@ bool AllWithin(const T* x, int n, double lo, double hi) {
   return true;
 }
 
-template <class T>
-bool UnitQuat(const T* q, double tolerance) {
-  double n2 = 0;
-  for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(q[i])) return false;
-    n2 += double(q[i]) * double(q[i]);
-  }
-  return std::abs(std::sqrt(n2) - 1.0) <= tolerance;
-}
-
 std::int64_t StampOf(const builtin_interfaces_msg_dds__Time_& t);  // [us]
 builtin_interfaces_msg_dds__Time_ TimeOf(std::int64_t stamp_us);
 

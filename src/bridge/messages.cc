@@ -25,16 +25,6 @@ bool Joints(const T* q, const MessageLimits& l) {
   return true;
 }
 
-template <class T>
-bool UnitQuat(const T* q, double tolerance) {
-  double n2 = 0;
-  for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(q[i])) return false;
-    n2 += double(q[i]) * double(q[i]);
-  }
-  return std::abs(std::sqrt(n2) - 1.0) <= tolerance;
-}
-
 }  // namespace
 
 void CheckBridgeUrl(const std::string& url) {

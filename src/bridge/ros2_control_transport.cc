@@ -11,6 +11,7 @@
 #include "dds_endpoints.h"
 #include "ros2_msgs.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/robot/robot_description.h"
 
 namespace wbmppi {
 
@@ -206,25 +207,21 @@ class ControllerEnd final : public ControllerTransport {
 
 // --- the robot's end ------------------------------------------------------------------------
 
-// Each actuator's servo gains: a position servo's force is gain * ctrl - kp' q - kd' qdot
-// (MuJoCo's affine bias), i.e. the joint torque kp (target - q) - kd qdot with kp = gain * gear
-// and kd from the joint damping and the bias. ConfigError for an actuator that is no servo.
+// Each actuator's servo gains (ActuatorServoGains); ConfigError for an actuator that is no
+// position servo (no position term in its bias).
 struct Gains {
   std::array<double, kMaxJoints> kp{}, kd{};
 };
 Gains ServoGains(const mjModel* m, const std::vector<std::string>& names) {
   Gains g;
   for (int i = 0; i < m->nu; ++i) {
-    const double gear = m->actuator_gear[6 * i];
-    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * i]];
-    if (m->actuator_biastype[i] != mjBIAS_AFFINE || m->actuator_biasprm[i * mjNBIAS + 1] == 0)
+    if (!ActuatorIsServo(m, i))
       throw ConfigError(
           "field 'bridge.dds.profile': ros2_control sends joint positions only; "
           "actuator " +
           std::to_string(i) + " ('" + names[i] +
           "') is not a position servo (robot.motor_pd makes one of a motor)");
-    g.kp[i] = m->actuator_gainprm[i * mjNGAIN] * gear;
-    g.kd[i] = m->dof_damping[dof] - m->actuator_biasprm[i * mjNBIAS + 2] * gear * gear;
+    ActuatorServoGains(m, i, &g.kp[i], &g.kd[i]);
   }
   return g;
 }

@@ -15,8 +15,8 @@
 namespace wbmppi {
 
 /// JointState + Imu + mocap in (joints matched by the model's joint names), targets and status
-/// out. The answered state's stamp travels in the command's layout.dim[0].label ("stamp_us=N";
-/// forward_command_controller ignores the layout).
+/// out. The answered state's stamp travels as the text stamp_us=N in the label of the command
+/// layout's first dimension, which forward_command_controller ignores.
 std::unique_ptr<ControllerTransport> MakeRos2ControlControllerTransport(const DdsConfig& c,
                                                                         const mjModel* model);
 

@@ -66,6 +66,17 @@ std::vector<int> DefaultFeet(const mjModel* m, int root) {
 
 }  // namespace
 
+bool ActuatorIsServo(const mjModel* m, int i) {
+  return m->actuator_biastype[i] == mjBIAS_AFFINE && m->actuator_biasprm[i * mjNBIAS + 1] != 0;
+}
+
+void ActuatorServoGains(const mjModel* m, int i, double* kp, double* kd) {
+  const double gear = m->actuator_gear[6 * i];
+  *kp = m->actuator_gainprm[i * mjNGAIN] * gear;
+  *kd = m->dof_damping[m->jnt_dofadr[m->actuator_trnid[2 * i]]] -
+        m->actuator_biasprm[i * mjNBIAS + 2] * gear * gear;
+}
+
 void ApplyMotorPd(mjModel* m, const MotorPdConfig& pd) {
   if (pd.kp.empty()) return;
   const int n = static_cast<int>(pd.kp.size());
@@ -128,12 +139,11 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
     r.joint.push_back(j);
     r.joint_qpos.push_back(m->jnt_qposadr[j]);
     r.joint_dof.push_back(m->jnt_dofadr[j]);
-    const double gear = m->actuator_gear[6 * i];
-    r.kp.push_back(m->actuator_gainprm[i * mjNGAIN] * gear);
-    r.kd.push_back(m->dof_damping[m->jnt_dofadr[j]] -
-                   m->actuator_biasprm[i * mjNBIAS + 2] * gear * gear);
-    const bool servo =
-        m->actuator_biastype[i] == mjBIAS_AFFINE && m->actuator_biasprm[i * mjNBIAS + 1] != 0;
+    double kp = 0, kd = 0;
+    ActuatorServoGains(m, i, &kp, &kd);
+    r.kp.push_back(kp);
+    r.kd.push_back(kd);
+    const bool servo = ActuatorIsServo(m, i);
     r.servo.push_back(servo);
     r.torque_per_ctrl.push_back(servo ? 0.0
                                       : m->actuator_gainprm[i * mjNGAIN] * m->actuator_gear[6 * i]);

@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "controller_command_lcmt.hpp"
@@ -42,6 +43,17 @@ inline constexpr int kMessageFeet =
 static_assert(kMessageJoints <= kMaxJoints && kMessageFeet <= kMaxFeet);
 
 /// What a valid message may hold. Anything else (NaN, inf, out of range) is rejected.
+/// True if q (w x y z, any float type) is finite and its norm within `tolerance` of 1.
+template <class T>
+bool UnitQuat(const T* q, double tolerance) {
+  double n2 = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(q[i])) return false;
+    n2 += double(q[i]) * double(q[i]);
+  }
+  return std::abs(std::sqrt(n2) - 1.0) <= tolerance;
+}
+
 struct MessageLimits {
   std::array<double, kMessageJoints> q_lo{}, q_hi{};  ///< joint range +- tolerance [rad]
   double qd_max = 60;                                 ///< |joint velocity| [rad/s]

@@ -61,6 +61,13 @@ void Visit(V& v, RobotConfig& c) {
 /// not a motor on a hinge or slide joint.
 void ApplyMotorPd(mjModel* m, const MotorPdConfig& pd);
 
+/// The joint-space servo gains of actuator i (joint transmission): kp [N m/rad] = gain * gear, kd
+/// [N m s/rad] = the joint's damping minus the velocity bias * gear^2. A position servo (MuJoCo's
+/// affine bias with a position term) has kp > 0; a plain motor reports its torque per control.
+void ActuatorServoGains(const mjModel* m, int i, double* kp, double* kd);
+/// True if actuator i is a position servo (an affine bias with a position term).
+bool ActuatorIsServo(const mjModel* m, int i);
+
 /// One leg: the chain of bodies from below the root to the foot's body, and its actuators.
 struct LegDescription {
   std::string name;  ///< the foot geom's name (or "leg<i>" if the geom is unnamed)
