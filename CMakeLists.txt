@@ -31,6 +31,20 @@ find_path(ODE_INCLUDE_DIR ode/ode.h REQUIRED)
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)
 find_package(CycloneDDS REQUIRED)  # Debian cyclonedds-dev (the C API) + cyclonedds-tools (idlc)
+# ROS 1 (Debian ros-core-dev: roscpp; python3-gencpp generates unitree_legged_msgs from ros/):
+# the ros1 transport. Without it the build goes on and bridge.transport: ros1 is refused.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROSCPP IMPORTED_TARGET roscpp)
+find_program(ROS1_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # Debian's, with genmsg
+find_program(GENCPP gen_cpp.py PATHS /usr/lib/gencpp NO_DEFAULT_PATH)
+if(ROSCPP_FOUND AND ROS1_PYTHON AND GENCPP AND EXISTS /usr/include/tf2_msgs/TFMessage.h
+   AND EXISTS /usr/include/visualization_msgs/MarkerArray.h)
+  set(WBMPPI_ROS1 ON)
+else()
+  set(WBMPPI_ROS1 OFF)
+  message(STATUS "ROS 1 (ros-core-dev, python3-gencpp, libtf2-msgs-dev, libvisualization-msgs-dev) "
+                 "not found: no ros1 transport")
+endif()
 
 set(WBMPPI_WARNINGS -Wall -Wextra)
 
@@ -114,15 +128,44 @@ idlc_generate(TARGET wbmppi_ddstypes DEFAULT_EXTENSIBILITY final
               FILES ${CMAKE_SOURCE_DIR}/idl/unitree_go.idl ${CMAKE_SOURCE_DIR}/idl/unitree_hg.idl
                     ${CMAKE_SOURCE_DIR}/idl/ros2_msgs.idl)
 
-# The robot bridge: LCM and DDS transports, controller node and simulated robot node.
+# ROS 1 message types (ros/unitree_legged_msgs/msg/*.msg) -> C++ headers by Debian's gencpp.
+set(WBMPPI_ROS1_SOURCES src/bridge/ros1_none.cc)
+set(WBMPPI_ROS1_LIBS)
+if(WBMPPI_ROS1)
+  file(GLOB WBMPPI_ROS1_MSGS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ros/unitree_legged_msgs/msg/*.msg)
+  set(WBMPPI_ROS1_DIR ${CMAKE_BINARY_DIR}/ros1msgs)
+  set(WBMPPI_ROS1_HEADERS)
+  foreach(msg ${WBMPPI_ROS1_MSGS})
+    get_filename_component(name ${msg} NAME_WE)
+    set(header ${WBMPPI_ROS1_DIR}/unitree_legged_msgs/${name}.h)
+    list(APPEND WBMPPI_ROS1_HEADERS ${header})
+    add_custom_command(OUTPUT ${header}
+      COMMAND ${ROS1_PYTHON} ${GENCPP} ${msg} -p unitree_legged_msgs
+              -o ${WBMPPI_ROS1_DIR}/unitree_legged_msgs
+              -I unitree_legged_msgs:${CMAKE_SOURCE_DIR}/ros/unitree_legged_msgs/msg
+              -e /usr/share/gencpp
+      DEPENDS ${WBMPPI_ROS1_MSGS} COMMENT "gencpp: unitree_legged_msgs/${name}")
+  endforeach()
+  add_custom_target(wbmppi_ros1msgs DEPENDS ${WBMPPI_ROS1_HEADERS})
+  set(WBMPPI_ROS1_SOURCES src/bridge/ros1_node.cc src/bridge/ros1_transport.cc)
+  set(WBMPPI_ROS1_LIBS PkgConfig::ROSCPP)
+  # roscpp's generated messages use std::allocator<void>::rebind, which C++20 removed.
+  set_source_files_properties(${WBMPPI_ROS1_SOURCES} PROPERTIES COMPILE_OPTIONS -std=c++17)
+endif()
+
+# The robot bridge: LCM, DDS and ROS 1 transports, controller node and simulated robot node.
 wbmppi_module(bridge
   SOURCES src/bridge/messages.cc src/bridge/lcm_transport.cc src/bridge/controller_node.cc
           src/bridge/sim_robot_node.cc src/bridge/dds_endpoints.cc src/bridge/dds_transport.cc
-          src/bridge/ros2_control_transport.cc
-          src/bridge/unitree_messages.cc
+          src/bridge/ros2_control_transport.cc src/bridge/joint_bounds.cc
+          src/bridge/unitree_messages.cc ${WBMPPI_ROS1_SOURCES}
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
-  PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes ${WBMPPI_ROS1_LIBS})
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
+if(WBMPPI_ROS1)
+  add_dependencies(wbmppi_bridge wbmppi_ros1msgs)
+  target_include_directories(wbmppi_bridge SYSTEM PRIVATE ${WBMPPI_ROS1_DIR})
+endif()
 # Debian's lcm-cpp (1.3.1) subscriptions fail UBSan's vptr check and then crash in their callback
 # (reproduced with a ten-line program: subscribe, publish on memq://, handle); every other UB check
 # stays on for the bridge.

@@ -28,6 +28,15 @@ void OnSignal(int) { g_stop.store(true); }
 // Where the node's messages go, for its first line.
 std::string Where(const BridgeConfig& b) {
   if (b.transport == TransportKind::kLcm) return "LCM " + b.url;
+  if (b.transport == TransportKind::kRos1) {
+    const Ros1Config& r = b.ros1;
+    std::string where = "ROS 1 master ";
+    where += r.master_uri.empty() ? "$ROS_MASTER_URI" : r.master_uri;
+    if (r.profile == Ros1Profile::kRosControl)
+      return where + " (ros_control, " + r.joint_states_topic + " + " + r.imu_topic + " / " +
+             r.commands_topic + ")";
+    return where + " (unitree_legged, " + r.low_state_topic + " / " + r.low_cmd_topic + ")";
+  }
   std::string where = "DDS domain " + std::to_string(b.dds.domain_id) + " (";
   for (const auto& [name, profile] : DdsProfileNames())
     if (profile == b.dds.profile) where.append(name).append(", ");

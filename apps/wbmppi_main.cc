@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--duration", o->duration, "plant seconds to run (run.duration_s)");
     cmd->add_option("--threads", o->threads, "rollout threads (planner.threads)");
     cmd->add_option("--url", o->url, "LCM URL (bridge.url)");
-    cmd->add_option("--transport", o->transport, "lcm | dds (bridge.transport)");
+    cmd->add_option("--transport", o->transport, "lcm | dds | ros1 (bridge.transport)");
     cmd->add_option("--profile", o->profile,
                     "DDS robot profile: unitree_go | unitree_hg (bridge.dds.profile)");
     cmd->add_option("--out", o->out, "output folder");

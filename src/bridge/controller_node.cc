@@ -49,6 +49,7 @@ std::string ToJson(const ControllerReport& r) {
                    {"total", r.rejected()}};
   j["targets_published"] = r.targets_published;
   j["estimates_published"] = r.estimates_published;
+  j["plans_published"] = r.plans_published;
   j["goals_received"] = r.goals_received;
   j["targets_corrupted"] = r.targets_corrupted;
   j["joints_clamped"] = r.joints_clamped;
@@ -84,6 +85,9 @@ struct ControllerNode::Impl final : ControllerEvents {
     qvel.assign(m->nv, 0.0);
     q_init.assign(m->nu, 0.0);
     BridgeGains(bc.controller, layout, &kp, &kd);
+    // Plans for a transport that publishes them: the rollouts record their root paths.
+    if (transport->WantsPlans() && bc.controller.plan_rate_hz > 0)
+      stack.planner->RecordRootPaths(bc.controller.plan_stride);
   }
 
   double Now() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
@@ -240,6 +244,18 @@ struct ControllerNode::Impl final : ControllerEvents {
       planner->states().Publish();
   }
 
+  // The newest plan's root paths to the transport, every 1/plan_rate_hz of robot time.
+  void SendPlan(const PlanSample& p) {
+    const double rate = bc.controller.plan_rate_hz;
+    if (rate <= 0 || p.iteration == plan_iteration_sent || sample.time < next_plan_send_s) return;
+    const RootPaths paths = p.paths();
+    if (paths.samples == 0) return;
+    next_plan_send_s = sample.time + 1.0 / rate - 1e-9;
+    plan_iteration_sent = p.iteration;
+    transport->SendPlan(paths, ToMicros(p.state_time));
+    ++report.plans_published;
+  }
+
   void PublishTargets(const PdCommand& c) {
     const int n = bc.controller.corrupt_every;
     if (n > 0 && (report.targets_published + 1) % n == 0) {  // fault injection
@@ -302,6 +318,7 @@ struct ControllerNode::Impl final : ControllerEvents {
         phase = p.phase;
         completed = p.completed;
         if (phase_changed) PublishStatus(now);  // the robot logs the phase before these targets
+        if (p.epoch == epoch) SendPlan(p);
         PdCommand c;
         const double lead = config.planner.compensation.command_lead_s();
         // The robot's time now: the state's, plus the wall time since it came (lock step: the
@@ -351,7 +368,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     });
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
-      inline_plan = std::make_unique<PlanSample>(stack.planner->plan());
+      inline_plan = std::make_unique<PlanSample>(stack.planner->plan(), PathValues(*stack.planner));
       const CompensationConfig& comp = config.planner.compensation;
       if (comp.enabled)
         predictor =
@@ -406,6 +423,8 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::unique_ptr<ControllerTransport> transport;
   StateEstimator estimator;
   double next_estimate_s = -1e300;  // robot time of the next SendEstimate
+  double next_plan_send_s = -1e300;  // and of the next SendPlan
+  long plan_iteration_sent = -2;     // the iteration SendPlan sent last
   TripleBuffer<std::array<double, 2>> goal_mailbox{std::array<double, 2>{}};  // OnGoal -> planner
   SafetySupervisor supervisor;
   Watchdog state_watchdog;

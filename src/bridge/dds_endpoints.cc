@@ -109,20 +109,6 @@ void CheckTopic(const std::string& name, const char* field) {
                       "' is not a DDS topic name (e.g. rt/lowcmd)");
 }
 
-JointBounds BoundsOf(const DdsConfig& c, const mjModel* m, double tolerance_rad) {
-  JointBounds b;
-  b.joints = m->nu;
-  b.limits.kp_max = c.kp_max;
-  b.limits.kd_max = c.kd_max;
-  b.limits.tau_max = c.tau_max;
-  for (int i = 0; i < m->nu && i < kMaxJoints; ++i) {
-    const int jnt = m->actuator_trnid[2 * i];
-    b.q_lo[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt] : -M_PI) - tolerance_rad;
-    b.q_hi[i] = (m->jnt_limited[jnt] ? m->jnt_range[2 * jnt + 1] : M_PI) + tolerance_rad;
-  }
-  return b;
-}
-
 std::int64_t StampOf(const builtin_interfaces_msg_dds__Time_& t) {
   return std::int64_t(t.sec) * 1000000 + std::int64_t(t.nanosec / 1000);
 }

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <string>
 
+#include "joint_bounds.h"
 #include "ros2_msgs.h"
 #include "wbmppi/bridge/bridge_config.h"
 #include "wbmppi/bridge/messages.h"
@@ -79,23 +80,10 @@ int TakeAll(dds_entity_t reader, F&& f) {
 // ConfigError unless `name` can be a DDS topic name; `field` names the config field.
 void CheckTopic(const std::string& name, const char* field);
 
-// Joint ranges (widened by a tolerance) and the limits of a model's actuated joints.
-struct JointBounds {
-  int joints = 0;
-  std::array<double, kMaxJoints> q_lo{}, q_hi{};
-  MessageLimits limits;  // the other bounds (velocities, torques, gains, IMU)
-};
-JointBounds BoundsOf(const DdsConfig& c, const mjModel* m, double tolerance_rad = 0.2);
-
-inline bool Within(double x, double lo, double hi) { return x >= lo && x <= hi; }  // not NaN
-
-template <class T>
-bool AllWithin(const T* x, int n, double lo, double hi) {
-  for (int i = 0; i < n; ++i)
-    if (!Within(x[i], lo, hi)) return false;
-  return true;
+// The model's bounds with bridge.dds's kp_max, kd_max and tau_max.
+inline JointBounds BoundsOf(const DdsConfig& c, const mjModel* m, double tolerance_rad = 0.2) {
+  return wbmppi::BoundsOf(m, c.kp_max, c.kd_max, c.tau_max, tolerance_rad);
 }
-
 std::int64_t StampOf(const builtin_interfaces_msg_dds__Time_& t);  // [us]
 builtin_interfaces_msg_dds__Time_ TimeOf(std::int64_t stamp_us);
 

@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "wbmppi/bridge/dds_transport.h"
+#include "wbmppi/bridge/ros1_transport.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 
@@ -197,6 +198,8 @@ std::unique_ptr<ControllerTransport> MakeControllerTransport(const BridgeConfig&
       return std::make_unique<LcmControllerTransport>(config.url, MessageLimits::FromModel(model));
     case TransportKind::kDds:
       return MakeDdsControllerTransport(config, model);
+    case TransportKind::kRos1:
+      return MakeRos1ControllerTransport(config, model);
   }
   throw ConfigError("field 'bridge.transport': unknown transport");
 }
@@ -208,6 +211,8 @@ std::unique_ptr<RobotTransport> MakeRobotTransport(const BridgeConfig& config,
       return std::make_unique<LcmRobotTransport>(config.url, MessageLimits::FromModel(model));
     case TransportKind::kDds:
       return MakeDdsRobotTransport(config, model);
+    case TransportKind::kRos1:
+      return MakeRos1RobotTransport(config, model);
   }
   throw ConfigError("field 'bridge.transport': unknown transport");
 }

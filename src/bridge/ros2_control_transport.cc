@@ -32,23 +32,8 @@ void CheckTopics(const DdsConfig& c) {
   CheckTopic(c.goal_topic, "goal_topic");
 }
 
-// The names of the joints the model's actuators drive, in actuator order.
 std::vector<std::string> JointNames(const mjModel* m) {
-  if (m->nu > kMaxJoints)
-    throw ConfigError("field 'bridge.dds.profile': ros2_control carries at most " +
-                      std::to_string(kMaxJoints) + " joints; the model has " +
-                      std::to_string(m->nu) + " actuators");
-  std::vector<std::string> names;
-  for (int i = 0; i < m->nu; ++i) {
-    const char* n = mj_id2name(m, mjOBJ_JOINT, m->actuator_trnid[2 * i]);
-    if (!n || !*n)
-      throw ConfigError(
-          "field 'bridge.dds.profile': ros2_control matches joints by name; the "
-          "joint of actuator " +
-          std::to_string(i) + " has none");
-    names.emplace_back(n);
-  }
-  return names;
+  return wbmppi::JointNames(m, "bridge.dds.profile");
 }
 
 // --- the controller's end -------------------------------------------------------------------
@@ -207,31 +192,12 @@ class ControllerEnd final : public ControllerTransport {
 
 // --- the robot's end ------------------------------------------------------------------------
 
-// Each actuator's servo gains (ActuatorServoGains); ConfigError for an actuator that is no
-// position servo (no position term in its bias).
-struct Gains {
-  std::array<double, kMaxJoints> kp{}, kd{};
-};
-Gains ServoGains(const mjModel* m, const std::vector<std::string>& names) {
-  Gains g;
-  for (int i = 0; i < m->nu; ++i) {
-    if (!ActuatorIsServo(m, i))
-      throw ConfigError(
-          "field 'bridge.dds.profile': ros2_control sends joint positions only; "
-          "actuator " +
-          std::to_string(i) + " ('" + names[i] +
-          "') is not a position servo (robot.motor_pd makes one of a motor)");
-    ActuatorServoGains(m, i, &g.kp[i], &g.kd[i]);
-  }
-  return g;
-}
-
 class RobotEnd final : public RobotTransport {
  public:
   RobotEnd(const DdsConfig& c, const mjModel* m)
       : names_((CheckTopics(c), JointNames(m))),
         bounds_(BoundsOf(c, m)),
-        gains_(ServoGains(m, names_)),
+        gains_(ServoGainsOf(m, names_, "bridge.dds.profile")),
         dds_(c),
         mocap_(dds_, c) {
     for (int i = 0; i < m->nu; ++i) name_ptrs_[i] = const_cast<char*>(names_[i].c_str());
@@ -322,7 +288,7 @@ class RobotEnd final : public RobotTransport {
 
   std::vector<std::string> names_;
   JointBounds bounds_;
-  Gains gains_;
+  ServoGains gains_;
   Endpoints dds_;
   MocapOut mocap_;
   dds_entity_t joints_writer_ = 0, imu_writer_ = 0, cmd_reader_ = 0, status_reader_ = 0;

@@ -13,6 +13,12 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
   out->goal = task.Goal(qpos);
   out->cost_nominal = planner.nominal_cost();
   out->cost_best = planner.best_cost();
+  const RootPaths paths = planner.root_paths();
+  if (paths.samples > 0) {
+    out->root_xyz.assign(paths.xyz, paths.xyz + static_cast<std::size_t>(paths.samples) *
+                                                     paths.points * 3);
+    out->path_shape = paths;
+  }
 }
 
 void PlanStepAhead(StatePredictor* predictor, double ahead, TaskProgram& task, Planner& planner,

@@ -18,7 +18,7 @@ PlannerThread::PlannerThread(Planner& planner, TaskProgram& task, double rate_hz
       period_s_(1.0 / rate_hz),
       plant_clock_(std::move(plant_clock)),
       states_(initial),
-      plans_(PlanSample(planner.plan())) {
+      plans_(PlanSample(planner.plan(), PathValues(planner))) {
   iteration_ms_.reserve(kRecordCapacity);
   if (plant_clock_) latency_ms_.reserve(kRecordCapacity);
 }

@@ -330,6 +330,11 @@ void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, cha
   int k = 0;
   const mjData* p =
       config_.share_first_step && t > 0 ? SharedFirstStep(worker, model, m, ctrl) : nullptr;
+  // Root paths (RecordRootPaths): in robust mode each, the first model's rollout of a sample.
+  const bool record =
+      path_stride_ > 0 && (config_.robust.mode != RobustMode::kEach || model <= 0);
+  int point = 0;  // the last recorded point
+  if (record) RecordPoint(n, 0, start_);
   if (p) {
     // Step 1 ran on the primed data, which now holds exactly what mj_step on d would have left.
     if (Diverged(m, p)) {
@@ -338,6 +343,7 @@ void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, cha
       cost += task_.StageCost(m, p, 1);
       CopyState(m, p, d);
       k = 1;
+      if (record && path_stride_ == 1) RecordPoint(n, point = 1, d);
     }
   } else {
     CopyState(m, start_, d);
@@ -352,12 +358,46 @@ void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, cha
       break;
     }
     cost += task_.StageCost(m, d, k + 1);
+    if (record && (k + 1) % path_stride_ == 0) RecordPoint(n, point = (k + 1) / path_stride_, d);
+  }
+  // A diverged rollout: its last recorded point to the end.
+  if (record && *diverged) {
+    double* path = &paths_[static_cast<std::size_t>(n) * path_points_ * 3];
+    for (int i = point + 1; i < path_points_; ++i) mju_copy3(path + 3 * i, path + 3 * point);
   }
   if (*diverged || !std::isfinite(cost)) {
     *diverged = 1;
     cost = config_.divergence_cost;
   }
   *cost_out = cost;
+}
+
+void RolloutEngine::RecordRootPaths(int stride) {
+  if (stride < 1) throw ConfigError("planner: root path stride " + std::to_string(stride) + " < 1");
+  root_qpos_ = -1;
+  for (int j = 0; j < model_->njnt && root_qpos_ < 0; ++j)
+    if (model_->jnt_type[j] == mjJNT_FREE) root_qpos_ = model_->jnt_qposadr[j];
+  if (root_qpos_ < 0)
+    throw ConfigError("planner: root paths need a free joint; the planner model has none");
+  path_stride_ = stride;
+  path_points_ = 1 + config_.horizon / stride;
+  paths_.assign(static_cast<std::size_t>(config_.samples) * path_points_ * 3, 0.0);
+}
+
+RootPaths RolloutEngine::root_paths() const {
+  RootPaths r;
+  if (path_stride_ == 0) return r;
+  r.samples = config_.samples;
+  r.points = path_points_;
+  r.stride = path_stride_;
+  r.dt = config_.dt;
+  r.xyz = paths_.data();
+  return r;
+}
+
+void RolloutEngine::RecordPoint(int n, int index, const mjData* d) {
+  if (index >= path_points_) return;
+  mju_copy3(&paths_[(static_cast<std::size_t>(n) * path_points_ + index) * 3], d->qpos + root_qpos_);
 }
 
 }  // namespace wbmppi

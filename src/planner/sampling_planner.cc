@@ -35,6 +35,12 @@ double SamplingPlanner::best_cost() const {
   return *std::min_element(c.begin(), c.end());
 }
 
+RootPaths SamplingPlanner::root_paths() const {
+  RootPaths r = engine_.root_paths();
+  if (r.samples > 0) r.best = BestSample();
+  return r;
+}
+
 int SamplingPlanner::BestSample() const {
   const std::vector<double>& c = engine_.sample_costs();
   const std::vector<char>& bad = engine_.sample_diverged();

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Settings of the robot bridge: transport (LCM or DDS), robot node, controller node and safety
+/// Settings of the robot bridge: transport (LCM, DDS or ROS 1), robot node, controller node and safety
 /// layer.
 
 #include <array>
@@ -60,6 +60,10 @@ struct ControllerNodeConfig {
   double status_rate_hz = 10;    ///< status published at this rate (and on every mode change)
   /// The estimated root pose published at this rate of robot time (DDS: /tf); 0 = never.
   double estimate_rate_hz = 50;
+  /// The plan's root path and the sampled root paths (transports with such messages: ROS 1's
+  /// nav_msgs/Path and MarkerArray) at this rate of robot time; 0 = never.
+  double plan_rate_hz = 10;
+  int plan_stride = 2;    ///< rollout steps between a path's points
   double duration_s = 0;  ///< exit after this much wall time (0 = run until stopped)
   int corrupt_every = 0;  ///< fault injection: every n-th targets message has a NaN
 };
@@ -71,6 +75,8 @@ void Visit(V& v, ControllerNodeConfig& c) {
   v.Double("control_rate_hz", c.control_rate_hz, 1.0, 5000.0);
   v.Double("status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
   v.Double("estimate_rate_hz", c.estimate_rate_hz, 0.0, 1000.0);
+  v.Double("plan_rate_hz", c.plan_rate_hz, 0.0, 1000.0);
+  v.Int("plan_stride", c.plan_stride, 1, 1000);
   v.Double("duration_s", c.duration_s, 0.0, 1e6);
   v.Int("corrupt_every", c.corrupt_every, 0, 1000000);
 }
@@ -95,10 +101,10 @@ inline void BridgeGains(const ControllerNodeConfig& c, const RobotDescription& r
 }
 
 /// What carries the bridge's messages.
-enum class TransportKind { kLcm, kDds };
+enum class TransportKind { kLcm, kDds, kRos1 };
 inline const EnumNames<TransportKind>& TransportKindNames() {
-  static const EnumNames<TransportKind> names = {{"lcm", TransportKind::kLcm},
-                                                 {"dds", TransportKind::kDds}};
+  static const EnumNames<TransportKind> names = {
+      {"lcm", TransportKind::kLcm}, {"dds", TransportKind::kDds}, {"ros1", TransportKind::kRos1}};
   return names;
 }
 
@@ -180,9 +186,88 @@ void Visit(V& v, DdsConfig& c) {
   v.Int("corrupt_crc_every", c.corrupt_crc_every, 0, 1000000);
 }
 
+/// Which robot's messages the ROS 1 transport speaks.
+enum class Ros1Profile { kUnitreeLegged, kRosControl };
+inline const EnumNames<Ros1Profile>& Ros1ProfileNames() {
+  static const EnumNames<Ros1Profile> names = {{"unitree_legged", Ros1Profile::kUnitreeLegged},
+                                               {"ros_control", Ros1Profile::kRosControl}};
+  return names;
+}
+
+/// bridge.transport: ros1 (roscpp; docs/DEPLOY.md has every topic). Names are ROS 1 graph names,
+/// resolved in the node's namespace.
+struct Ros1Config {
+  /// unitree_legged: the Go1's ROS 1 driver (unitree_legged_real: unitree_legged_msgs/LowState on
+  /// low_state in, LowCmd on low_cmd out, 20 motor slots); ros_control: any robot with a ROS 1
+  /// driver (sensor_msgs/JointState and Imu in, a JointGroupPositionController's
+  /// std_msgs/Float64MultiArray out).
+  Ros1Profile profile = Ros1Profile::kUnitreeLegged;
+  /// The ROS master (http://host:port); empty: ROS_MASTER_URI, else http://localhost:11311.
+  std::string master_uri;
+  double master_timeout_s = 10;  ///< wait this long for the master at start, then exit (IoError)
+  std::string controller_node = "wbmppi_controller";  ///< node names: one node per name
+  std::string robot_node = "wbmppi_sim_robot";
+  int queue_size = 10;     ///< subscriber and publisher queues
+  bool tcp_nodelay = true; ///< TCPROS without Nagle's delay (small messages at 500 Hz)
+  /// The motor slot (index into motorCmd / motorState) of each actuator, in actuator order;
+  /// empty: actuator i in slot i (the Go1's FR, FL, RR, RL x hip, thigh, calf).
+  std::vector<int> motor_slots;
+  int contact_threshold = 20;  ///< LowState.footForce above this counts as contact (raw units)
+  std::string low_state_topic = "low_state", low_cmd_topic = "low_cmd";
+  /// ros_control: joint_state_controller's JointState (joints matched by the model's joint
+  /// names), imu_sensor_controller's Imu, and the joint position targets in actuator order.
+  std::string joint_states_topic = "/joint_states", imu_topic = "/imu";
+  std::string commands_topic = "/joint_group_position_controller/command";
+  std::string mocap_topic = "/mocap/robot/pose";  ///< the root's pose (geometry_msgs/PoseStamped)
+  std::string box_topic = "/mocap/box/pose";      ///< the task object's pose, if it has one
+  /// Goals (geometry_msgs/PoseStamped in world_frame, RViz's "2D Nav Goal"): walk to its x, y and
+  /// stand there (GoalSequence::Navigate).
+  std::string goal_topic = "/move_base_simple/goal";
+  std::string tf_topic = "/tf";  ///< the estimated root pose: world_frame -> base_frame
+  std::string world_frame = "world", base_frame = "base";
+  std::string status_topic = "/wbmppi/status";  ///< diagnostic_msgs/DiagnosticArray
+  std::string plan_topic = "/wbmppi/plan";      ///< nav_msgs/Path: the nominal sample's root path
+  /// visualization_msgs/MarkerArray: sampled root paths (the best highlighted)
+  std::string samples_topic = "/wbmppi/samples";
+  int samples_shown = 32;  ///< sampled paths in the MarkerArray (the best always among them)
+  /// Validation bounds on both ends, as bridge.dds's.
+  double kp_max = 500, kd_max = 50, tau_max = 400;
+};
+
+template <class V>
+void Visit(V& v, Ros1Config& c) {
+  v.Enum("profile", c.profile, Ros1ProfileNames());
+  v.String("master_uri", c.master_uri);
+  v.Double("master_timeout_s", c.master_timeout_s, 0.1, 3600.0);
+  v.String("controller_node", c.controller_node);
+  v.String("robot_node", c.robot_node);
+  v.Int("queue_size", c.queue_size, 1, 10000);
+  v.Bool("tcp_nodelay", c.tcp_nodelay);
+  v.Ints("motor_slots", c.motor_slots, 0, kMaxJoints, 0, 19);
+  v.Int("contact_threshold", c.contact_threshold, 0, 32767);
+  v.String("low_state_topic", c.low_state_topic);
+  v.String("low_cmd_topic", c.low_cmd_topic);
+  v.String("joint_states_topic", c.joint_states_topic);
+  v.String("imu_topic", c.imu_topic);
+  v.String("commands_topic", c.commands_topic);
+  v.String("mocap_topic", c.mocap_topic);
+  v.String("box_topic", c.box_topic);
+  v.String("goal_topic", c.goal_topic);
+  v.String("tf_topic", c.tf_topic);
+  v.String("world_frame", c.world_frame);
+  v.String("base_frame", c.base_frame);
+  v.String("status_topic", c.status_topic);
+  v.String("plan_topic", c.plan_topic);
+  v.String("samples_topic", c.samples_topic);
+  v.Int("samples_shown", c.samples_shown, 0, 100000);
+  v.Double("kp_max", c.kp_max, 0, 10000);
+  v.Double("kd_max", c.kd_max, 0, 1000);
+  v.Double("tau_max", c.tau_max, 0, 10000);
+}
+
 struct BridgeConfig {
   /// lcm: the Go1 driver's LCM messages (lcm/*.lcm) on `url`; dds: Unitree's DDS messages and
-  /// ROS 2 messages (`dds`).
+  /// ROS 2 messages (`dds`); ros1: the Go1's ROS 1 driver or ros_control over roscpp (`ros1`).
   TransportKind transport = TransportKind::kLcm;
   /// LCM URL. ttl=0 keeps multicast on this host.
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
@@ -192,6 +277,7 @@ struct BridgeConfig {
   /// on the machine's speed or load (tests). Both nodes must agree.
   bool lock_step = false;
   DdsConfig dds;
+  Ros1Config ros1;
   RobotNodeConfig robot;
   ControllerNodeConfig controller;
   SafetyConfig safety;
@@ -206,6 +292,7 @@ void Visit(V& v, BridgeConfig& c) {
   v.String("url", c.url);
   v.Bool("lock_step", c.lock_step);
   v.Struct("dds", c.dds);
+  v.Struct("ros1", c.ros1);
   v.Struct("robot", c.robot);
   v.Struct("controller", c.controller);
   v.Struct("safety", c.safety);

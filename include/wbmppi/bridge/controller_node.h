@@ -23,7 +23,8 @@ struct ControllerReport {
   long rejected_leg = 0, rejected_imu = 0, rejected_mocap = 0, rejected_command = 0;
   long targets_published = 0;
   long estimates_published = 0;  ///< root poses sent (bridge.controller.estimate_rate_hz)
-  long goals_received = 0;       ///< valid goals from the transport (DDS: /goal_pose)
+  long plans_published = 0;      ///< root paths sent (bridge.controller.plan_rate_hz; ROS 1)
+  long goals_received = 0;       ///< valid goals from the transport (DDS, ROS 1)
   long targets_corrupted = 0;    ///< fault injection (bridge.controller.corrupt_every)
   long joints_clamped = 0;       ///< joint-limit clamp activations (joint x message)
   long torques_limited = 0;      ///< torque/power limit activations (joint x message)

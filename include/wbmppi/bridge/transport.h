@@ -3,7 +3,8 @@
 /// The two ends of the robot bridge, whatever carries its messages: what the controller node and
 /// the simulated robot node send and receive, as wbmppi values. A transport converts them to and
 /// from its wire types and validates what arrives (an invalid message is reported, never
-/// delivered). LCM (the Go1 driver's messages, lcm_transport.h) is the one transport today, and
+/// delivered). LCM (the Go1 driver's messages, lcm_transport.h), DDS (Unitree's current robots
+/// and ROS 2, dds_transport.h) and ROS 1 (ros1_transport.h) implement it, and
 /// `MakeControllerTransport` / `MakeRobotTransport` build the one `bridge.transport` names.
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 
 #include "wbmppi/bridge/bridge_config.h"
 #include "wbmppi/estimation/sensors.h"
+#include "wbmppi/planner/root_paths.h"
 #include "wbmppi/safety/pd_command.h"
 
 namespace wbmppi {
@@ -60,9 +62,18 @@ class ControllerTransport {
   virtual void SendTargets(const PdCommand& command, std::int64_t stamp_us, std::int64_t id) = 0;
   virtual void SendStatus(const ControllerStatus& status) = 0;
   /// The estimated root pose (position [m], attitude w x y z) at robot time `stamp_us`, for
-  /// visualisation (DDS: /tf). Transports without such a message ignore it.
+  /// visualisation (DDS and ROS 1: /tf). Transports without such a message ignore it.
   virtual void SendEstimate(const double* position, const double* quat, std::int64_t stamp_us) {
     (void)position, (void)quat, (void)stamp_us;
+  }
+  /// True if the transport publishes plans (SendPlan); the controller then has the planner record
+  /// its root paths.
+  virtual bool WantsPlans() const { return false; }
+  /// The newest iteration's root paths (sample 0: the nominal plan rolled out from the state it
+  /// planned from) at robot time `stamp_us`, for visualisation (ROS 1: nav_msgs/Path and a
+  /// MarkerArray).
+  virtual void SendPlan(const RootPaths& paths, std::int64_t stamp_us) {
+    (void)paths, (void)stamp_us;
   }
   /// Delivers what has arrived to `events`, waiting up to `timeout_s` [s] for the first message
   /// (0: only what is queued). Returns the number of messages handled.

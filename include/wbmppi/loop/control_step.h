@@ -26,7 +26,10 @@ struct StateSample {
 
 /// A plan handed to the plant, with what the plant side logs and scores.
 struct PlanSample {
-  explicit PlanSample(const Plan& p) : plan(p) {}
+  /// @param path_values root path values to hold (RootPaths samples x points x 3), so that
+  /// copying paths in (and copying the sample) is allocation-free.
+  explicit PlanSample(const Plan& p, std::size_t path_values = 0)
+      : plan(p), root_xyz(path_values, 0.0) {}
   Plan plan;
   long epoch = 0;       ///< the epoch of the state it was planned from
   long iteration = -1;  ///< planner iteration index (-1: the initial plan)
@@ -38,7 +41,23 @@ struct PlanSample {
   std::array<double, 3> goal{};
   double cost_nominal = 0, cost_best = 0;
   double planning_ms = 0;  ///< duration of Iterate() [ms] (wall clock)
+  /// The iteration's root paths when the planner records them (Planner::RecordRootPaths);
+  /// paths() views them (samples 0 before the first such iteration).
+  std::vector<double> root_xyz;
+  RootPaths path_shape;  ///< its xyz unused: paths() points it into root_xyz
+  RootPaths paths() const {
+    RootPaths r = path_shape;
+    r.xyz = root_xyz.data();
+    if (root_xyz.size() < static_cast<std::size_t>(r.samples) * r.points * 3) r.samples = 0;
+    return r;
+  }
 };
+
+/// Root path values (samples x points x 3) of what `planner` records (0: nothing).
+inline std::size_t PathValues(const Planner& planner) {
+  const RootPaths r = planner.root_paths();
+  return static_cast<std::size_t>(r.samples) * r.points * 3;
+}
 
 /// Observes the state, runs one planner iteration from it and writes the plan and its data to
 /// `out` (planning_ms left to the caller). Allocation-free (the plan's shape never changes).

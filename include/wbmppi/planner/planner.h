@@ -10,6 +10,7 @@
 
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/planner/plan.h"
+#include "wbmppi/planner/root_paths.h"
 #include "wbmppi/task/task.h"
 
 namespace wbmppi {
@@ -58,6 +59,12 @@ class Planner {
   virtual int threads() const = 0;
   /// Iterations run so far.
   virtual std::uint64_t iteration() const = 0;
+  /// Records the root's path in every sample from the next iteration on, a point every `stride`
+  /// rollout steps (for visualisation; no result changes). Setup only. Throws ConfigError for a
+  /// model without a free joint.
+  virtual void RecordRootPaths(int stride) = 0;
+  /// The last iteration's root paths (samples 0 unless recorded), `best` its best sample.
+  virtual RootPaths root_paths() const = 0;
 };
 
 /// The planner a sampling config selects, over `model` (copied) scoring with `task` (must outlive

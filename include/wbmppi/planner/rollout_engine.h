@@ -11,6 +11,7 @@
 #include "wbmppi/planner/interpolation.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/planner/plan.h"
+#include "wbmppi/planner/root_paths.h"
 #include "wbmppi/planner/thread_pool.h"
 #include "wbmppi/task/task.h"
 
@@ -97,6 +98,14 @@ class RolloutEngine {
   /// The start state of the last Begin() (after mj_forward).
   const mjData* start_state() const { return start_; }
 
+  /// Records every sample's root path in later Rollouts() (the position of the model's first
+  /// free joint every `stride` steps; in robust mode each, the first model's rollout). Setup
+  /// only; stride >= 1. Throws ConfigError for a model without a free joint. Recording reads
+  /// the rollouts' states and changes no result.
+  void RecordRootPaths(int stride);
+  /// The last Rollouts()' root paths (samples 0 unless recorded); `best` is left -1.
+  RootPaths root_paths() const;
+
  private:
   // Sample n's knots and controls.
   void MakeSample(int n, const double* nominal, std::uint64_t iteration, const double* noise_std);
@@ -108,6 +117,8 @@ class RolloutEngine {
   // scratch).
   const mjData* SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl);
   void Aggregate();  // model_costs_ -> costs_ (mode each)
+  // Root path of sample n: point `index` <- the root position in d's qpos.
+  void RecordPoint(int n, int index, const mjData* d);
 
   MppiConfig config_;
   Task& task_;
@@ -136,6 +147,8 @@ class RolloutEngine {
   std::vector<double> model_costs_;  // N x M (mode each)
   std::vector<char> model_diverged_;
   std::vector<double> aggregate_scratch_;  // M
+  int path_stride_ = 0, path_points_ = 0, root_qpos_ = -1;
+  std::vector<double> paths_;  // N x points x 3 (RecordRootPaths)
 };
 
 }  // namespace wbmppi

@@ -36,6 +36,8 @@ class SamplingPlanner : public Planner {
   }
   int threads() const override { return engine_.threads(); }
   std::uint64_t iteration() const override { return iteration_; }
+  void RecordRootPaths(int stride) override { engine_.RecordRootPaths(stride); }
+  RootPaths root_paths() const override;
   bool SetTemperature(double) override { return false; }
   bool ScaleNoise(double factor) override;
   double temperature() const override { return 0; }

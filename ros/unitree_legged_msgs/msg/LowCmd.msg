@@ -1,0 +1,11 @@
+uint8[2] head
+uint8 levelFlag
+uint8 frameReserve
+uint32[2] SN
+uint32[2] version
+uint16 bandWidth
+MotorCmd[20] motorCmd
+BmsCmd bms
+uint8[40] wirelessRemote
+uint32 reserve
+uint32 crc
