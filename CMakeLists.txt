@@ -37,7 +37,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ROSCPP IMPORTED_TARGET roscpp)
 find_program(ROS1_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # Debian's, with genmsg
 find_program(GENCPP gen_cpp.py PATHS /usr/lib/gencpp NO_DEFAULT_PATH)
-if(ROSCPP_FOUND AND ROS1_PYTHON AND GENCPP AND EXISTS /usr/include/tf2_msgs/TFMessage.h
+if(ROSCPP_FOUND AND ROS1_PYTHON AND GENCPP AND EXISTS /usr/lib/genpy/genmsg_py.py AND EXISTS /usr/include/tf2_msgs/TFMessage.h
    AND EXISTS /usr/include/visualization_msgs/MarkerArray.h)
   set(WBMPPI_ROS1 ON)
 else()
@@ -146,7 +146,17 @@ if(WBMPPI_ROS1)
               -e /usr/share/gencpp
       DEPENDS ${WBMPPI_ROS1_MSGS} COMMENT "gencpp: unitree_legged_msgs/${name}")
   endforeach()
-  add_custom_target(wbmppi_ros1msgs DEPENDS ${WBMPPI_ROS1_HEADERS})
+  # And the Python module (genpy), for ROS's own tools: with build/ros1py on PYTHONPATH and ros/
+  # on ROS_PACKAGE_PATH, `rostopic echo low_cmd` and `rosmsg md5` know unitree_legged_msgs.
+  set(WBMPPI_ROS1_PY ${CMAKE_BINARY_DIR}/ros1py/unitree_legged_msgs)
+  add_custom_command(OUTPUT ${WBMPPI_ROS1_PY}/msg/__init__.py
+    COMMAND ${ROS1_PYTHON} /usr/lib/genpy/genmsg_py.py -p unitree_legged_msgs -o ${WBMPPI_ROS1_PY}/msg
+            -Iunitree_legged_msgs:${CMAKE_SOURCE_DIR}/ros/unitree_legged_msgs/msg ${WBMPPI_ROS1_MSGS}
+    COMMAND ${ROS1_PYTHON} /usr/lib/genpy/genmsg_py.py --initpy -p unitree_legged_msgs
+            -o ${WBMPPI_ROS1_PY}/msg
+    COMMAND ${CMAKE_COMMAND} -E touch ${WBMPPI_ROS1_PY}/__init__.py
+    DEPENDS ${WBMPPI_ROS1_MSGS} COMMENT "genpy: unitree_legged_msgs")
+  add_custom_target(wbmppi_ros1msgs DEPENDS ${WBMPPI_ROS1_HEADERS} ${WBMPPI_ROS1_PY}/msg/__init__.py)
   set(WBMPPI_ROS1_SOURCES src/bridge/ros1_node.cc src/bridge/ros1_transport.cc)
   set(WBMPPI_ROS1_LIBS PkgConfig::ROSCPP)
   # roscpp's generated messages use std::allocator<void>::rebind, which C++20 removed.

@@ -16,7 +16,7 @@ PACKAGES=(
   libglfw3-dev libgl-dev xvfb xauth  # wbmppi view (and its test under xvfb-run, which needs xauth)
   slurmctld slurmd slurm-client munge  # sweep --executor slurm: its test starts a one-node Slurm
   cyclonedds-dev cyclonedds-tools      # DDS transport (Unitree unitree_sdk2 topics, ROS 2 messages); idlc
-  ros-core-dev libtf2-msgs-dev python3-rostest rviz  # ROS 1 transport: roscpp, gencpp, roscore; RViz
+  ros-core-dev libtf2-msgs-dev python3-tf2-msgs python3-rostest rviz  # ROS 1: roscpp, gencpp, roscore, RViz
 )
 
 missing=()

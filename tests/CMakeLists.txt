@@ -47,6 +47,16 @@ wbmppi_add_test(bridge_test LABELS integration SOURCES bridge_test.cc
                 PROPS RUN_SERIAL TRUE TIMEOUT 150)
 target_include_directories(bridge_test PRIVATE ${CMAKE_BINARY_DIR})  # ros2_msgs.h (idlc)
 add_dependencies(bridge_test wbmppi_cli)
+# The ROS 1 transport's two nodes with a ROS master the test starts (private netns); rostopic reads
+# and writes beside them.
+wbmppi_add_test(ros1_bridge_test LABELS integration SOURCES ros1_bridge_test.cc
+                LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE TIMEOUT 200)
+add_dependencies(ros1_bridge_test wbmppi_cli)
+add_test(NAME Ros1MsgsTest.Md5SumsEqualTheDriversPublishedOnes
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ros1_msgs_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(Ros1MsgsTest.Md5SumsEqualTheDriversPublishedOnes PROPERTIES
+                     LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
 wbmppi_add_test(sweep_test LABELS integration SOURCES sweep_test.cc)
 add_dependencies(sweep_test wbmppi_cli)
 wbmppi_add_test(slurm_array_test LABELS unit

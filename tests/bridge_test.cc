@@ -23,110 +23,18 @@
 #include <thread>
 #include <vector>
 
+#include "bridge_pair.h"
 #include "pd_tau_targets_lcmt.hpp"
 #include "ros2_msgs.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
+using namespace bridge_pair;  // NOLINT: the shared helpers
 
-// Starts `args` with stdout and stderr to `log`; returns the pid.
-pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-// Waits for pid up to limit_s, killing it after that; returns the exit status (or -signal).
-int Wait(pid_t pid, double limit_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > end) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return -1000;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
-
-json Read(const fs::path& p) {
-  std::ifstream f(p);
-  if (!f) return json();
-  return json::parse(f);
-}
-
-struct Result {
-  int robot_exit = 0, controller_exit = 0;
-  json summary, robot, controller;
-};
-
-class BridgeTest : public ::testing::Test {
+class BridgeTest : public PairTest {
  protected:
-  void SetUp() override {
-    if (unshare(CLONE_NEWNET) != 0)
-      GTEST_SKIP() << "cannot create a network namespace (needs root / CAP_SYS_ADMIN)";
-    ASSERT_EQ(std::system("ip link set lo up && ip link set lo multicast on && "
-                          "ip route add 224.0.0.0/4 dev lo"),
-              0)
-        << "iproute2's ip is needed (scripts/setup.sh installs it)";
-    out_ = fs::path(::testing::TempDir()) /
-           ("wbmppi_bridge_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(out_);
-    fs::create_directories(out_);
-  }
-
-  // Runs sim-robot in the foreground and control in the background (killed with SIGKILL after
-  // kill_controller_s of wall time if > 0, else SIGTERM once the robot is done).
-  Result RunPair(const std::string& config, const std::vector<std::string>& robot_sets,
-                 const std::vector<std::string>& controller_sets, double kill_controller_s = 0,
-                 const std::function<void()>& during = nullptr) {
-    const std::string cli = WBMPPI_CLI;
-    const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/" + config;
-    std::vector<std::string> c = {cli, "control", cfg, "--quiet", "--out", out_ / "control"};
-    for (const auto& s : controller_sets) c.insert(c.end(), {"--set", s});
-    std::vector<std::string> r = {cli, "sim-robot", cfg, "--quiet", "--out", out_ / "robot"};
-    for (const auto& s : robot_sets) r.insert(r.end(), {"--set", s});
-    const pid_t controller = Spawn(c, out_ / "control.log");
-    const pid_t robot = Spawn(r, out_ / "robot.log");
-    Result res;
-    if (kill_controller_s > 0) {
-      std::this_thread::sleep_for(std::chrono::duration<double>(kill_controller_s));
-      kill(controller, SIGKILL);
-    }
-    if (during) during();
-    res.robot_exit = Wait(robot, 90);
-    kill(controller, SIGTERM);
-    res.controller_exit = Wait(controller, 10);
-    res.summary = Read(out_ / "robot" / "summary.json");
-    res.robot = Read(out_ / "robot" / "robot.json");
-    res.controller = Read(out_ / "control" / "controller.json");
-    return res;
-  }
-
-  fs::path out_;
+  void SetUp() override { EnterPrivateNetwork(); }
 };
-
-// The controller's mode changes as (from, to, reason, time).
-std::vector<std::tuple<std::string, std::string, std::string, double>> Transitions(const json& c) {
-  std::vector<std::tuple<std::string, std::string, std::string, double>> t;
-  for (const json& x : c["transitions"])
-    t.emplace_back(x["from"], x["to"], x["reason"], x["time_s"].get<double>());
-  return t;
-}
 
 TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
   // Recorded with lcm-logger, as a lab would (README: recording and replay).
@@ -424,17 +332,11 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_GT(r.controller["goals_received"].get<long>(), 10);
   EXPECT_FALSE(r.summary["fell"]);
-  // Where the robot ended: the last row of its log (root_x, root_y are columns 6 and 7).
-  std::ifstream log(out_ / "robot" / "log.csv");
-  std::string line, last;
-  while (std::getline(log, line)) last = line;
-  std::vector<double> v;
-  std::stringstream row(last);
-  for (std::string cell; std::getline(row, cell, ',') && v.size() < 7;)
-    v.push_back(std::stod(cell));
-  ASSERT_EQ(v.size(), 7u);
-  EXPECT_NEAR(v[5], 0.5, 0.15) << last;
-  EXPECT_NEAR(v[6], 0.5, 0.15) << last;
+  // Where the robot ended: the last row of its log.
+  const std::vector<double> xy = FinalRootXY(out_ / "robot" / "log.csv");
+  ASSERT_EQ(xy.size(), 2u);
+  EXPECT_NEAR(xy[0], 0.5, 0.15);
+  EXPECT_NEAR(xy[1], 0.5, 0.15);
 }
 
 TEST_F(BridgeTest, OverDdsAWrongCrcIsRejectedByTheRobotAndNeverApplied) {

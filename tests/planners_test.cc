@@ -11,6 +11,7 @@
 
 #include "alloc_counter.h"
 #include "test_models.h"
+#include "wbmppi/loop/control_step.h"
 #include "wbmppi/planner/annealed_mppi.h"
 #include "wbmppi/planner/cem_planner.h"
 #include "wbmppi/planner/mppi_planner.h"
@@ -209,6 +210,33 @@ TEST(PlannersTest, NoPlannerAllocatesInAnIteration) {
       allocations = counter.count();
     }
     EXPECT_EQ(allocations, 0) << static_cast<int>(c.algorithm);
+  }
+}
+
+TEST(PlannersTest, PlanStepWithRecordedRootPathsAllocatesNothing) {
+  // The controller node's path: the planner records root paths, PlanStep copies them into a
+  // PlanSample sized for them (and copies of it, as the planner thread's buffers hold).
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  for (const MppiConfig& c : EveryAlgorithm(2)) {
+    std::unique_ptr<Planner> planner = MakePlanner(f.model.get(), c, task);
+    planner->RecordRootPaths(2);
+    planner->ResetPlan(f.model->key_ctrl, 0.0);
+    const PlanSample first(planner->plan(), PathValues(*planner));
+    PlanSample out = first;  // a copy, as a triple buffer makes
+    long allocations = 0;
+    {
+      AllocationCounter counter;
+      for (int i = 0; i < 3; ++i)
+        PlanStep(task, *planner, f.qpos.data(), f.qvel.data(), 0.01 * i, &out);
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0) << static_cast<int>(c.algorithm);
+    const RootPaths r = out.paths();
+    EXPECT_EQ(r.samples, c.samples);
+    EXPECT_EQ(r.best, planner->root_paths().best);
+    EXPECT_EQ(r.path(0)[2], f.qpos[2]);  // the start state's root height
+    EXPECT_EQ(first.paths().samples, 0);  // nothing before the first iteration
   }
 }
 

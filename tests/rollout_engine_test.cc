@@ -6,12 +6,14 @@
 // rollouts that diverge in their first step, and in the randomised-model modes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "test_models.h"
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/planner/sampling_planner.h"
@@ -32,9 +34,10 @@ struct Outcome {
 // Runs `iterations` iterations of `c` from (qpos, qvel), time advancing 0.01 s per iteration.
 Outcome RunPlanner(const mjModel* m, MppiConfig c, Task& task, const double* qpos,
                    const double* qvel, const double* u0, bool share, int iterations,
-                   const std::vector<const mjModel*>& models = {}) {
+                   const std::vector<const mjModel*>& models = {}, int path_stride = 0) {
   c.share_first_step = share;
   std::unique_ptr<Planner> p = MakePlanner(m, c, task, models);
+  if (path_stride > 0) p->RecordRootPaths(path_stride);
   p->ResetPlan(u0, 0.0);
   Outcome out;
   for (int i = 0; i < iterations; ++i) {
@@ -91,6 +94,79 @@ TEST(RolloutEngineTest, SharedFirstStepIsBitIdenticalForEverySolverAndThreadCoun
         EXPECT_EQ(ok, static_cast<int>(shared.diverged.size()));  // all real rollouts
       }
     }
+}
+
+TEST(RolloutEngineTest, RecordingRootPathsChangesNoResult) {
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  for (int stride : {1, 3})
+    for (bool share : {false, true}) {
+      const Outcome plain = RunPlanner(f.model.get(), Config(2), task, f.qpos.data(),
+                                       f.qvel.data(), f.model->key_ctrl, share, 3);
+      const Outcome recorded = RunPlanner(f.model.get(), Config(2), task, f.qpos.data(),
+                                          f.qvel.data(), f.model->key_ctrl, share, 3, {}, stride);
+      ExpectSame(plain, recorded, ("stride " + std::to_string(stride)).c_str());
+    }
+}
+
+TEST(RolloutEngineTest, RootPathsAreTheRolloutsRootPositions) {
+  // Each recorded path is where the rollout took the root: replaying a sample's controls with
+  // mj_step from the start state gives its points, and `best` is the lowest-cost sample.
+  Go1Fixture f;
+  WalkTask task(f.model.get(), f.task_config, 40);
+  MppiConfig c = Config(2);
+  c.share_first_step = true;
+  std::unique_ptr<Planner> p = MakePlanner(f.model.get(), c, task);
+  const int stride = 4;
+  p->RecordRootPaths(stride);
+  EXPECT_EQ(p->root_paths().samples, c.samples);  // shaped before the first iteration
+  p->ResetPlan(f.model->key_ctrl, 0.0);
+  p->Iterate(f.qpos.data(), f.qvel.data(), 0.0);
+  p->Iterate(f.qpos.data(), f.qvel.data(), 0.01);
+  const auto& s = dynamic_cast<const SamplingPlanner&>(*p);
+  const RootPaths r = p->root_paths();
+  ASSERT_EQ(r.samples, c.samples);
+  ASSERT_EQ(r.points, 1 + c.horizon / stride);
+  EXPECT_EQ(r.stride, stride);
+  EXPECT_EQ(r.dt, c.dt);
+  int best = 0;
+  for (int n = 1; n < c.samples; ++n)
+    if (s.sample_costs()[n] < s.sample_costs()[best]) best = n;
+  EXPECT_EQ(r.best, best);
+  const mjModel* m = s.model();
+  mjData* d = mj_makeData(m);
+  for (int n : {0, best, c.samples - 1}) {
+    const mjData* start = s.start_state();
+    d->time = start->time;
+    mju_copy(d->qpos, start->qpos, m->nq);
+    mju_copy(d->qvel, start->qvel, m->nv);
+    mju_copy(d->act, start->act, m->na);
+    mju_copy(d->qacc_warmstart, start->qacc_warmstart, m->nv);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(r.path(n)[k], f.qpos[k]) << "sample " << n;
+    double moved = 0;
+    for (int t = 0; t < c.horizon; ++t) {
+      mju_copy(d->ctrl, s.sample_controls(n) + t * m->nu, m->nu);
+      mj_step(m, d);
+      if ((t + 1) % stride) continue;
+      const double* x = r.path(n) + 3 * ((t + 1) / stride);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(x[k], d->qpos[k], 1e-9) << "sample " << n;
+      moved = std::max(moved, std::abs(x[2] - f.qpos[2]));
+    }
+    EXPECT_GT(moved, 1e-4) << "sample " << n;  // the root moves within the horizon
+  }
+  mj_deleteData(d);
+}
+
+TEST(RolloutEngineTest, RootPathsNeedAFreeJoint) {
+  ModelPtr m = testing::ExplodingModel();
+  testing::SliderTask task(0.0);
+  MppiConfig c = Config(1);
+  c.horizon = 10;
+  c.knots = 2;
+  c.sigma = {0.5};
+  std::unique_ptr<Planner> p = MakePlanner(m.get(), c, task);
+  EXPECT_THROW(p->RecordRootPaths(2), ConfigError);
+  EXPECT_EQ(p->root_paths().samples, 0);
 }
 
 TEST(RolloutEngineTest, SharedFirstStepIsBitIdenticalWhenRolloutsDivergeInTheirFirstStep) {
