@@ -229,7 +229,7 @@ install(TARGETS ${WBMPPI_MODULE_TARGETS} wbmppi EXPORT wbmppiTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS wbmppi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/wbmppi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY configs models sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/wbmppi)
+install(DIRECTORY configs models sweeps ros rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/wbmppi)
 install(PROGRAMS scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/wbmppi/scripts)
 install(EXPORT wbmppiTargets NAMESPACE wbmppi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbmppi)
 include(CMakePackageConfigHelpers)
@@ -252,6 +252,10 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libmujoco2.2.2, libyaml-cpp0.7, liblcm1, libddsc0debian, libode8, libosmesa6, libglfw3, libgl1, ffmpeg, python3, python3-numpy, python3-matplotlib")
+if(WBMPPI_ROS1)  # the ros1 transport's roscpp
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", libroscpp4d, librosconsole3d, libroscpp-serialization0d, librostime1d, libxmlrpcpp3d, libcpp-common0d")
+endif()
 include(CPack)
 
 include(CTest)

@@ -70,7 +70,8 @@ inline std::vector<double> FinalRootXY(const fs::path& log_csv) {
   while (std::getline(log, line)) last = line;
   std::vector<double> v;
   std::stringstream row(last);
-  for (std::string cell; std::getline(row, cell, ',') && v.size() < 7;) v.push_back(std::stod(cell));
+  for (std::string cell; std::getline(row, cell, ',') && v.size() < 7;)
+    v.push_back(std::stod(cell));
   if (v.size() < 7) return {};
   return {v[5], v[6]};
 }
@@ -130,7 +131,8 @@ class PairTest : public ::testing::Test {
 };
 
 // The controller's mode changes as (from, to, reason, time).
-inline std::vector<std::tuple<std::string, std::string, std::string, double>> Transitions(const json& c) {
+inline std::vector<std::tuple<std::string, std::string, std::string, double>> Transitions(
+    const json& c) {
   std::vector<std::tuple<std::string, std::string, std::string, double>> t;
   for (const json& x : c["transitions"])
     t.emplace_back(x["from"], x["to"], x["reason"], x["time_s"].get<double>());

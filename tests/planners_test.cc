@@ -235,7 +235,7 @@ TEST(PlannersTest, PlanStepWithRecordedRootPathsAllocatesNothing) {
     const RootPaths r = out.paths();
     EXPECT_EQ(r.samples, c.samples);
     EXPECT_EQ(r.best, planner->root_paths().best);
-    EXPECT_EQ(r.path(0)[2], f.qpos[2]);  // the start state's root height
+    EXPECT_EQ(r.path(0)[2], f.qpos[2]);   // the start state's root height
     EXPECT_EQ(first.paths().samples, 0);  // nothing before the first iteration
   }
 }

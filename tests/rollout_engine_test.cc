@@ -101,8 +101,8 @@ TEST(RolloutEngineTest, RecordingRootPathsChangesNoResult) {
   WalkTask task(f.model.get(), f.task_config, 40);
   for (int stride : {1, 3})
     for (bool share : {false, true}) {
-      const Outcome plain = RunPlanner(f.model.get(), Config(2), task, f.qpos.data(),
-                                       f.qvel.data(), f.model->key_ctrl, share, 3);
+      const Outcome plain = RunPlanner(f.model.get(), Config(2), task, f.qpos.data(), f.qvel.data(),
+                                       f.model->key_ctrl, share, 3);
       const Outcome recorded = RunPlanner(f.model.get(), Config(2), task, f.qpos.data(),
                                           f.qvel.data(), f.model->key_ctrl, share, 3, {}, stride);
       ExpectSame(plain, recorded, ("stride " + std::to_string(stride)).c_str());

@@ -228,8 +228,8 @@ TEST_F(Ros1BridgeTest, CorruptedTargetsAreRejectedByTheRobotAndNeverApplied) {
 }
 
 TEST_F(Ros1BridgeTest, AKilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {
-  const Result r = RunPair("walk.yaml", Ros1({"run.duration_s=4", "run.stop_on_fall=false"}),
-                           Ros1({}), 2.5);
+  const Result r =
+      RunPair("walk.yaml", Ros1({"run.duration_s=4", "run.stop_on_fall=false"}), Ros1({}), 2.5);
   ASSERT_EQ(r.robot_exit, 0);
   ASSERT_FALSE(r.robot["watchdog_trip_s"].is_null()) << r.robot.dump(2);
   const double feed = r.robot["trip_feed_wall_s"], trip_wall = r.robot["trip_wall_s"],
@@ -248,8 +248,9 @@ TEST_F(Ros1BridgeTest, ASecondControllerNodeOnLowCmdIsRejected) {
   const std::vector<std::string> lock = Ros1({"bridge.lock_step=true"});
   const Result r = RunPair("walk.yaml", lock, lock, 0, [&] {
     std::this_thread::sleep_for(std::chrono::seconds(2));
-    std::vector<std::string> args = {cli,      "control", cfg, "--quiet", "--out",
-                                     out_ / "intruder", "--set", "bridge.ros1.controller_node=intruder"};
+    std::vector<std::string> args = {
+        cli,     "control",         cfg,     "--quiet",
+        "--out", out_ / "intruder", "--set", "bridge.ros1.controller_node=intruder"};
     for (const std::string& s : lock) args.insert(args.end(), {"--set", s});
     intruder = Spawn(args, out_ / "intruder.log");
   });
@@ -265,12 +266,12 @@ TEST_F(Ros1BridgeTest, ASecondControllerNodeOnLowCmdIsRejected) {
 TEST_F(Ros1BridgeTest, NoMasterIsAClearErrorNotAHang) {
   const std::string cli = WBMPPI_CLI;
   const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";
-  const int rc = Wait(Spawn({cli, "control", cfg, "--quiet", "--out", out_ / "control", "--set",
-                             "bridge.transport=ros1", "--set",
-                             "bridge.ros1.master_uri=http://127.0.0.1:11399", "--set",
-                             "bridge.ros1.master_timeout_s=1"},
-                            out_ / "nomaster.log"),
-                      30);
+  const int rc =
+      Wait(Spawn({cli, "control", cfg, "--quiet", "--out", out_ / "control", "--set",
+                  "bridge.transport=ros1", "--set", "bridge.ros1.master_uri=http://127.0.0.1:11399",
+                  "--set", "bridge.ros1.master_timeout_s=1"},
+                 out_ / "nomaster.log"),
+           30);
   EXPECT_EQ(rc, 3);  // IoError
   std::ifstream f(out_ / "nomaster.log");
   std::stringstream s;

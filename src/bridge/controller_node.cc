@@ -422,7 +422,7 @@ struct ControllerNode::Impl final : ControllerEvents {
   PlanningStack stack;
   std::unique_ptr<ControllerTransport> transport;
   StateEstimator estimator;
-  double next_estimate_s = -1e300;  // robot time of the next SendEstimate
+  double next_estimate_s = -1e300;   // robot time of the next SendEstimate
   double next_plan_send_s = -1e300;  // and of the next SendPlan
   long plan_iteration_sent = -2;     // the iteration SendPlan sent last
   TripleBuffer<std::array<double, 2>> goal_mailbox{std::array<double, 2>{}};  // OnGoal -> planner

@@ -31,8 +31,8 @@ Node::Node(const Ros1Config& c, const std::string& name)
     ros::init(remappings, name, ros::init_options::NoSigintHandler);
   }
   // Without a master, roscpp would retry forever on the first advertise: ask first.
-  const auto end = std::chrono::steady_clock::now() +
-                   std::chrono::duration<double>(c.master_timeout_s);
+  const auto end =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(c.master_timeout_s);
   while (!ros::master::check()) {
     if (std::chrono::steady_clock::now() > end)
       throw IoError("ROS 1: no master at " + ros::master::getURI() + " within " +

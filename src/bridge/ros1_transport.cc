@@ -34,9 +34,9 @@ using ros1::CheckTopic;
 using unitree_legged_msgs::LowCmd;
 using unitree_legged_msgs::LowState;
 
-constexpr int kSlots = 20;            // LowCmd.motorCmd, LowState.motorState
-constexpr float kPosStop = 2.146e9f;  // unitree_legged_sdk's "no position target" (PosStopF)
-constexpr float kVelStop = 16000.0f;  // and "no velocity target" (VelStopF)
+constexpr int kSlots = 20;             // LowCmd.motorCmd, LowState.motorState
+constexpr float kPosStop = 2.146e9f;   // unitree_legged_sdk's "no position target" (PosStopF)
+constexpr float kVelStop = 16000.0f;   // and "no velocity target" (VelStopF)
 constexpr std::uint8_t kServo = 0x0A;  // the Go1's motor mode: servo (PMSM)
 constexpr char kStampLabel[] = "stamp_us=";
 // What the simulated robot sent with a state, before it and stamped alike (LowState.reserve).
@@ -47,13 +47,18 @@ bool Legged(const Ros1Config& c) { return c.profile == Ros1Profile::kUnitreeLegg
 // Validates the config against the model before anything reaches the network: topics, and for
 // unitree_legged the actuator -> slot map.
 std::array<int, kMaxJoints> CheckConfig(const Ros1Config& c, const mjModel* m) {
-  for (const auto& [topic, field] :
-       {std::pair{&c.low_state_topic, "low_state_topic"}, {&c.low_cmd_topic, "low_cmd_topic"},
-        {&c.joint_states_topic, "joint_states_topic"}, {&c.imu_topic, "imu_topic"},
-        {&c.commands_topic, "commands_topic"}, {&c.mocap_topic, "mocap_topic"},
-        {&c.box_topic, "box_topic"}, {&c.goal_topic, "goal_topic"}, {&c.tf_topic, "tf_topic"},
-        {&c.status_topic, "status_topic"}, {&c.plan_topic, "plan_topic"},
-        {&c.samples_topic, "samples_topic"}})
+  for (const auto& [topic, field] : {std::pair{&c.low_state_topic, "low_state_topic"},
+                                     {&c.low_cmd_topic, "low_cmd_topic"},
+                                     {&c.joint_states_topic, "joint_states_topic"},
+                                     {&c.imu_topic, "imu_topic"},
+                                     {&c.commands_topic, "commands_topic"},
+                                     {&c.mocap_topic, "mocap_topic"},
+                                     {&c.box_topic, "box_topic"},
+                                     {&c.goal_topic, "goal_topic"},
+                                     {&c.tf_topic, "tf_topic"},
+                                     {&c.status_topic, "status_topic"},
+                                     {&c.plan_topic, "plan_topic"},
+                                     {&c.samples_topic, "samples_topic"}})
     CheckTopic(*topic, field);
   std::array<int, kMaxJoints> slot{};
   if (!Legged(c)) return slot;
@@ -175,12 +180,12 @@ class ControllerEnd final : public ControllerTransport {
     ros::NodeHandle& nh = node_.handle();
     const int q = node_.queue_size();
     if (Legged(c)) {
-      state_sub_ = nh.subscribe(c.low_state_topic, q, &ControllerEnd::OnLowState, this,
-                                node_.hints());
+      state_sub_ =
+          nh.subscribe(c.low_state_topic, q, &ControllerEnd::OnLowState, this, node_.hints());
       cmd_pub_ = nh.advertise<LowCmd>(c.low_cmd_topic, q);
     } else {
-      joints_sub_ = nh.subscribe(c.joint_states_topic, q, &ControllerEnd::OnJointState, this,
-                                 node_.hints());
+      joints_sub_ =
+          nh.subscribe(c.joint_states_topic, q, &ControllerEnd::OnJointState, this, node_.hints());
       imu_sub_ = nh.subscribe(c.imu_topic, q, &ControllerEnd::OnImuMessage, this, node_.hints());
       cmd_pub_ = nh.advertise<std_msgs::Float64MultiArray>(c.commands_topic, q);
       index_.fill(-1);
@@ -369,10 +374,9 @@ class ControllerEnd final : public ControllerTransport {
     for (int i = 0; i < bounds_.joints; ++i) {
       const auto& ms = m.motorState[slot_[i]];
       const char* bad = !Within(ms.q, bounds_.q_lo[i], bounds_.q_hi[i]) ? "low_state.motorState.q"
-                        : !Within(ms.dq, -l.qd_max, l.qd_max)            ? "low_state.motorState.dq"
-                        : !Within(ms.tauEst, -l.tau_max, l.tau_max)
-                            ? "low_state.motorState.tauEst"
-                            : nullptr;
+                        : !Within(ms.dq, -l.qd_max, l.qd_max)           ? "low_state.motorState.dq"
+                        : !Within(ms.tauEst, -l.tau_max, l.tau_max) ? "low_state.motorState.tauEst"
+                                                                    : nullptr;
       if (bad) return Reject(StateChannel::kJoints, bad);
       part_.q[i] = ms.q;
       part_.qd[i] = ms.dq;
@@ -413,8 +417,7 @@ class ControllerEnd final : public ControllerTransport {
     const MessageLimits& l = bounds_.limits;
     const double q[4] = {m.orientation.w, m.orientation.x, m.orientation.y, m.orientation.z};
     const double w[3] = {m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z};
-    const double a[3] = {m.linear_acceleration.x, m.linear_acceleration.y,
-                         m.linear_acceleration.z};
+    const double a[3] = {m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z};
     if (!UnitQuat(q, l.quat_norm_tolerance)) return Reject(StateChannel::kImu, "imu.orientation");
     if (!AllWithin(w, 3, -l.omega_max, l.omega_max))
       return Reject(StateChannel::kImu, "imu.angular_velocity");
@@ -645,14 +648,14 @@ class RobotEnd final : public RobotTransport {
       // A target may lie outside the joint range by what the controller's torque limit makes of
       // it while the joint moves fast (tau_max / Kp), as on the DDS profiles.
       const double slack = mc.Kp > 0 ? l.tau_max / mc.Kp : 0.0;
-      const char* bad = mc.mode != kServo                                          ? "mode"
-                        : !Within(mc.Kp, 0.0, l.kp_max)                            ? "Kp"
-                        : !Within(mc.Kd, 0.0, l.kd_max)                            ? "Kd"
-                        : !std::isfinite(mc.q)                                     ? "q"
+      const char* bad = mc.mode != kServo                                                 ? "mode"
+                        : !Within(mc.Kp, 0.0, l.kp_max)                                   ? "Kp"
+                        : !Within(mc.Kd, 0.0, l.kd_max)                                   ? "Kd"
+                        : !std::isfinite(mc.q)                                            ? "q"
                         : !Within(mc.q, bounds_.q_lo[i] - slack, bounds_.q_hi[i] + slack) ? "q"
-                        : !Within(mc.dq, -l.qd_max, l.qd_max)                      ? "dq"
-                        : !Within(mc.tau, -l.tau_max, l.tau_max)                   ? "tau"
-                                                                                   : nullptr;
+                        : !Within(mc.dq, -l.qd_max, l.qd_max)                             ? "dq"
+                        : !Within(mc.tau, -l.tau_max, l.tau_max)                          ? "tau"
+                                                                                          : nullptr;
       if (bad) return Rejected(std::string("low_cmd.motorCmd.") + bad);
       c.q_des[i] = mc.q;
       c.qd_des[i] = mc.dq;

@@ -15,8 +15,8 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
   out->cost_best = planner.best_cost();
   const RootPaths paths = planner.root_paths();
   if (paths.samples > 0) {
-    out->root_xyz.assign(paths.xyz, paths.xyz + static_cast<std::size_t>(paths.samples) *
-                                                     paths.points * 3);
+    out->root_xyz.assign(paths.xyz,
+                         paths.xyz + static_cast<std::size_t>(paths.samples) * paths.points * 3);
     out->path_shape = paths;
   }
 }

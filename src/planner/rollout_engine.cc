@@ -331,8 +331,7 @@ void RolloutEngine::Simulate(int worker, int n, int model, double* cost_out, cha
   const mjData* p =
       config_.share_first_step && t > 0 ? SharedFirstStep(worker, model, m, ctrl) : nullptr;
   // Root paths (RecordRootPaths): in robust mode each, the first model's rollout of a sample.
-  const bool record =
-      path_stride_ > 0 && (config_.robust.mode != RobustMode::kEach || model <= 0);
+  const bool record = path_stride_ > 0 && (config_.robust.mode != RobustMode::kEach || model <= 0);
   int point = 0;  // the last recorded point
   if (record) RecordPoint(n, 0, start_);
   if (p) {
@@ -397,7 +396,8 @@ RootPaths RolloutEngine::root_paths() const {
 
 void RolloutEngine::RecordPoint(int n, int index, const mjData* d) {
   if (index >= path_points_) return;
-  mju_copy3(&paths_[(static_cast<std::size_t>(n) * path_points_ + index) * 3], d->qpos + root_qpos_);
+  mju_copy3(&paths_[(static_cast<std::size_t>(n) * path_points_ + index) * 3],
+            d->qpos + root_qpos_);
 }
 
 }  // namespace wbmppi

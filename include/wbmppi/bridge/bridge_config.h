@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Settings of the robot bridge: transport (LCM, DDS or ROS 1), robot node, controller node and safety
-/// layer.
+/// Settings of the robot bridge: transport (LCM, DDS or ROS 1), robot node, controller node and
+/// safety layer.
 
 #include <array>
 #include <cstdint>
@@ -207,8 +207,8 @@ struct Ros1Config {
   double master_timeout_s = 10;  ///< wait this long for the master at start, then exit (IoError)
   std::string controller_node = "wbmppi_controller";  ///< node names: one node per name
   std::string robot_node = "wbmppi_sim_robot";
-  int queue_size = 10;     ///< subscriber and publisher queues
-  bool tcp_nodelay = true; ///< TCPROS without Nagle's delay (small messages at 500 Hz)
+  int queue_size = 10;      ///< subscriber and publisher queues
+  bool tcp_nodelay = true;  ///< TCPROS without Nagle's delay (small messages at 500 Hz)
   /// The motor slot (index into motorCmd / motorState) of each actuator, in actuator order;
   /// empty: actuator i in slot i (the Go1's FR, FL, RR, RL x hip, thigh, calf).
   std::vector<int> motor_slots;
