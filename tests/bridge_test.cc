@@ -266,9 +266,11 @@ void ExpectCleanGoalOverDds(const Result& r) {
   EXPECT_EQ(r.controller["rejected"]["total"], 0);
   EXPECT_TRUE(r.robot["lock_step_given_up_s"].is_null());
   EXPECT_TRUE(r.robot["watchdog_trip_s"].is_null());
-  // The estimate on /tf at 50 Hz of robot time, from the first estimate to the end.
+  // The estimate on /tf at 50 Hz and the plan on /wbmppi/plan at 10 Hz of robot time.
   EXPECT_NEAR(r.controller["estimates_published"].get<double>(),
               50 * r.summary["sim_time_s"].get<double>(), 3);
+  EXPECT_NEAR(r.controller["plans_published"].get<double>(),
+              10 * r.summary["sim_time_s"].get<double>(), 2);
 }
 
 TEST_F(BridgeTest, OverDdsTheGo2WalksToTheGoal) {
@@ -302,8 +304,11 @@ TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
 TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   // RViz2's "2D Goal Pose": a PoseStamped on rt/goal_pose, published here every 0.1 s from the
   // start by a plain DDS writer. Each moves the current phase's goal, so every phase ends up at
-  // (0.5, 0.5) instead of the config's (1, 0).
+  // (0.5, 0.5) instead of the config's (1, 0). A plain reader of rt/wbmppi/plan sees the plan's
+  // root path head there.
   std::atomic<bool> done{false};
+  long paths = 0;
+  double last_x = 0, last_y = 0, start_z = 0;
   std::thread publisher([&] {
     const dds_entity_t domain = dds_create_domain(
         0,
@@ -313,12 +318,29 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
     const dds_entity_t topic = dds_create_topic(
         participant, &geometry_msgs_msg_dds__PoseStamped__desc, "rt/goal_pose", nullptr, nullptr);
     const dds_entity_t writer = dds_create_writer(participant, topic, nullptr, nullptr);
+    const dds_entity_t plan_topic = dds_create_topic(participant, &nav_msgs_msg_dds__Path__desc,
+                                                     "rt/wbmppi/plan", nullptr, nullptr);
+    const dds_entity_t reader = dds_create_reader(participant, plan_topic, nullptr, nullptr);
     char frame[] = "world";
     geometry_msgs_msg_dds__PoseStamped_ goal{};
     goal.header.frame_id = frame;
     goal.pose.position = {0.5, 0.5, 0.0};
     goal.pose.orientation = {0, 0, 0, 1};
     while (!done) {
+      void* sample[1] = {nullptr};
+      dds_sample_info_t info;
+      while (dds_take(reader, sample, &info, 1, 1) > 0) {
+        const auto* path = static_cast<const nav_msgs_msg_dds__Path_*>(sample[0]);
+        if (info.valid_data && path->poses._length > 1 &&
+            std::string(path->header.frame_id) == "world") {
+          ++paths;
+          const auto& last = path->poses._buffer[path->poses._length - 1].pose.position;
+          last_x = last.x;
+          last_y = last.y;
+          start_z = path->poses._buffer[0].pose.position.z;
+        }
+        dds_return_loan(reader, sample, 1);
+      }
       dds_write(writer, &goal);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
@@ -332,6 +354,10 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_GT(r.controller["goals_received"].get<long>(), 10);
   EXPECT_FALSE(r.summary["fell"]);
+  EXPECT_GT(paths, 20);  // 10 Hz of robot time, polled every 0.1 s of wall time
+  EXPECT_NEAR(last_x, 0.5, 0.2);  // the last plan ends near the goal, at standing height
+  EXPECT_NEAR(last_y, 0.5, 0.2);
+  EXPECT_NEAR(start_z, 0.3, 0.1);
   // Where the robot ended: the last row of its log.
   const std::vector<double> xy = FinalRootXY(out_ / "robot" / "log.csv");
   ASSERT_EQ(xy.size(), 2u);

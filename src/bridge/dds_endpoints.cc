@@ -267,4 +267,27 @@ void TfOut::Write(const double* position, const double* quat, std::int64_t stamp
   dds_write(writer_, &m);
 }
 
+PathOut::PathOut(Endpoints& dds, const DdsConfig& c) : world_(c.world_frame) {
+  writer_ = dds.Writer(dds.Topic(&nav_msgs_msg_dds__Path__desc, c.plan_topic));
+}
+
+void PathOut::Write(const RootPaths& r, std::int64_t stamp_us) {
+  if (r.samples <= 0) return;
+  poses_.resize(r.points);  // allocates once: the shape never changes
+  for (int i = 0; i < r.points; ++i) {
+    geometry_msgs_msg_dds__PoseStamped_& p = poses_[i];
+    p.header.stamp = TimeOf(stamp_us + ToMicros(i * r.stride * r.dt));
+    p.header.frame_id = world_.data();
+    p.pose.position = {r.path(0)[3 * i], r.path(0)[3 * i + 1], r.path(0)[3 * i + 2]};
+    p.pose.orientation = {0, 0, 0, 1};
+  }
+  nav_msgs_msg_dds__Path_ m{};
+  m.header.stamp = TimeOf(stamp_us);
+  m.header.frame_id = world_.data();
+  m.poses._maximum = m.poses._length = static_cast<std::uint32_t>(r.points);
+  m.poses._buffer = poses_.data();
+  m.poses._release = false;
+  dds_write(writer_, &m);
+}
+
 }  // namespace wbmppi::dds

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "joint_bounds.h"
 #include "ros2_msgs.h"
@@ -140,6 +141,19 @@ class TfOut {
  private:
   dds_entity_t writer_ = 0;
   std::string world_, base_;
+};
+
+// The plan's root path out as nav_msgs/Path (RootPaths sample 0, in world_frame), stamped with
+// robot time, each pose a rollout step later.
+class PathOut {
+ public:
+  PathOut(Endpoints& dds, const DdsConfig& c);
+  void Write(const RootPaths& paths, std::int64_t stamp_us);
+
+ private:
+  dds_entity_t writer_ = 0;
+  std::string world_;
+  std::vector<geometry_msgs_msg_dds__PoseStamped_> poses_;
 };
 
 // One controller at a time: a command from another publisher is refused while the first is

@@ -63,6 +63,7 @@ JointMap MapJoints(const DdsConfig& c, const mjModel* m, int slots, double toler
   CheckTopic(c.status_topic, "status_topic");
   CheckTopic(c.tf_topic, "tf_topic");
   CheckTopic(c.goal_topic, "goal_topic");
+  CheckTopic(c.plan_topic, "plan_topic");
   JointMap map;
   map.joints = m->nu;
   map.limits.kp_max = c.kp_max;
@@ -176,6 +177,10 @@ class DdsControllerTransport final : public ControllerTransport {
   void SendEstimate(const double* p, const double* q, std::int64_t stamp_us) override {
     tf_.Write(p, q, stamp_us);
   }
+  bool WantsPlans() const override { return true; }
+  void SendPlan(const RootPaths& paths, std::int64_t stamp_us) override {
+    path_.Write(paths, stamp_us);
+  }
 
   int Poll(double timeout_s, ControllerEvents& events) override {
     dds_.Wait(timeout_s);
@@ -238,6 +243,7 @@ class DdsControllerTransport final : public ControllerTransport {
   Endpoints dds_;
   MocapIn mocap_{dds_, c_};
   TfOut tf_{dds_, c_};
+  PathOut path_{dds_, c_};
   GoalIn goals_{dds_, c_};
   dds_entity_t state_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   typename P::Cmd cmd_{};

@@ -30,6 +30,7 @@ void CheckTopics(const DdsConfig& c) {
   CheckTopic(c.status_topic, "status_topic");
   CheckTopic(c.tf_topic, "tf_topic");
   CheckTopic(c.goal_topic, "goal_topic");
+  CheckTopic(c.plan_topic, "plan_topic");
 }
 
 std::vector<std::string> JointNames(const mjModel* m) {
@@ -46,6 +47,7 @@ class ControllerEnd final : public ControllerTransport {
         dds_(c),
         mocap_(dds_, c),
         tf_(dds_, c),
+        path_(dds_, c),
         goals_(dds_, c) {
     joints_reader_ =
         dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__JointState__desc, c.joint_states_topic));
@@ -76,6 +78,10 @@ class ControllerEnd final : public ControllerTransport {
   void SendStatus(const ControllerStatus& s) override { WriteStatus(status_writer_, s); }
   void SendEstimate(const double* p, const double* q, std::int64_t stamp_us) override {
     tf_.Write(p, q, stamp_us);
+  }
+  bool WantsPlans() const override { return true; }
+  void SendPlan(const RootPaths& paths, std::int64_t stamp_us) override {
+    path_.Write(paths, stamp_us);
   }
 
   int Poll(double timeout_s, ControllerEvents& events) override {
@@ -181,6 +187,7 @@ class ControllerEnd final : public ControllerTransport {
   Endpoints dds_;
   MocapIn mocap_;
   TfOut tf_;
+  PathOut path_;
   GoalIn goals_;
   dds_entity_t joints_reader_ = 0, imu_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   std::array<int, kMaxJoints> index_{};

@@ -60,8 +60,8 @@ struct ControllerNodeConfig {
   double status_rate_hz = 10;    ///< status published at this rate (and on every mode change)
   /// The estimated root pose published at this rate of robot time (DDS: /tf); 0 = never.
   double estimate_rate_hz = 50;
-  /// The plan's root path and the sampled root paths (transports with such messages: ROS 1's
-  /// nav_msgs/Path and MarkerArray) at this rate of robot time; 0 = never.
+  /// The plan's root path (DDS and ROS 1: nav_msgs/Path) and the sampled root paths (ROS 1: a
+  /// MarkerArray) at this rate of robot time; 0 = never.
   double plan_rate_hz = 10;
   int plan_stride = 2;    ///< rollout steps between a path's points
   double duration_s = 0;  ///< exit after this much wall time (0 = run until stopped)
@@ -144,6 +144,8 @@ struct DdsConfig {
   std::string goal_topic = "rt/goal_pose";
   /// The estimated root pose as tf2_msgs/TFMessage: world_frame -> base_frame.
   std::string tf_topic = "rt/tf";
+  /// The plan's root path as nav_msgs/Path (the nominal rollout, at bridge.controller.plan_rate_hz).
+  std::string plan_topic = "rt/wbmppi/plan";
   std::string world_frame = "world", base_frame = "base";
   /// ros2_control: joint_state_broadcaster's sensor_msgs/JointState (joints matched by the model's
   /// joint names), an IMU broadcaster's sensor_msgs/Imu, and the joint position targets as
@@ -175,6 +177,7 @@ void Visit(V& v, DdsConfig& c) {
   v.String("status_topic", c.status_topic);
   v.String("goal_topic", c.goal_topic);
   v.String("tf_topic", c.tf_topic);
+  v.String("plan_topic", c.plan_topic);
   v.String("world_frame", c.world_frame);
   v.String("base_frame", c.base_frame);
   v.String("joint_states_topic", c.joint_states_topic);
