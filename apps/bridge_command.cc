@@ -139,23 +139,30 @@ int SimRobotCommand(const NodeOptions& o) {
 
 namespace wbmppi::app {
 
-int SendCommand(const std::string& what, const std::string& url) {
-  static const std::pair<const char*, OperatorCommand> kNames[] = {
-      {"damp", OperatorCommand::kDamp},
-      {"stop", OperatorCommand::kStop},
-      {"resume", OperatorCommand::kResume}};
-  controller_command_lcmt msg{};
-  for (const auto& [name, c] : kNames)
-    if (what == name) msg.command = static_cast<std::int8_t>(c);
-  if (msg.command == 0)
+int SendCommand(const NodeOptions& o, const std::string& what) {
+  OperatorCommand command;
+  if (!ParseOperatorCommand(what, &command))
     throw ConfigError("command '" + what + "' is not one of: damp, stop, resume");
-  const std::string address = url.empty() ? BridgeConfig{}.url : url;
-  lcm::LCM bus(address);
-  if (!bus.good()) throw IoError("cannot open LCM URL '" + address + "'");
-  msg.timestamp_us = ToMicros(
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
-  if (bus.publish(channel::kCommand, &msg) != 0) throw ConfigError("publish failed");
-  std::printf("sent '%s' on %s\n", what.c_str(), channel::kCommand);
+  // The controller's config gives the transport and its settings; without one, the defaults.
+  std::vector<std::string> sets = o.sets;
+  if (!o.transport.empty()) sets.push_back("bridge.transport=" + o.transport);
+  if (!o.url.empty()) sets.push_back("bridge.url=" + o.url);
+  BridgeConfig bridge;
+  if (!o.config.empty()) {
+    bridge = LoadRunConfig(o.config, sets).bridge;
+  } else {
+    if (!o.sets.empty()) throw ConfigError("--set needs --config (the controller's config)");
+    if (!o.transport.empty()) {
+      bridge.transport = TransportKind::kLcm;
+      bool known = false;
+      for (const auto& [name, kind] : TransportKindNames())
+        if (o.transport == name) bridge.transport = kind, known = true;
+      if (!known) throw ConfigError("--transport '" + o.transport + "': not one of lcm, dds, ros1");
+    }
+    if (!o.url.empty()) bridge.url = o.url;
+  }
+  SendOperatorCommand(bridge, command, 5.0);
+  std::printf("sent '%s' over %s\n", what.c_str(), Where(bridge).c_str());
   return 0;
 }
 

@@ -85,14 +85,15 @@ struct NodeOptions {
   std::optional<double> duration;
   std::optional<int> threads;
   std::string url;        ///< bridge.url override
-  std::string transport;  ///< bridge.transport override (lcm, dds)
+  std::string transport;  ///< bridge.transport override (lcm, dds, ros1)
   std::string profile;    ///< bridge.dds.profile override (unitree_go, unitree_hg)
   std::string out;
   bool quiet = false;
 };
 int ControlCommand(const NodeOptions& options);
 int SimRobotCommand(const NodeOptions& options);
-/// `wbmppi send damp|stop|resume`: one operator command to the controller node.
-int SendCommand(const std::string& command, const std::string& url);
+/// `wbmppi send damp|stop|resume`: one operator command to the controller node, over the transport
+/// of `options` (config, --set, --transport, --url).
+int SendCommand(const NodeOptions& options, const std::string& command);
 
 }  // namespace wbmppi::app

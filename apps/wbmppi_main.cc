@@ -123,16 +123,20 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--screenshot", view.screenshot, "PPM of the window at the end");
   view_cmd->add_option("--status", view.status, "JSON of the session state at the end");
 
-  std::string send_what, send_url;
+  std::string send_what;
+  NodeOptions send;
   CLI::App* send_cmd =
       app.add_subcommand("send", "operator command to the controller node: damp | stop | resume");
   send_cmd->add_option("command", send_what, "damp (latched), stop (damp and exit), resume")
       ->required();
-  send_cmd->add_option("--url", send_url, "LCM URL (default bridge.url's default)");
+  send_cmd->add_option("--config", send.config, "the controller's config (its bridge section)");
+  send_cmd->add_option("--set", send.sets, "override a config field (with --config)");
+  send_cmd->add_option("--transport", send.transport, "lcm | dds | ros1 (bridge.transport)");
+  send_cmd->add_option("--url", send.url, "LCM URL (default bridge.url's default)");
 
   CLI11_PARSE(app, argc, argv);
   for (std::string* path : {&run.config, &eval.config, &bench.config, &sweep.sweep, &view.config,
-                            &control.config, &robot.config})
+                            &control.config, &robot.config, &send.config})
     ResolveDataPath(path);
   wbmppi::QuietMujocoWarnings();  // the plant reports its own warnings (summary.json)
   try {
@@ -144,7 +148,7 @@ int main(int argc, char** argv) {
     if (sweep_cmd->parsed()) return SweepCommand(sweep);
     if (view_cmd->parsed()) return ViewCommand(view);
     if (plot_cmd->parsed()) return PlotCommand(plot);
-    if (send_cmd->parsed()) return SendCommand(send_what, send_url);
+    if (send_cmd->parsed()) return SendCommand(send, send_what);
     if (bench_cmd->parsed()) {
       if (samples) bench.sets.push_back("planner.samples=" + std::to_string(*samples));
       if (horizon) bench.sets.push_back("planner.horizon=" + std::to_string(*horizon));

@@ -365,6 +365,31 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   EXPECT_NEAR(xy[1], 0.5, 0.15);
 }
 
+TEST_F(BridgeTest, OverDdsDampCommandDampsAndStopEndsTheController) {
+  // wbmppi send over DDS (std_msgs/String on rt/wbmppi/command), as over LCM.
+  const std::string cli = WBMPPI_CLI;
+  const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/go2_walk.yaml";
+  auto send = [&](const char* what) {
+    return Wait(Spawn({cli, "send", what, "--config", cfg, "--set", "bridge.dds.interface=lo"},
+                      out_ / (std::string("send_") + what + ".log")),
+                20);
+  };
+  const Result r = RunPair("go2_walk.yaml", Dds({"run.duration_s=4", "run.stop_on_fall=false"}),
+                           Dds({}), 0, [&] {
+                             std::this_thread::sleep_for(std::chrono::seconds(2));
+                             EXPECT_EQ(send("damp"), 0);
+                             std::this_thread::sleep_for(std::chrono::milliseconds(500));
+                             EXPECT_EQ(send("stop"), 0);
+                           });
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_EQ(r.controller_exit, 0);  // stopped by the command, not by the signal
+  std::vector<std::string> reasons;
+  for (const auto& [from, to, reason, time] : Transitions(r.controller)) reasons.push_back(reason);
+  EXPECT_EQ(reasons, (std::vector<std::string>{"first state", "damp command", "stop command"}));
+  ASSERT_FALSE(r.robot["first_damping_command_s"].is_null());
+  EXPECT_EQ(r.robot["stiff_after_damping"], 0);
+}
+
 TEST_F(BridgeTest, OverDdsAWrongCrcIsRejectedByTheRobotAndNeverApplied) {
   // Every 25th LowCmd_ goes out with a wrong crc: the robot rejects those and nothing else, and
   // the walk still reaches its goal. The first few commands may be lost before discovery has

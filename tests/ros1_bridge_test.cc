@@ -263,6 +263,30 @@ TEST_F(Ros1BridgeTest, ASecondControllerNodeOnLowCmdIsRejected) {
   EXPECT_EQ(r.robot["targets_rejected"], r.robot["rejected_by"]["low_cmd: a second publisher"]);
 }
 
+TEST_F(Ros1BridgeTest, DampFromWbmppiSendAndStopFromRostopicEndTheController) {
+  // Operator commands are std_msgs/String on /wbmppi/command: wbmppi send, or any ROS client.
+  const std::string cli = WBMPPI_CLI;
+  const Result r =
+      RunPair("walk.yaml", Ros1({"run.duration_s=4", "run.stop_on_fall=false"}), Ros1({}), 0, [&] {
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+        EXPECT_EQ(Wait(Spawn({cli, "send", "damp", "--transport", "ros1"}, out_ / "damp.log"), 20),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        EXPECT_EQ(Wait(Spawn({"/usr/bin/rostopic", "pub", "-1", "/wbmppi/command",
+                              "std_msgs/String", "data: stop"},
+                             out_ / "stop.log"),
+                       20),
+                  0);
+      });
+  ASSERT_EQ(r.robot_exit, 0);
+  EXPECT_EQ(r.controller_exit, 0);  // stopped by the command, not by the signal
+  std::vector<std::string> reasons;
+  for (const auto& [from, to, reason, time] : Transitions(r.controller)) reasons.push_back(reason);
+  EXPECT_EQ(reasons, (std::vector<std::string>{"first state", "damp command", "stop command"}));
+  ASSERT_FALSE(r.robot["first_damping_command_s"].is_null());
+  EXPECT_EQ(r.robot["stiff_after_damping"], 0);
+}
+
 TEST_F(Ros1BridgeTest, NoMasterIsAClearErrorNotAHang) {
   const std::string cli = WBMPPI_CLI;
   const std::string cfg = std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml";

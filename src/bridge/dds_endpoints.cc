@@ -1,9 +1,11 @@
 #include "dds_endpoints.h"
 
 #include <cctype>
+#include <chrono>
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <thread>
 #include <utility>
 
 #include "wbmppi/config/config_error.h"
@@ -234,19 +236,49 @@ void MocapOut::Write(const SensorSample& s, bool box_valid) {
   dds_write(pose_writer_, &p);
 }
 
-GoalIn::GoalIn(Endpoints& dds, const DdsConfig& c) {
-  reader_ = dds.Reader(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.goal_topic));
+OperatorIn::OperatorIn(Endpoints& dds, const DdsConfig& c) {
+  goal_reader_ = dds.Reader(dds.Topic(&geometry_msgs_msg_dds__PoseStamped__desc, c.goal_topic));
+  command_reader_ = dds.Reader(dds.Topic(&std_msgs_msg_dds__String__desc, c.command_topic));
 }
 
-int GoalIn::Take(const MessageLimits& l, ControllerEvents& events) {
-  return TakeAll<geometry_msgs_msg_dds__PoseStamped_>(
-      reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& m, const dds_sample_info_t&) {
+int OperatorIn::Take(const MessageLimits& l, ControllerEvents& events) {
+  int n = TakeAll<geometry_msgs_msg_dds__PoseStamped_>(
+      goal_reader_, [&](const geometry_msgs_msg_dds__PoseStamped_& m, const dds_sample_info_t&) {
         if (const char* bad = CheckPose(m, l)) {
           error_ = std::string("goal.") + bad;
           return events.OnRejected(StateChannel::kOperator, error_.c_str());
         }
         events.OnGoal(m.pose.position.x, m.pose.position.y);
       });
+  n += TakeAll<std_msgs_msg_dds__String_>(
+      command_reader_, [&](const std_msgs_msg_dds__String_& m, const dds_sample_info_t&) {
+        OperatorCommand command;
+        if (!m.data || !ParseOperatorCommand(m.data, &command))
+          return events.OnRejected(StateChannel::kOperator,
+                                   "command.data (not one of damp, stop, resume)");
+        events.OnOperator(command);
+      });
+  return n;
+}
+
+void WriteOperatorCommand(const DdsConfig& c, const std::string& name, double timeout_s) {
+  CheckTopic(c.command_topic, "command_topic");
+  Endpoints dds(c);
+  const dds_entity_t writer = dds.Writer(dds.Topic(&std_msgs_msg_dds__String__desc,
+                                                   c.command_topic));
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  dds_publication_matched_status_t matched{};
+  while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK &&
+         matched.current_count == 0) {
+    if (std::chrono::steady_clock::now() > end)
+      throw IoError("DDS: no controller reads " + c.command_topic + " on domain " +
+                    std::to_string(c.domain_id) + " within " + std::to_string(timeout_s) + " s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::string data = name;
+  std_msgs_msg_dds__String_ m{data.data()};
+  dds_write(writer, &m);
+  dds_wait_for_acks(writer, DDS_SECS(2));
 }
 
 TfOut::TfOut(Endpoints& dds, const DdsConfig& c) : world_(c.world_frame), base_(c.base_frame) {

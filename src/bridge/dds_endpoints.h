@@ -121,16 +121,21 @@ class MocapOut {
   dds_entity_t box_writer_ = 0, pose_writer_ = 0;
 };
 
-// Goals in (PoseStamped on goal_topic): each valid one becomes events.OnGoal(x, y).
-class GoalIn {
+// The operator's messages in: goals (PoseStamped on goal_topic, each valid one becomes
+// events.OnGoal(x, y)) and commands (std_msgs/String on command_topic: events.OnOperator).
+class OperatorIn {
  public:
-  GoalIn(Endpoints& dds, const DdsConfig& c);
+  OperatorIn(Endpoints& dds, const DdsConfig& c);
   int Take(const MessageLimits& l, ControllerEvents& events);
 
  private:
-  dds_entity_t reader_ = 0;
+  dds_entity_t goal_reader_ = 0, command_reader_ = 0;
   std::string error_;
 };
+
+// One operator command to command_topic: waits up to timeout_s for a matched reader, writes it
+// and waits for the reader's acknowledgement. Throws IoError if no reader matched.
+void WriteOperatorCommand(const DdsConfig& c, const std::string& name, double timeout_s);
 
 // The estimated root pose out as tf2_msgs/TFMessage (world_frame -> base_frame).
 class TfOut {

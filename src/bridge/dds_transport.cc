@@ -64,6 +64,7 @@ JointMap MapJoints(const DdsConfig& c, const mjModel* m, int slots, double toler
   CheckTopic(c.tf_topic, "tf_topic");
   CheckTopic(c.goal_topic, "goal_topic");
   CheckTopic(c.plan_topic, "plan_topic");
+  CheckTopic(c.command_topic, "command_topic");
   JointMap map;
   map.joints = m->nu;
   map.limits.kp_max = c.kp_max;
@@ -192,7 +193,7 @@ class DdsControllerTransport final : public ControllerTransport {
                                          if (states < kBatch) states_[states++] = m;
                                        });
     n += mocap_.Take(map_.limits, &part_, events);
-    n += goals_.Take(map_.limits, events);
+    n += operator_.Take(map_.limits, events);
     for (int i = 0; i < states; ++i) Deliver(states_[i], events);
     return n;
   }
@@ -244,7 +245,7 @@ class DdsControllerTransport final : public ControllerTransport {
   MocapIn mocap_{dds_, c_};
   TfOut tf_{dds_, c_};
   PathOut path_{dds_, c_};
-  GoalIn goals_{dds_, c_};
+  OperatorIn operator_{dds_, c_};
   dds_entity_t state_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   typename P::Cmd cmd_{};
   std::array<typename P::State, kBatch> states_{};
@@ -371,6 +372,10 @@ class DdsRobotTransport final : public RobotTransport {
 };
 
 }  // namespace
+
+void SendDdsOperatorCommand(const DdsConfig& config, OperatorCommand command, double timeout_s) {
+  WriteOperatorCommand(config, OperatorCommandName(command), timeout_s);
+}
 
 std::unique_ptr<ControllerTransport> MakeDdsControllerTransport(const BridgeConfig& config,
                                                                 const mjModel* model) {

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 
@@ -189,6 +190,26 @@ void LcmRobotTransport::OnStatus(const lcm::ReceiveBuffer* buffer, const std::st
   s.phases_completed = m->phases_completed;
   s.last_error = m->last_error;
   events_->OnStatus(s);
+}
+
+void SendOperatorCommand(const BridgeConfig& config, OperatorCommand command, double timeout_s) {
+  switch (config.transport) {
+    case TransportKind::kDds:
+      return SendDdsOperatorCommand(config.dds, command, timeout_s);
+    case TransportKind::kRos1:
+      return SendRos1OperatorCommand(config.ros1, command, timeout_s);
+    case TransportKind::kLcm:
+      break;
+  }
+  // LCM: one datagram; nobody acknowledges it.
+  CheckBridgeUrl(config.url);
+  lcm::LCM bus(config.url);
+  if (!bus.good()) throw IoError("cannot open LCM URL '" + config.url + "'");
+  controller_command_lcmt msg{};
+  msg.command = static_cast<std::int8_t>(command);
+  msg.timestamp_us = ToMicros(
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+  if (bus.publish(channel::kCommand, &msg) != 0) throw IoError("LCM publish failed");
 }
 
 std::unique_ptr<ControllerTransport> MakeControllerTransport(const BridgeConfig& config,

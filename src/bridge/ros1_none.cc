@@ -20,5 +20,6 @@ std::unique_ptr<ControllerTransport> MakeRos1ControllerTransport(const BridgeCon
 std::unique_ptr<RobotTransport> MakeRos1RobotTransport(const BridgeConfig&, const mjModel*) {
   Refuse();
 }
+void SendRos1OperatorCommand(const Ros1Config&, OperatorCommand, double) { Refuse(); }
 
 }  // namespace wbmppi

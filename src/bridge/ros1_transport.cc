@@ -6,6 +6,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
+#include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 #include <unitree_legged_msgs/LowCmd.h>
 #include <unitree_legged_msgs/LowState.h>
@@ -25,6 +26,7 @@
 #include "ros1_node.h"
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/config/io_error.h"
 
 namespace wbmppi {
 
@@ -195,6 +197,8 @@ class ControllerEnd final : public ControllerTransport {
     box_sub_ = nh.subscribe(c.box_topic, q, &ControllerEnd::OnBox, this, node_.hints());
     pose_sub_ = nh.subscribe(c.mocap_topic, q, &ControllerEnd::OnPose, this, node_.hints());
     goal_sub_ = nh.subscribe(c.goal_topic, q, &ControllerEnd::OnGoalPose, this, node_.hints());
+    command_sub_ =
+        nh.subscribe(c.command_topic, q, &ControllerEnd::OnCommand, this, node_.hints());
     status_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(c.status_topic, q);
     tf_pub_ = nh.advertise<tf2_msgs::TFMessage>(c.tf_topic, q);
     plan_pub_ = nh.advertise<nav_msgs::Path>(c.plan_topic, 1);
@@ -466,6 +470,14 @@ class ControllerEnd final : public ControllerTransport {
     events_->OnGoal(msg->pose.position.x, msg->pose.position.y);
   }
 
+  void OnCommand(const std_msgs::String::ConstPtr& msg) {
+    ++handled_;
+    OperatorCommand command;
+    if (!ParseOperatorCommand(msg->data, &command))
+      return Reject(StateChannel::kOperator, "command.data (not one of damp, stop, resume)");
+    events_->OnOperator(command);
+  }
+
   Ros1Config c_;
   bool lock_step_;
   std::array<int, kMaxJoints> slot_;
@@ -480,7 +492,7 @@ class ControllerEnd final : public ControllerTransport {
   } held_;
   std::int64_t mocap_us_ = -1, imu_us_ = -1;  // the newest valid pose's and IMU's stamps
   ros1::Node node_;
-  ros::Subscriber state_sub_, joints_sub_, imu_sub_, box_sub_, pose_sub_, goal_sub_;
+  ros::Subscriber state_sub_, joints_sub_, imu_sub_, box_sub_, pose_sub_, goal_sub_, command_sub_;
   ros::Publisher cmd_pub_, status_pub_, tf_pub_, plan_pub_, samples_pub_;
   LowCmd low_cmd_;
   std_msgs::Float64MultiArray command_;
@@ -724,6 +736,25 @@ class RobotEnd final : public RobotTransport {
 }  // namespace
 
 bool HaveRos1() { return true; }
+
+void SendRos1OperatorCommand(const Ros1Config& c, OperatorCommand command, double timeout_s) {
+  CheckTopic(c.command_topic, "command_topic");
+  Ros1Config own = c;
+  own.master_timeout_s = timeout_s;
+  ros1::Node node(own, "wbmppi_send");
+  ros::Publisher pub = node.handle().advertise<std_msgs::String>(c.command_topic, 1);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (pub.getNumSubscribers() == 0) {
+    if (ros::WallTime::now() > end)
+      throw IoError("ROS 1: no controller subscribes to " + c.command_topic + " within " +
+                    std::to_string(timeout_s) + " s");
+    ros::WallDuration(0.02).sleep();
+  }
+  std_msgs::String m;
+  m.data = OperatorCommandName(command);
+  pub.publish(m);
+  ros::WallDuration(0.2).sleep();  // roscpp sends from its own thread: let it go out
+}
 
 std::unique_ptr<ControllerTransport> MakeRos1ControllerTransport(const BridgeConfig& config,
                                                                  const mjModel* model) {

@@ -31,6 +31,7 @@ void CheckTopics(const DdsConfig& c) {
   CheckTopic(c.tf_topic, "tf_topic");
   CheckTopic(c.goal_topic, "goal_topic");
   CheckTopic(c.plan_topic, "plan_topic");
+  CheckTopic(c.command_topic, "command_topic");
 }
 
 std::vector<std::string> JointNames(const mjModel* m) {
@@ -48,7 +49,7 @@ class ControllerEnd final : public ControllerTransport {
         mocap_(dds_, c),
         tf_(dds_, c),
         path_(dds_, c),
-        goals_(dds_, c) {
+        operator_(dds_, c) {
     joints_reader_ =
         dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__JointState__desc, c.joint_states_topic));
     imu_reader_ = dds_.Reader(dds_.Topic(&sensor_msgs_msg_dds__Imu__desc, c.imu_topic));
@@ -98,7 +99,7 @@ class ControllerEnd final : public ControllerTransport {
           if (joints < kBatch) ReadJoints(m, &joints_[joints++]);
         });
     n += mocap_.Take(bounds_.limits, &part_, events);
-    n += goals_.Take(bounds_.limits, events);
+    n += operator_.Take(bounds_.limits, events);
     int i = 0;
     for (int j = 0; j < joints; ++j) {
       for (; i < imus && imu_[i].stamp_us <= joints_[j].stamp_us; ++i) Deliver(imu_[i], events);
@@ -188,7 +189,7 @@ class ControllerEnd final : public ControllerTransport {
   MocapIn mocap_;
   TfOut tf_;
   PathOut path_;
-  GoalIn goals_;
+  OperatorIn operator_;
   dds_entity_t joints_reader_ = 0, imu_reader_ = 0, cmd_writer_ = 0, status_writer_ = 0;
   std::array<int, kMaxJoints> index_{};
   std::array<Part, kBatch> imu_{}, joints_{};

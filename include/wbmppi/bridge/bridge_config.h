@@ -146,6 +146,8 @@ struct DdsConfig {
   std::string tf_topic = "rt/tf";
   /// The plan's root path as nav_msgs/Path (the nominal rollout, at bridge.controller.plan_rate_hz).
   std::string plan_topic = "rt/wbmppi/plan";
+  /// Operator commands in (std_msgs/String: damp, stop or resume; wbmppi send --transport dds).
+  std::string command_topic = "rt/wbmppi/command";
   std::string world_frame = "world", base_frame = "base";
   /// ros2_control: joint_state_broadcaster's sensor_msgs/JointState (joints matched by the model's
   /// joint names), an IMU broadcaster's sensor_msgs/Imu, and the joint position targets as
@@ -178,6 +180,7 @@ void Visit(V& v, DdsConfig& c) {
   v.String("goal_topic", c.goal_topic);
   v.String("tf_topic", c.tf_topic);
   v.String("plan_topic", c.plan_topic);
+  v.String("command_topic", c.command_topic);
   v.String("world_frame", c.world_frame);
   v.String("base_frame", c.base_frame);
   v.String("joint_states_topic", c.joint_states_topic);
@@ -229,6 +232,8 @@ struct Ros1Config {
   std::string tf_topic = "/tf";  ///< the estimated root pose: world_frame -> base_frame
   std::string world_frame = "world", base_frame = "base";
   std::string status_topic = "/wbmppi/status";  ///< diagnostic_msgs/DiagnosticArray
+  /// Operator commands in (std_msgs/String: damp, stop or resume; wbmppi send --transport ros1).
+  std::string command_topic = "/wbmppi/command";
   std::string plan_topic = "/wbmppi/plan";      ///< nav_msgs/Path: the nominal sample's root path
   /// visualization_msgs/MarkerArray: sampled root paths (the best highlighted)
   std::string samples_topic = "/wbmppi/samples";
@@ -260,6 +265,7 @@ void Visit(V& v, Ros1Config& c) {
   v.String("world_frame", c.world_frame);
   v.String("base_frame", c.base_frame);
   v.String("status_topic", c.status_topic);
+  v.String("command_topic", c.command_topic);
   v.String("plan_topic", c.plan_topic);
   v.String("samples_topic", c.samples_topic);
   v.Int("samples_shown", c.samples_shown, 0, 100000);

@@ -30,4 +30,8 @@ std::unique_ptr<ControllerTransport> MakeDdsControllerTransport(const BridgeConf
 std::unique_ptr<RobotTransport> MakeDdsRobotTransport(const BridgeConfig& config,
                                                       const mjModel* model);
 
+/// One operator command on bridge.dds.command_topic (std_msgs/String) once a controller reads it
+/// (IoError after `timeout_s` without one).
+void SendDdsOperatorCommand(const DdsConfig& config, OperatorCommand command, double timeout_s);
+
 }  // namespace wbmppi

@@ -43,4 +43,8 @@ std::unique_ptr<ControllerTransport> MakeRos1ControllerTransport(const BridgeCon
 std::unique_ptr<RobotTransport> MakeRos1RobotTransport(const BridgeConfig& config,
                                                        const mjModel* model);
 
+/// One operator command on bridge.ros1.command_topic (std_msgs/String), as node "wbmppi_send",
+/// once the controller subscribes (IoError after `timeout_s` without one or without a master).
+void SendRos1OperatorCommand(const Ros1Config& config, OperatorCommand command, double timeout_s);
+
 }  // namespace wbmppi

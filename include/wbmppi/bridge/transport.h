@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "wbmppi/bridge/bridge_config.h"
 #include "wbmppi/estimation/sensors.h"
@@ -25,8 +26,24 @@ inline std::int64_t ToMicros(double seconds) {
 
 /// The messages a controller receives from the robot side.
 enum class StateChannel { kJoints, kImu, kMocap, kOperator };
-/// Operator commands (wbmppi send).
+/// Operator commands (wbmppi send; over DDS and ROS 1 a std_msgs/String with the name).
 enum class OperatorCommand : std::int8_t { kDamp = 1, kStop = 2, kResume = 3 };
+inline constexpr std::pair<const char*, OperatorCommand> kOperatorCommandNames[] = {
+    {"damp", OperatorCommand::kDamp},
+    {"stop", OperatorCommand::kStop},
+    {"resume", OperatorCommand::kResume}};
+/// The command a name stands for ("damp", "stop", "resume"); false for any other name.
+inline bool ParseOperatorCommand(const std::string& name, OperatorCommand* command) {
+  for (const auto& [n, c] : kOperatorCommandNames)
+    if (name == n) return *command = c, true;
+  return false;
+}
+/// The name of a command.
+inline const char* OperatorCommandName(OperatorCommand command) {
+  for (const auto& [n, c] : kOperatorCommandNames)
+    if (c == command) return n;
+  return "";
+}
 
 /// The controller node's mode and health, for anyone listening.
 struct ControllerStatus {
@@ -102,6 +119,12 @@ class RobotTransport {
   /// As ControllerTransport::Poll.
   virtual int Poll(double timeout_s, RobotEvents& events) = 0;
 };
+
+/// Sends one operator command to the controller over bridge.transport (LCM: wbmppi_command; DDS
+/// and ROS 1: std_msgs/String on the command topic), waiting up to `timeout_s` [s] for the
+/// controller to be there (DDS and ROS 1 deliver only to a matched subscriber). Throws IoError if
+/// none is found, ConfigError for a config the transport cannot use.
+void SendOperatorCommand(const BridgeConfig& config, OperatorCommand command, double timeout_s);
 
 /// The transports bridge.transport names, validating against `model`'s actuated joints. Throw
 /// ConfigError (a URL or model the transport cannot use) or IoError (it cannot be opened).
