@@ -354,7 +354,7 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_GT(r.controller["goals_received"].get<long>(), 10);
   EXPECT_FALSE(r.summary["fell"]);
-  EXPECT_GT(paths, 20);  // 10 Hz of robot time, polled every 0.1 s of wall time
+  EXPECT_GT(paths, 20);           // 10 Hz of robot time, polled every 0.1 s of wall time
   EXPECT_NEAR(last_x, 0.5, 0.2);  // the last plan ends near the goal, at standing height
   EXPECT_NEAR(last_y, 0.5, 0.2);
   EXPECT_NEAR(start_z, 0.3, 0.1);
@@ -374,13 +374,15 @@ TEST_F(BridgeTest, OverDdsDampCommandDampsAndStopEndsTheController) {
                       out_ / (std::string("send_") + what + ".log")),
                 20);
   };
-  const Result r = RunPair("go2_walk.yaml", Dds({"run.duration_s=4", "run.stop_on_fall=false"}),
-                           Dds({}), 0, [&] {
-                             std::this_thread::sleep_for(std::chrono::seconds(2));
-                             EXPECT_EQ(send("damp"), 0);
-                             std::this_thread::sleep_for(std::chrono::milliseconds(500));
-                             EXPECT_EQ(send("stop"), 0);
-                           });
+  // In lock step: the robot's watchdog cannot trip on a busy machine before the damp arrives.
+  const Result r = RunPair(
+      "go2_walk.yaml", Dds({"bridge.lock_step=true", "run.duration_s=6", "run.stop_on_fall=false"}),
+      Dds({"bridge.lock_step=true"}), 0, [&] {
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+        EXPECT_EQ(send("damp"), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        EXPECT_EQ(send("stop"), 0);
+      });
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_EQ(r.controller_exit, 0);  // stopped by the command, not by the signal
   std::vector<std::string> reasons;

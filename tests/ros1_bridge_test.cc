@@ -264,10 +264,12 @@ TEST_F(Ros1BridgeTest, ASecondControllerNodeOnLowCmdIsRejected) {
 }
 
 TEST_F(Ros1BridgeTest, DampFromWbmppiSendAndStopFromRostopicEndTheController) {
-  // Operator commands are std_msgs/String on /wbmppi/command: wbmppi send, or any ROS client.
+  // Operator commands are std_msgs/String on /wbmppi/command: wbmppi send, or any ROS client. In
+  // lock step: the robot's watchdog cannot trip on a busy machine before the damp arrives.
   const std::string cli = WBMPPI_CLI;
-  const Result r =
-      RunPair("walk.yaml", Ros1({"run.duration_s=4", "run.stop_on_fall=false"}), Ros1({}), 0, [&] {
+  const Result r = RunPair(
+      "walk.yaml", Ros1({"bridge.lock_step=true", "run.duration_s=6", "run.stop_on_fall=false"}),
+      Ros1({"bridge.lock_step=true"}), 0, [&] {
         std::this_thread::sleep_for(std::chrono::seconds(2));
         EXPECT_EQ(Wait(Spawn({cli, "send", "damp", "--transport", "ros1"}, out_ / "damp.log"), 20),
                   0);

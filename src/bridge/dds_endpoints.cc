@@ -264,8 +264,8 @@ int OperatorIn::Take(const MessageLimits& l, ControllerEvents& events) {
 void WriteOperatorCommand(const DdsConfig& c, const std::string& name, double timeout_s) {
   CheckTopic(c.command_topic, "command_topic");
   Endpoints dds(c);
-  const dds_entity_t writer = dds.Writer(dds.Topic(&std_msgs_msg_dds__String__desc,
-                                                   c.command_topic));
+  const dds_entity_t writer =
+      dds.Writer(dds.Topic(&std_msgs_msg_dds__String__desc, c.command_topic));
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   dds_publication_matched_status_t matched{};
   while (dds_get_publication_matched_status(writer, &matched) == DDS_RETCODE_OK &&

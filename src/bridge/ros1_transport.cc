@@ -197,8 +197,7 @@ class ControllerEnd final : public ControllerTransport {
     box_sub_ = nh.subscribe(c.box_topic, q, &ControllerEnd::OnBox, this, node_.hints());
     pose_sub_ = nh.subscribe(c.mocap_topic, q, &ControllerEnd::OnPose, this, node_.hints());
     goal_sub_ = nh.subscribe(c.goal_topic, q, &ControllerEnd::OnGoalPose, this, node_.hints());
-    command_sub_ =
-        nh.subscribe(c.command_topic, q, &ControllerEnd::OnCommand, this, node_.hints());
+    command_sub_ = nh.subscribe(c.command_topic, q, &ControllerEnd::OnCommand, this, node_.hints());
     status_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(c.status_topic, q);
     tf_pub_ = nh.advertise<tf2_msgs::TFMessage>(c.tf_topic, q);
     plan_pub_ = nh.advertise<nav_msgs::Path>(c.plan_topic, 1);
@@ -657,9 +656,10 @@ class RobotEnd final : public RobotTransport {
     for (int i = 0; i < bounds_.joints; ++i) {
       const auto& mc = m.motorCmd[slot_[i]];
       if (mc.mode == 0) continue;  // motor off: no torque
-      // A target may lie outside the joint range by what the controller's torque limit makes of
-      // it while the joint moves fast (tau_max / Kp), as on the DDS profiles.
-      const double slack = mc.Kp > 0 ? l.tau_max / mc.Kp : 0.0;
+      // A stiff target may lie outside the joint range by what the controller's torque limit
+      // makes of it while the joint moves fast (tau_max / Kp), as on the DDS profiles; with Kp 0
+      // (damping) q pulls at nothing and only has to be finite.
+      const double slack = mc.Kp > 0 ? l.tau_max / mc.Kp : 1e30;
       const char* bad = mc.mode != kServo                                                 ? "mode"
                         : !Within(mc.Kp, 0.0, l.kp_max)                                   ? "Kp"
                         : !Within(mc.Kd, 0.0, l.kd_max)                                   ? "Kd"

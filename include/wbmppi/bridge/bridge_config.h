@@ -144,7 +144,8 @@ struct DdsConfig {
   std::string goal_topic = "rt/goal_pose";
   /// The estimated root pose as tf2_msgs/TFMessage: world_frame -> base_frame.
   std::string tf_topic = "rt/tf";
-  /// The plan's root path as nav_msgs/Path (the nominal rollout, at bridge.controller.plan_rate_hz).
+  /// The plan's root path as nav_msgs/Path (the nominal rollout, at
+  /// bridge.controller.plan_rate_hz).
   std::string plan_topic = "rt/wbmppi/plan";
   /// Operator commands in (std_msgs/String: damp, stop or resume; wbmppi send --transport dds).
   std::string command_topic = "rt/wbmppi/command";
@@ -234,7 +235,7 @@ struct Ros1Config {
   std::string status_topic = "/wbmppi/status";  ///< diagnostic_msgs/DiagnosticArray
   /// Operator commands in (std_msgs/String: damp, stop or resume; wbmppi send --transport ros1).
   std::string command_topic = "/wbmppi/command";
-  std::string plan_topic = "/wbmppi/plan";      ///< nav_msgs/Path: the nominal sample's root path
+  std::string plan_topic = "/wbmppi/plan";  ///< nav_msgs/Path: the nominal sample's root path
   /// visualization_msgs/MarkerArray: sampled root paths (the best highlighted)
   std::string samples_topic = "/wbmppi/samples";
   int samples_shown = 32;  ///< sampled paths in the MarkerArray (the best always among them)
