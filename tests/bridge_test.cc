@@ -301,6 +301,17 @@ TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
   ExpectCleanGoalOverDds(r);
 }
 
+TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
+  // MuJoCo's humanoid behind robot.motor_pd (21 geared torque motors as PD servos) on the G1's
+  // topics: the robot applies the model's own servos, and the safety layer's torque limit is each
+  // motor's (gear x control range), so the 100 N shove at 1 s is taken as in one process.
+  const std::vector<std::string> sets =
+      Dds({"bridge.lock_step=true", "bridge.dds.profile=unitree_hg"});
+  const Result r = RunPair("humanoid_stand_pd.yaml", sets, sets);
+  ExpectCleanGoalOverDds(r);
+  EXPECT_EQ(r.controller["torques_limited"], 0);
+}
+
 TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   // RViz2's "2D Goal Pose": a PoseStamped on rt/goal_pose, published here every 0.1 s from the
   // start by a plain DDS writer. Each moves the current phase's goal, so every phase ends up at

@@ -16,6 +16,9 @@
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/loop/sync_runner.h"
 #include "wbmppi/planner/interpolation.h"
+#include "wbmppi/robot/robot_description.h"
+#include "wbmppi/safety/pd_command.h"
+#include "wbmppi/safety/torque_limit.h"
 
 namespace wbmppi {
 namespace {
@@ -57,6 +60,44 @@ TEST(SimulatedPlantTest, PdStepWithTheModelGainsEqualsThePlanStep) {
     b.StepPd(c);
   }
   for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+}
+
+TEST(SimulatedPlantTest, PdStepWithTheModelGainsEqualsThePlanStepForGearedTorqueMotors) {
+  // MuJoCo's humanoid behind robot.motor_pd: torque motors with gears 20..120 made PD servos. The
+  // bridge's robot applies a PdCommand with the model's own gains (RobotDescription); that must be
+  // the servo the planner planned with, and its torque estimate the joint torque.
+  const RunConfig config =
+      LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/humanoid_stand_pd.yaml");
+  SimulatedPlant a(PlantSetupOf(config)), b(PlantSetupOf(config));
+  const mjModel* m = a.model();
+  const RobotDescription robot = RobotDescription::FromModel(m, config.robot, "test");
+  ASSERT_GT(m->actuator_gear[6 * 6], 1.0);  // the right knee: a geared motor
+  const SplineBasis basis(Interpolation::kZero, {0.0, 0.13, 0.26, 0.39});
+  Plan plan(basis, m->nu);
+  std::vector<double> u(a.data()->ctrl, a.data()->ctrl + m->nu);
+  for (int i = 0; i < m->nu; ++i)
+    u[i] = std::clamp(0.1, m->actuator_ctrlrange[2 * i], m->actuator_ctrlrange[2 * i + 1]);
+  for (int j = 0; j < 4; ++j) std::copy(u.begin(), u.end(), plan.knot_values() + m->nu * j);
+  PdCommand c;
+  std::copy(u.begin(), u.end(), c.q_des.begin());
+  std::copy(robot.kp.begin(), robot.kp.end(), c.kp.begin());
+  std::copy(robot.kd.begin(), robot.kd.end(), c.kd.begin());
+  for (int k = 0; k < 100; ++k) {
+    a.Step(plan);
+    b.StepPd(c);
+  }
+  for (int i = 0; i < m->nq; ++i) EXPECT_NEAR(a.data()->qpos[i], b.data()->qpos[i], 1e-6) << i;
+  // The safety layer's torque limit is the motor's: gear x its unit control range.
+  const TorqueLimit limit = TorqueLimit::FromModel(m, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(limit.Bound(6, 1.0, 0.0), m->actuator_gear[6 * 6]);
+  // The joint torque of the last step, as the PD law gives it at that step's start state.
+  for (int i : {0, 6, 12}) {
+    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * i]];
+    const double gear = m->actuator_gear[6 * i];
+    EXPECT_NEAR(b.JointTorque(i), gear * a.data()->actuator_force[i] + a.data()->qfrc_passive[dof],
+                1e-6 * gear)
+        << i;
+  }
 }
 
 TEST(SimulatedPlantTest, DampingCommandAppliesNoServoTorque) {

@@ -25,6 +25,9 @@ SimulatedPlant::SimulatedPlant(const PlantSetup& config)
     throw ConfigError("model '" + config.model.plant + "': " + e.what());
   }
   ApplyPerturbation(model_.get(), robot_.root_body, config.plant.perturb, "plant");
+  for (int i = 0; i < model_->nu; ++i)
+    joint_damping_.push_back(
+        model_->dof_damping[model_->jnt_dofadr[model_->actuator_trnid[2 * i]]]);
   data_ = DataPtr(mj_makeData(model_.get()));
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
   mj_forward(model_.get(), data_.get());
@@ -75,11 +78,15 @@ void SimulatedPlant::StepPd(const PdCommand& c) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   for (int i = 0; i < m->nu; ++i) {
-    const int jnt = m->actuator_trnid[2 * i];
-    const int dof = m->jnt_dofadr[jnt];
-    m->actuator_gainprm[mjNGAIN * i] = c.kp[i];
-    m->actuator_biasprm[mjNBIAS * i + 1] = -c.kp[i];
-    m->dof_damping[dof] = c.kd[i];
+    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * i]];
+    // The actuator's force f = gain u + b1 (g q) + b2 (g qdot) acts on the joint as g f: gain kp/g
+    // and b1 -kp/g^2 give g f = kp (u - q). The joint keeps its own damping; b2 adds the rest of
+    // kd, so the model's own gains (RobotDescription's kp, kd) give exactly the model's servo
+    // (robot.motor_pd's torque motors have g != 1; the Go1's position servos g = 1).
+    const double g = m->actuator_gear[6 * i];
+    m->actuator_gainprm[mjNGAIN * i] = c.kp[i] / g;
+    m->actuator_biasprm[mjNBIAS * i + 1] = -c.kp[i] / (g * g);
+    m->actuator_biasprm[mjNBIAS * i + 2] = -(c.kd[i] - joint_damping_[i]) / (g * g);
     d->ctrl[i] = c.q_des[i];
     d->qfrc_applied[dof] = c.kd[i] * c.qd_des[i] + c.tau_ff[i];
   }
@@ -89,7 +96,8 @@ void SimulatedPlant::StepPd(const PdCommand& c) {
 
 double SimulatedPlant::JointTorque(int i) const {
   const int dof = model_->jnt_dofadr[model_->actuator_trnid[2 * i]];
-  return data_->actuator_force[i] + data_->qfrc_passive[dof] + data_->qfrc_applied[dof];
+  return model_->actuator_gear[6 * i] * data_->actuator_force[i] + data_->qfrc_passive[dof] +
+         data_->qfrc_applied[dof];
 }
 
 void SimulatedPlant::Advance() {

@@ -28,7 +28,9 @@ TorqueLimit TorqueLimit::FromModel(const mjModel* m, double fraction, double pow
   for (int i = 0; i < m->nu; ++i) {
     if (!m->actuator_forcelimited[i])
       throw ConfigError("torque limit: actuator " + std::to_string(i) + " has no force range");
-    tau[i] = fraction * std::min(-m->actuator_forcerange[2 * i], m->actuator_forcerange[2 * i + 1]);
+    // The force range bounds the actuator's force; the joint feels gear times it.
+    tau[i] = fraction * std::abs(m->actuator_gear[6 * i]) *
+             std::min(-m->actuator_forcerange[2 * i], m->actuator_forcerange[2 * i + 1]);
   }
   return TorqueLimit(tau, power_max_w);
 }

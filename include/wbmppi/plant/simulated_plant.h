@@ -88,6 +88,7 @@ class SimulatedPlant {
   std::vector<double> ring_;  // delay_steps_ x nu commands, oldest at ring_pos_
   std::vector<double> command_;
   int ring_pos_ = 0;
+  std::vector<double> joint_damping_;  // each actuator's joint's own damping (StepPd)
 };
 
 }  // namespace wbmppi

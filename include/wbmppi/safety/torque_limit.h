@@ -22,7 +22,8 @@ class TorqueLimit {
   /// One limit per joint (1 .. kMaxJoints, actuator order). Throws ConfigError for a
   /// non-positive torque limit or a bad count.
   TorqueLimit(const std::vector<double>& tau_max, double power_max_w);
-  /// Torque limits from the model's actuator force ranges, scaled by `fraction` (0, 1].
+  /// Joint torque limits from the model's actuator force ranges times their gears, scaled by
+  /// `fraction` (0, 1].
   static TorqueLimit FromModel(const mjModel* m, double fraction, double power_max_w);
 
   /// Limits in place; returns the number of joints limited.
