@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A screenshot of RViz (rviz/wbmppi.rviz) watching the Go1 walk over ROS 1: a ROS master, the
+# A screenshot of RViz (rviz/wbmppi.rviz) watching the Go1 walk over ROS 1: roscore, the
 # controller and the simulated robot in a private network namespace, RViz under Xvfb.
 #   bash scripts/rviz_screenshot.sh OUT.png [CONFIG] [SECONDS_INTO_THE_RUN]
 # Needs root (the namespace), ROS 1, rviz, xvfb and ffmpeg (scripts/setup.sh installs them).
@@ -18,7 +18,7 @@ export ROS_MASTER_URI=http://127.0.0.1:11311 ROS_IP=127.0.0.1 ROS_HOME=$work/ros
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT
-rosmaster --core -p 11311 > "$work/master.log" 2>&1 & pids+=($!)
+roscore -p 11311 > "$work/roscore.log" 2>&1 & pids+=($!)
 for _ in $(seq 50); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
 Xvfb :77 -screen 0 1180x760x24 > "$work/xvfb.log" 2>&1 & pids+=($!)
 sleep 1

@@ -49,7 +49,7 @@ target_include_directories(bridge_test PRIVATE ${CMAKE_BINARY_DIR})  # ros2_msgs
 add_dependencies(bridge_test wbmppi_cli)
 wbmppi_add_test(ros1_transport_test LABELS unit SOURCES ros1_transport_test.cc test_models.cc
                 LIBS wbmppi_bridge)
-# The ROS 1 transport's two nodes with a ROS master the test starts (private netns); rostopic reads
+# The ROS 1 transport's two nodes with a roscore the test starts (private netns); rostopic reads
 # and writes beside them.
 wbmppi_add_test(ros1_bridge_test LABELS integration SOURCES ros1_bridge_test.cc
                 LIBS nlohmann_json::nlohmann_json PROPS RUN_SERIAL TRUE TIMEOUT 200)

@@ -1,5 +1,5 @@
-// The controller and the simulated robot as two ROS 1 nodes (bridge.transport: ros1), with a ROS
-// master that each test starts for itself inside its own network namespace: nothing reaches the
+// The controller and the simulated robot as two ROS 1 nodes (bridge.transport: ros1), with a
+// roscore that each test starts for itself inside its own network namespace: nothing reaches the
 // host's interfaces. ROS's own command-line tools (rostopic, Python: a client independent of
 // wbmppi's roscpp code) publish goals and read what the controller publishes. Skipped where
 // network namespaces cannot be created or ROS 1 is not installed.
@@ -24,7 +24,7 @@ constexpr char kMaster[] = "http://127.0.0.1:11311";
 class Ros1BridgeTest : public PairTest {
  protected:
   void SetUp() override {
-    if (!fs::exists("/usr/bin/rosmaster") || !fs::exists("/usr/bin/rostopic"))
+    if (!fs::exists("/usr/bin/roscore") || !fs::exists("/usr/bin/rostopic"))
       GTEST_SKIP() << "ROS 1 is not installed (scripts/setup.sh installs ros-core-dev)";
     EnterPrivateNetwork();
     if (IsSkipped() || HasFatalFailure()) return;
@@ -36,16 +36,16 @@ class Ros1BridgeTest : public PairTest {
     setenv("PYTHONPATH", (fs::path(WBMPPI_CLI).parent_path() / "ros1py").c_str(), 1);
     setenv("ROS_PACKAGE_PATH", (std::string(WBMPPI_SOURCE_DIR) + "/ros:/usr/share").c_str(), 1);
     fs::create_directories(out_ / "ros");
-    master_ = Spawn({"/usr/bin/rosmaster", "--core", "-p", "11311"}, out_ / "master.log");
+    master_ = Spawn({"/usr/bin/roscore", "-p", "11311"}, out_ / "roscore.log");
     // Up once rostopic can ask it for its topics.
     for (int i = 0; i < 100 && !MasterUp(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ASSERT_TRUE(MasterUp()) << "rosmaster did not start (" << (out_ / "master.log") << ")";
+    ASSERT_TRUE(MasterUp()) << "roscore did not start (" << (out_ / "roscore.log") << ")";
   }
   void TearDown() override {
     if (master_ > 0) {
-      kill(master_, SIGTERM);
-      Wait(master_, 10);
+      kill(master_, SIGINT);  // roscore shuts its master and rosout down on SIGINT
+      if (Wait(master_, 15) == -1000) ADD_FAILURE() << "roscore did not stop on SIGINT";
     }
   }
 

@@ -277,10 +277,7 @@ class DdsRobotTransport final : public RobotTransport {
       imu.gyroscope[k] = static_cast<float>(s.gyro[k]);
       imu.accelerometer[k] = static_cast<float>(s.accel[k]);
     }
-    const double w = imu_quat[0], x = imu_quat[1], y = imu_quat[2], z = imu_quat[3];
-    imu.rpy[0] = static_cast<float>(std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)));
-    imu.rpy[1] = static_cast<float>(std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0)));
-    imu.rpy[2] = static_cast<float>(std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)));
+    RollPitchYaw(imu_quat, imu.rpy);
     SetContacts(s, &state_);
   }
 

@@ -121,6 +121,15 @@ PdCommand FromMessage(const pd_tau_targets_lcmt& m) {
   return c;
 }
 
+void RollPitchYaw(const double* quat, float rpy[3]) {
+  double roll = 0, pitch = 0;
+  RollPitch(quat, &roll, &pitch);
+  const double w = quat[0], x = quat[1], y = quat[2], z = quat[3];
+  rpy[0] = static_cast<float>(roll);
+  rpy[1] = static_cast<float>(pitch);
+  rpy[2] = static_cast<float>(std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)));
+}
+
 void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_quat,
                 std::int64_t id, leg_control_data_lcmt* leg, state_estimator_lcmt* imu,
                 mocap_pose_lcmt* mocap) {
@@ -135,12 +144,7 @@ void ToMessages(const SensorSample& s, const double* tau_est, const double* imu_
   leg->id = id;
   *imu = state_estimator_lcmt{};
   for (int i = 0; i < 4; ++i) imu->quat[i] = static_cast<float>(imu_quat[i]);
-  double roll = 0, pitch = 0;
-  RollPitch(imu_quat, &roll, &pitch);
-  const double w = imu_quat[0], x = imu_quat[1], y = imu_quat[2], z = imu_quat[3];
-  imu->rpy[0] = static_cast<float>(roll);
-  imu->rpy[1] = static_cast<float>(pitch);
-  imu->rpy[2] = static_cast<float>(std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)));
+  RollPitchYaw(imu_quat, imu->rpy);
   for (int i = 0; i < 3; ++i) {
     imu->omegaBody[i] = static_cast<float>(s.gyro[i]);
     imu->aBody[i] = static_cast<float>(s.accel[i]);

@@ -54,6 +54,9 @@ bool UnitQuat(const T* q, double tolerance) {
   return std::abs(std::sqrt(n2) - 1.0) <= tolerance;
 }
 
+/// Roll, pitch and yaw [rad] of an attitude (w x y z), as the robots' IMU messages carry them.
+void RollPitchYaw(const double* quat, float rpy[3]);
+
 struct MessageLimits {
   std::array<double, kMessageJoints> q_lo{}, q_hi{};  ///< joint range +- tolerance [rad]
   double qd_max = 60;                                 ///< |joint velocity| [rad/s]
