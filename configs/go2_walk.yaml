@@ -31,7 +31,7 @@ task:
     duty: 0.7
     swing_height: 0.10
   costs:
-    - {residual: base_position, norm: l1, weight: 1, scale: [300, 300, 500]}
+    - {residual: base_position, norm: l1, weight: 1, scale: [600, 600, 500]}   # the Go1's 300: the heavier Go2 slid back 0.125 m in the final stand (seed 10)
     - {residual: orientation, norm: quadratic, weight: 2.0e+5}
     - {residual: joint_position, norm: quadratic, weight: 750}
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
