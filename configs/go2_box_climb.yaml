@@ -33,9 +33,12 @@ task:
     terrain_lookahead: 0.3  # probe 0.3 m ahead so a leg approaching the box already reaches up
     level_feet: true        # legs along gravity while the trunk pitches up onto the box
   costs:
-    - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 1000]}
-    - {residual: orientation, norm: quadratic, weight: 5.0e+4}  # a quarter of the walk's: the trunk may pitch while the legs step up
-    - {residual: joint_position, norm: quadratic, weight: 300}  # looser gait tracking: legs must fold onto the box
+    # The Go1's climb left the heavier Go2 with its front legs on the box and the hind legs below (5/10,
+    # seeds 1-10); a stronger pull up (z 2000, was 1000), half the orientation weight (2.5e4) and half
+    # the gait tracking (150) bring the hind legs up: 10/10, median time to goal 6.4 s (docs/ROBOTS.md).
+    - {residual: base_position, norm: l1, weight: 1, scale: [600, 300, 2000]}
+    - {residual: orientation, norm: quadratic, weight: 2.5e+4}  # an eighth of the walk's: the trunk may pitch while the legs step up
+    - {residual: joint_position, norm: quadratic, weight: 150}  # looser gait tracking: legs must fold onto the box
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: forward_velocity, norm: quadratic, weight: 1}
     - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}

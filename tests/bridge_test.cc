@@ -284,8 +284,8 @@ TEST_F(BridgeTest, OverDdsTheGo2PushesTheBoxToItsTarget) {
 }
 
 TEST_F(BridgeTest, OverDdsTheGo1ClimbsTheBox) {
-  // The Go1's climb (the Go2's climbs only 5 of 10 seeds: docs/ROBOTS.md) over unitree_go's
-  // topics: any 12-joint robot maps onto the Go2's motor slots.
+  // The Go1's climb over unitree_go's topics (the Go2's climb succeeds in 19 of seeds 1-20 but
+  // falls with the default seed 42: docs/ROBOTS.md): any 12-joint robot maps onto the Go2's slots.
   const Result r =
       RunPair("box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
   ExpectCleanGoalOverDds(r);
