@@ -168,7 +168,7 @@ wbmppi_module(bridge
   SOURCES src/bridge/messages.cc src/bridge/lcm_transport.cc src/bridge/controller_node.cc
           src/bridge/sim_robot_node.cc src/bridge/dds_endpoints.cc src/bridge/dds_transport.cc
           src/bridge/ros2_control_transport.cc src/bridge/joint_bounds.cc
-          src/bridge/unitree_messages.cc ${WBMPPI_ROS1_SOURCES}
+          src/bridge/unitree_messages.cc src/bridge/status_fields.cc ${WBMPPI_ROS1_SOURCES}
   DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes ${WBMPPI_ROS1_LIBS})
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)

@@ -64,16 +64,30 @@ inline json Read(const fs::path& p) {
 }
 
 // The root's x, y in the last row of a run's log.csv (columns 6 and 7), or nothing.
-inline std::vector<double> FinalRootXY(const fs::path& log_csv) {
+// The first `n` cells of a log.csv's last row (empty if it has fewer): time, phase, goal x y z,
+// then the root's qpos x y z ...
+inline std::vector<double> LastLogRow(const fs::path& log_csv, size_t n) {
   std::ifstream log(log_csv);
   std::string line, last;
   while (std::getline(log, line)) last = line;
   std::vector<double> v;
   std::stringstream row(last);
-  for (std::string cell; std::getline(row, cell, ',') && v.size() < 7;)
+  for (std::string cell; std::getline(row, cell, ',') && v.size() < n;)
     v.push_back(std::stod(cell));
-  if (v.size() < 7) return {};
+  if (v.size() < n) return {};
+  return v;
+}
+
+// Where the robot ended (root x, y [m]) and the goal the log shows then (x, y [m]).
+inline std::vector<double> FinalRootXY(const fs::path& log_csv) {
+  const std::vector<double> v = LastLogRow(log_csv, 7);
+  if (v.empty()) return {};
   return {v[5], v[6]};
+}
+inline std::vector<double> FinalGoalXY(const fs::path& log_csv) {
+  const std::vector<double> v = LastLogRow(log_csv, 4);
+  if (v.empty()) return {};
+  return {v[2], v[3]};
 }
 
 struct Result {

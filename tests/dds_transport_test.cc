@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ros2_msgs.h"
+#include "status_fields.h"
 #include "test_models.h"
 #include "unitree_go.h"
 #include "unitree_hg.h"
@@ -322,6 +323,8 @@ TEST_F(DdsTransportTest, StatesAndTargetsCrossWithTheirValuesAndStamps) {
   st.rejected = 7;
   st.phase = 2;
   st.timestamp_us = 5000000;
+  st.has_goal = true;
+  st.final_goal = {0.5, -1.25};
   ASSERT_TRUE(Until(
       [&] {
         controller->SendStatus(st);
@@ -335,6 +338,35 @@ TEST_F(DdsTransportTest, StatesAndTargetsCrossWithTheirValuesAndStamps) {
   EXPECT_EQ(rs.status.back().rejected, 7);
   EXPECT_EQ(rs.status.back().phase, 2);
   EXPECT_EQ(rs.status.back().timestamp_us, 5000000);
+  EXPECT_TRUE(rs.status.back().has_goal);
+  EXPECT_DOUBLE_EQ(rs.status.back().final_goal[0], 0.5);
+  EXPECT_DOUBLE_EQ(rs.status.back().final_goal[1], -1.25);
+}
+
+TEST(StatusFields, TheGoalIsReadOnlyWhenBothCoordinatesAreFiniteNumbers) {
+  ControllerStatus st;
+  st.phase = 3;
+  st.has_goal = true;
+  st.final_goal = {2.0, 0.125};
+  ControllerStatus back;
+  StatusFieldReader reader(&back);
+  for (const auto& [key, value] : StatusFields(st)) reader.Field(key, value.c_str());
+  reader.Finish();
+  EXPECT_EQ(back.phase, 3);
+  EXPECT_TRUE(back.has_goal);
+  EXPECT_DOUBLE_EQ(back.final_goal[0], 2.0);
+  EXPECT_DOUBLE_EQ(back.final_goal[1], 0.125);
+  // Without a goal the fields are not sent.
+  st.has_goal = false;
+  for (const auto& [key, value] : StatusFields(st)) EXPECT_EQ(key.find("goal"), std::string::npos);
+  // One coordinate missing, not a number, or not finite: no goal.
+  for (const char* y : {"", "0.5m", "nan", "inf"}) {
+    StatusFieldReader r(&back);
+    r.Field("final_goal_x", "1.0");
+    if (*y) r.Field("final_goal_y", y);
+    r.Finish();
+    EXPECT_FALSE(back.has_goal) << "y = '" << y << "'";
+  }
 }
 
 TEST_F(DdsTransportTest, AnIndependentReaderOfTheIdlDecodesTheCommandAsTheRobotExpects) {

@@ -186,6 +186,14 @@ TEST_F(Ros1BridgeTest, AGoalFromRvizsNavGoalMovesTheWalk) {
   ASSERT_EQ(xy.size(), 2u);
   EXPECT_NEAR(xy[0], 0.5, 0.15);
   EXPECT_NEAR(xy[1], 0.5, 0.15);
+  // The robot's log and score follow the moved goal, which /wbmppi/status carries.
+  const std::vector<double> goal = FinalGoalXY(out_ / "robot" / "log.csv");
+  ASSERT_EQ(goal.size(), 2u);
+  EXPECT_NEAR(goal[0], 0.5, 1e-6);
+  EXPECT_NEAR(goal[1], 0.5, 1e-6);
+  EXPECT_NEAR(r.summary["final_position_error_m"].get<double>(),
+              std::hypot(xy[0] - 0.5, xy[1] - 0.5), 0.01);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
 }
 
 TEST_F(Ros1BridgeTest, TwentyPercentOfStatesDroppedStillReachesTheGoal) {

@@ -281,6 +281,8 @@ struct ControllerNode::Impl final : ControllerEvents {
     s.phase = phase;
     s.phases_completed = completed;
     s.last_error = report.last_error;
+    s.has_goal = have_goal;
+    s.final_goal = final_goal;
     transport->SendStatus(s);
   }
 
@@ -314,10 +316,13 @@ struct ControllerNode::Impl final : ControllerEvents {
       case SafetyMode::kRunning: {
         if (!bc.lock_step) planner->plans().Fetch();
         const PlanSample& p = bc.lock_step ? *inline_plan : planner->plans().front();
-        const bool phase_changed = p.phase != phase || p.completed != completed;
+        const bool changed = p.phase != phase || p.completed != completed || !have_goal ||
+                             p.final_goal != final_goal;
         phase = p.phase;
         completed = p.completed;
-        if (phase_changed) PublishStatus(now);  // the robot logs the phase before these targets
+        final_goal = p.final_goal;
+        have_goal = true;
+        if (changed) PublishStatus(now);  // the robot logs the phase and goal before these targets
         if (p.epoch == epoch) SendPlan(p);
         PdCommand c;
         const double lead = config.planner.compensation.command_lead_s();
@@ -455,6 +460,8 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::array<double, kMaxJoints> kp{}, kd{};  // sent with the targets (BridgeGains)
   std::unique_ptr<PlannerThread> planner;
   int phase = 0, completed = 0;  // of the newest plan
+  bool have_goal = false;        // final_goal: of the newest plan (once there is one)
+  std::array<double, 2> final_goal{};
   // bridge.lock_step: the planner inline.
   StateSample inline_state;
   std::unique_ptr<PlanSample> inline_plan;

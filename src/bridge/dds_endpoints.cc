@@ -7,7 +7,9 @@
 #include <mutex>
 #include <thread>
 #include <utility>
+#include <vector>
 
+#include "status_fields.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 
@@ -132,30 +134,19 @@ const char* CheckPose(const geometry_msgs_msg_dds__PoseStamped_& m, const Messag
 }
 
 void WriteStatus(dds_entity_t writer, const ControllerStatus& s) {
-  // Not the hot path (status_rate_hz, and on a mode change): plain strings.
-  const std::string mode = std::to_string(s.mode), rate = std::to_string(s.planning_rate_hz),
-                    iterations = std::to_string(s.iterations),
-                    overruns = std::to_string(s.overruns), rejected = std::to_string(s.rejected),
-                    phase = std::to_string(s.phase), completed = std::to_string(s.phases_completed),
-                    stamp = std::to_string(s.timestamp_us);
-  std::string reason = s.reason, error = s.last_error;
-  char k_mode[] = "mode", k_rate[] = "planning_rate_hz", k_it[] = "iterations",
-       k_over[] = "overruns", k_rej[] = "rejected", k_phase[] = "phase",
-       k_done[] = "phases_completed", k_err[] = "last_error", k_stamp[] = "timestamp_us";
-  diagnostic_msgs_msg_dds__KeyValue_ kv[] = {
-      {k_mode, const_cast<char*>(mode.c_str())},      {k_rate, const_cast<char*>(rate.c_str())},
-      {k_it, const_cast<char*>(iterations.c_str())},  {k_over, const_cast<char*>(overruns.c_str())},
-      {k_rej, const_cast<char*>(rejected.c_str())},   {k_phase, const_cast<char*>(phase.c_str())},
-      {k_done, const_cast<char*>(completed.c_str())}, {k_err, error.data()},
-      {k_stamp, const_cast<char*>(stamp.c_str())}};
+  // Not the hot path (status_rate_hz, and on a change): plain strings.
+  auto fields = StatusFields(s);
+  std::vector<diagnostic_msgs_msg_dds__KeyValue_> kv;
+  for (auto& [key, value] : fields) kv.push_back({key.data(), value.data()});
+  std::string reason = s.reason;
   char name[] = "wbmppi/controller", hw[] = "wbmppi", frame[] = "";
   diagnostic_msgs_msg_dds__DiagnosticStatus_ status{};
   status.level = s.mode == 0 ? 0 : (s.mode == 1 ? 1 : 2);  // running OK, damping WARN, else ERROR
   status.name = name;
   status.message = reason.data();
   status.hardware_id = hw;
-  status.values._maximum = status.values._length = sizeof(kv) / sizeof(kv[0]);
-  status.values._buffer = kv;
+  status.values._maximum = status.values._length = static_cast<std::uint32_t>(kv.size());
+  status.values._buffer = kv.data();
   status.values._release = false;
   diagnostic_msgs_msg_dds__DiagnosticArray_ array{};
   array.header.stamp = TimeOf(s.timestamp_us);
@@ -167,23 +158,14 @@ void WriteStatus(dds_entity_t writer, const ControllerStatus& s) {
 }
 
 bool ReadStatus(const diagnostic_msgs_msg_dds__DiagnosticArray_& m, ControllerStatus* s) {
-  *s = ControllerStatus();
+  StatusFieldReader reader(s);
   if (m.status._length < 1) return false;
   const auto& st = m.status._buffer[0];
   s->reason = st.message ? st.message : "";
-  for (std::uint32_t k = 0; k < st.values._length; ++k) {
-    const std::string key = st.values._buffer[k].key ? st.values._buffer[k].key : "";
-    const char* v = st.values._buffer[k].value ? st.values._buffer[k].value : "";
-    if (key == "mode") s->mode = std::atoi(v);
-    if (key == "planning_rate_hz") s->planning_rate_hz = std::atof(v);
-    if (key == "iterations") s->iterations = std::atoll(v);
-    if (key == "overruns") s->overruns = std::atoll(v);
-    if (key == "rejected") s->rejected = std::atoll(v);
-    if (key == "phase") s->phase = std::atoi(v);
-    if (key == "phases_completed") s->phases_completed = std::atoi(v);
-    if (key == "last_error") s->last_error = v;
-    if (key == "timestamp_us") s->timestamp_us = std::atoll(v);
-  }
+  for (std::uint32_t k = 0; k < st.values._length; ++k)
+    reader.Field(st.values._buffer[k].key ? st.values._buffer[k].key : "",
+                 st.values._buffer[k].value ? st.values._buffer[k].value : "");
+  reader.Finish();
   return true;
 }
 

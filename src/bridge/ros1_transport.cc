@@ -24,6 +24,7 @@
 
 #include "joint_bounds.h"
 #include "ros1_node.h"
+#include "status_fields.h"
 #include "wbmppi/bridge/messages.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
@@ -112,42 +113,23 @@ diagnostic_msgs::DiagnosticArray StatusMessage(const ControllerStatus& s) {
   st.name = "wbmppi/controller";
   st.message = s.reason;
   st.hardware_id = "wbmppi";
-  auto kv = [&](const char* key, const std::string& value) {
+  for (const auto& [key, value] : StatusFields(s)) {
     diagnostic_msgs::KeyValue k;
     k.key = key;
     k.value = value;
     st.values.push_back(k);
-  };
-  kv("mode", std::to_string(s.mode));
-  kv("planning_rate_hz", std::to_string(s.planning_rate_hz));
-  kv("iterations", std::to_string(s.iterations));
-  kv("overruns", std::to_string(s.overruns));
-  kv("rejected", std::to_string(s.rejected));
-  kv("phase", std::to_string(s.phase));
-  kv("phases_completed", std::to_string(s.phases_completed));
-  kv("last_error", s.last_error);
-  kv("timestamp_us", std::to_string(s.timestamp_us));
+  }
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
   a.status.push_back(st);
   return a;
 }
 bool ReadStatus(const diagnostic_msgs::DiagnosticArray& m, ControllerStatus* s) {
-  *s = ControllerStatus();
+  StatusFieldReader reader(s);
   if (m.status.empty()) return false;
   s->reason = m.status[0].message;
-  for (const auto& k : m.status[0].values) {
-    const char* v = k.value.c_str();
-    if (k.key == "mode") s->mode = std::atoi(v);
-    if (k.key == "planning_rate_hz") s->planning_rate_hz = std::atof(v);
-    if (k.key == "iterations") s->iterations = std::atoll(v);
-    if (k.key == "overruns") s->overruns = std::atoll(v);
-    if (k.key == "rejected") s->rejected = std::atoll(v);
-    if (k.key == "phase") s->phase = std::atoi(v);
-    if (k.key == "phases_completed") s->phases_completed = std::atoi(v);
-    if (k.key == "last_error") s->last_error = k.value;
-    if (k.key == "timestamp_us") s->timestamp_us = std::atoll(v);
-  }
+  for (const auto& k : m.status[0].values) reader.Field(k.key, k.value.c_str());
+  reader.Finish();
   return true;
 }
 

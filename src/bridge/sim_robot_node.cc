@@ -18,6 +18,7 @@
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/torque_limit.h"
 #include "wbmppi/safety/watchdog.h"
+#include "wbmppi/task/goal_sequence.h"
 
 namespace wbmppi {
 
@@ -98,6 +99,16 @@ struct SimRobotNode::Impl final : RobotEvents {
   void OnStatus(const ControllerStatus& status) override {
     phase = std::max(0, status.phase);
     completed = std::max(0, status.phases_completed);
+    // A navigation goal moved the controller's goals: move this side's copy as GoalSequence::
+    // Navigate does (every fixed-target phase from the current one on), for the log and scoring.
+    if (status.has_goal && status.final_goal != final_goal) {
+      final_goal = status.final_goal;
+      for (size_t i = std::min<size_t>(phase, goals.size()); i < goals.size(); ++i)
+        if (goals[i].target == GoalTarget::kFixed) {
+          goals[i].position[0] = final_goal[0];
+          goals[i].position[1] = final_goal[1];
+        }
+    }
   }
 
   void Drain() { transport->Poll(0, *this); }
@@ -200,7 +211,9 @@ struct SimRobotNode::Impl final : RobotEvents {
                  RobotReport* out) {
     report = out;
     const RunSettings& rs = config.run;
-    RunMonitor monitor(config.run, TaskScoring(config), config.planner.seed, plant);
+    const ScoringTargets scoring = TaskScoring(config);
+    final_goal = scoring.final_goal;
+    RunMonitor monitor(config.run, scoring, config.planner.seed, plant);
     RunSummary& s = monitor.summary();
     const mjData* d = plant.data();
     const double dt = plant.timestep();
@@ -274,7 +287,6 @@ struct SimRobotNode::Impl final : RobotEvents {
       if (d->time >= next_log - 1e-9) {
         next_log += period;
         if (log) {
-          const auto& goals = config.task.goals;
           const std::vector<double>& goal =
               goals[std::min<size_t>(phase, goals.size() - 1)].position;
           LogRow row;
@@ -286,6 +298,7 @@ struct SimRobotNode::Impl final : RobotEvents {
           row.ctrl = c.q_des.data();
           log->Write(row);
         }
+        monitor.set_final_goal(final_goal);
         const bool fell = monitor.Update(plant, phase, completed);
         if (progress)
           progress(Progress{d->time, phase, static_cast<int>(config.task.goals.size()),
@@ -324,6 +337,9 @@ struct SimRobotNode::Impl final : RobotEvents {
   double last_target_time = 0;
   double last_check_wall = 0;  // the watchdog's previous check (Wall())
   int phase = 0, completed = 0;
+  // The task's goals and the final goal it is scored at, as the controller's status reports them.
+  std::vector<GoalPhase> goals = config.task.goals;
+  std::array<double, 2> final_goal{};
   long corrupt_count = 0;
   bool mocap_corruption_pending = false;
   RobotReport* report = nullptr;

@@ -11,6 +11,7 @@ void PlanStep(TaskProgram& task, Planner& planner, const double* qpos, const dou
   out->phase = task.goals().index();
   out->completed = task.goals().completed();
   out->goal = task.Goal(qpos);
+  out->final_goal = task.scoring().final_goal;
   out->cost_nominal = planner.nominal_cost();
   out->cost_best = planner.best_cost();
   const RootPaths paths = planner.root_paths();

@@ -7,6 +7,7 @@
 /// and ROS 2, dds_transport.h) and ROS 1 (ros1_transport.h) implement it, and
 /// `MakeControllerTransport` / `MakeRobotTransport` build the one `bridge.transport` names.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -54,6 +55,11 @@ struct ControllerStatus {
   std::int64_t iterations = 0, overruns = 0, rejected = 0;
   int phase = 0, phases_completed = 0;
   std::string last_error;
+  /// The last phase's goal (x, y) [m] the controller plans for: the config's until a navigation
+  /// goal (/goal_pose, /move_base_simple/goal) moves it. has_goal false when the message carries
+  /// none (LCM's controller_status_lcmt: no goal input, so the config's).
+  bool has_goal = false;
+  std::array<double, 2> final_goal{};
 };
 
 /// What a controller transport delivers, on the thread that calls Poll(). Each part fills only

@@ -36,9 +36,10 @@ struct PlanSample {
   /// Time [s] of the state it was planned from (before any prediction ahead; the initial plan:
   /// the run's start).
   double state_time = 0;
-  int phase = 0;      ///< active goal phase
-  int completed = 0;  ///< goal phases completed
-  std::array<double, 3> goal{};
+  int phase = 0;                       ///< active goal phase
+  int completed = 0;                   ///< goal phases completed
+  std::array<double, 3> goal{};        ///< the active phase's goal [m] (task.Goal)
+  std::array<double, 2> final_goal{};  ///< the last phase's goal, horizontal [m] (task.scoring())
   double cost_nominal = 0, cost_best = 0;
   double planning_ms = 0;  ///< duration of Iterate() [ms] (wall clock)
   /// The iteration's root paths when the planner records them (Planner::RecordRootPaths);
