@@ -101,7 +101,7 @@ int BenchCommand(const BenchOptions& o) {
   }
   if (!o.json) PrintHeader();
   for (const MppiConfig& c : grid) {
-    WalkTask task(model.get(), task_config, c.horizon);
+    WalkTask task(model.get(), task_config, c.horizon, config.robot, config.model.keyframe);
     const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations, 5, robust_ptrs);
     if (o.json) {
       std::printf("%s\n", ToJson(r).c_str());
