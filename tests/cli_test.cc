@@ -67,9 +67,8 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   EXPECT_EQ(every.code, 2) << every.output;
   EXPECT_NE(every.output.find("--every"), std::string::npos) << every.output;
   // bench builds its task as run does: the humanoid's keyframe is 'stand', not the Go1's 'home'.
-  const Result humanoid =
-      RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
-             "/configs/humanoid_stand_pd.yaml --iterations 2 --json");
+  const Result humanoid = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
+                                 "/configs/humanoid_stand_pd.yaml --iterations 2 --json");
   EXPECT_EQ(humanoid.code, 0) << humanoid.output;
   EXPECT_NE(humanoid.output.find("\"samples\":30"), std::string::npos) << humanoid.output;
   // Bridge gains: none (the model's), one, or one per actuator; anything else names the config.

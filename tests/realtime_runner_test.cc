@@ -121,6 +121,23 @@ TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyOnTheWallClock) {
   EXPECT_LE(s.realtime->realtime_factor, 1.01);
 }
 
+TEST(RealtimeRunnerTest, AnIterationLongerThanTwoPeriodsLeavesTheControlStepsOnStalePlans) {
+  // Each iteration waits 30 ms (3 periods at 100 Hz) before it plans: from the second control
+  // step on (age 20 ms > 1.5 periods), every step runs on a plan from a state at least 20 ms old,
+  // however fast or busy the machine (a busy one is only later). The first step's plan is 10 ms
+  // old: 98 of 99 steps.
+  RunConfig config = LoadRunConfig(kWalk, {"run.duration_s=1.0", "planner.threads=1",
+                                           "run.realtime=true", "run.stop_on_fall=false"});
+  ClosedLoop loop(config, LoopSettings{LoopClock::kWallClock});
+  loop.planner_thread()->set_between_iterations(
+      [] { std::this_thread::sleep_for(std::chrono::milliseconds(30)); });
+  const RunSummary s = loop.Run();
+  ASSERT_TRUE(s.realtime.has_value());
+  EXPECT_EQ(s.realtime->control_steps, 99);  // 1 s at 100 Hz, after the first
+  EXPECT_GE(s.realtime->stale_plan_steps, 98);
+  EXPECT_EQ(loop.stale_steps(), s.realtime->stale_plan_steps);
+}
+
 TEST(RealtimeRunnerTest, EstimatorInTheLoopPlansFromTheEstimate) {
   RunConfig config = LoadRunConfig(kWalk, {"run.duration_s=1.0", "planner.threads=1",
                                            "run.realtime=true", "estimator.enabled=true"});

@@ -47,6 +47,9 @@ std::string ToJson(const RunSummary& s) {
     j["latency_ms_p50"] = s.realtime->latency_ms_p50;
     j["latency_ms_p99"] = s.realtime->latency_ms_p99;
     j["overruns"] = s.realtime->overruns;
+    j["control_steps"] = s.realtime->control_steps;
+    j["stale_plan_steps"] = s.realtime->stale_plan_steps;
+    j["stale_plan_fraction"] = s.realtime->stale_plan_fraction();
     j["realtime_factor"] = s.realtime->realtime_factor;
   }
   return j.dump(2) + "\n";
@@ -91,9 +94,12 @@ std::string ToText(const RunSummary& s) {
   if (s.realtime) {
     std::snprintf(buf, sizeof(buf),
                   "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "
-                  "realtime factor %.3f\n",
+                  "realtime factor %.3f\n  stale plans: %.1f %% of control steps (%ld / %ld) ran "
+                  "on a plan from a state over 1.5 periods old\n",
                   s.realtime->achieved_rate_hz, s.realtime->latency_ms_p50,
-                  s.realtime->latency_ms_p99, s.realtime->overruns, s.realtime->realtime_factor);
+                  s.realtime->latency_ms_p99, s.realtime->overruns, s.realtime->realtime_factor,
+                  100.0 * s.realtime->stale_plan_fraction(), s.realtime->stale_plan_steps,
+                  s.realtime->control_steps);
     text += buf;
   }
   return text;

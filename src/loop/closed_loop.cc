@@ -117,6 +117,10 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
                             current->planning_ms});
       }
       if (t_start + tick * period >= t_end - 1e-9) break;
+      if (thread && tick > 0) {
+        ++control_steps_;
+        if (d->time - current->state_time > kStalePeriods * period) ++stale_steps_;
+      }
       // Lock step stops at a tick: every logged row is followed by its period and its score.
       if (!thread && stopped()) break;
       if (!thread) {
@@ -175,6 +179,8 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   rt.latency_ms_p50 = Percentile(thread->latency_ms(), 0.5);
   rt.latency_ms_p99 = Percentile(thread->latency_ms(), 0.99);
   rt.overruns = thread->overruns();
+  rt.control_steps = control_steps_;
+  rt.stale_plan_steps = stale_steps_;
   rt.realtime_factor = wall > 0 ? (d->time - t_start) / wall : 0;
   out.realtime = rt;
   if (estimation_) out.estimation = estimation_->Stats();

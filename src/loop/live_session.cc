@@ -287,6 +287,10 @@ void LiveSession::AfterStep(const mjData* d, const PlanSample& p) {
   if (++steps_ % snapshot_every_ != 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
   snapshot_.time = d->time;
+  snapshot_.stale_plan_fraction =
+      loop_.control_steps() > 0
+          ? static_cast<double>(loop_.stale_steps()) / static_cast<double>(loop_.control_steps())
+          : 0.0;
   snapshot_.plan_knots = p.plan.knots();
   snapshot_.plan_span_s = p.plan.basis().times().back();
   std::copy(d->qpos, d->qpos + snapshot_.qpos.size(), snapshot_.qpos.begin());

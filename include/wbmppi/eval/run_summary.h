@@ -13,7 +13,14 @@ struct RealtimeStats {
   double achieved_rate_hz = 0;  ///< planning iterations per wall-clock second
   double latency_ms_p50 = 0;    ///< state time -> plan available, median [ms]
   double latency_ms_p99 = 0;
-  long overruns = 0;           ///< iterations longer than 1/rate_hz
+  long overruns = 0;       ///< iterations longer than 1/rate_hz
+  long control_steps = 0;  ///< control steps after the first
+  /// Of those, the steps that ran on a plan from a state more than 1.5 periods old (the
+  /// iteration due to replace it had not finished): how often the loop fell behind.
+  long stale_plan_steps = 0;
+  double stale_plan_fraction() const {
+    return control_steps > 0 ? static_cast<double>(stale_plan_steps) / control_steps : 0.0;
+  }
   double realtime_factor = 0;  ///< plant time / wall time (1 = kept up)
 };
 

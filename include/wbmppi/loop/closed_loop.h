@@ -88,6 +88,12 @@ class ClosedLoop {
   const PlanningStack& stack() const { return stack_; }
   /// The planner's thread (wall clock; nullptr in lock step). Set its hook before Run().
   PlannerThread* planner_thread() { return planner_thread_.get(); }
+  /// Wall clock: control steps so far, and those that ran on a stale plan (one planned from a
+  /// state more than kStalePeriods periods old: the iteration due to replace it had not
+  /// finished). Read on the loop's thread (in its hooks). Lock step plans every step: 0.
+  static constexpr double kStalePeriods = 1.5;
+  long control_steps() const { return control_steps_; }
+  long stale_steps() const { return stale_steps_; }
 
  private:
   StateView Source();  // the estimate, or the plant's truth in the planner's layout
@@ -100,6 +106,7 @@ class ClosedLoop {
   std::unique_ptr<MappedState> seen_;           // the truth in the planner's layout
   WallClock clock_;
   std::unique_ptr<PlannerThread> planner_thread_;  // wall clock
+  long control_steps_ = 0, stale_steps_ = 0;
 };
 
 }  // namespace wbmppi

@@ -38,7 +38,9 @@ struct LiveSnapshot {
   std::vector<double> weights;     ///< cost term weights
   std::vector<std::string> terms;  ///< cost term residual names
   double planning_hz = 0;          ///< iterations per second over the last second
-  long iterations = 0;             ///< planner iterations since Start()
+  /// Control steps so far that ran on a stale plan (ClosedLoop::stale_steps), as a fraction.
+  double stale_plan_fraction = 0;
+  long iterations = 0;  ///< planner iterations since Start()
   double cost_nominal = 0;
   long commands_applied = 0;
   int plan_knots = 0;      ///< knots of the plan the plant runs
