@@ -49,6 +49,12 @@ task:
     - {position: [1.1, 0, 0.51], gait: stand, threshold: 0.2, dwell_s: 1.0}
     - {position: [2.3, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.1}           # off the far side
     - {position: [2.3, 0, 0.27], gait: stand, threshold: 0.2}
+estimator:
+  # Stepping onto the box's edge the stance feet slip and strike, so the leg-kinematics velocity is
+  # trusted less than on the flat (1 m/s std, the default 0.1): the EKF leans on the IMU and mocap.
+  # With the estimator in the loop (estimator.enabled=true, as over the bridge), seeds 1-10: 0.1 7/10,
+  # 0.3 8/10, 1.0 9/10; over DDS in lock step seeds 1, 2, 3 and 42 reach the goal (seed 2 fell at 0.1).
+  leg_velocity_noise: 1.0
 bridge:
   transport: dds   # Unitree's rt/lowstate and rt/lowcmd (bridge.dds.profile: unitree_go)
   safety:

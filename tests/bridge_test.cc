@@ -283,11 +283,11 @@ TEST_F(BridgeTest, OverDdsTheGo2PushesTheBoxToItsTarget) {
                                  Dds({"bridge.lock_step=true"})));
 }
 
-TEST_F(BridgeTest, OverDdsTheGo1ClimbsTheBox) {
-  // The Go1's climb over unitree_go's topics (the Go2's climb succeeds in 19 of seeds 1-20 but
-  // falls with the default seed 42: docs/ROBOTS.md): any 12-joint robot maps onto the Go2's slots.
-  const Result r =
-      RunPair("box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
+TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
+  // The Go2's own climb on its own topics, with the controller's EKF in the loop (the config trusts
+  // leg kinematics less while the feet strike the box's edge: docs/ROBOTS.md).
+  const Result r = RunPair("go2_box_climb.yaml", Dds({"bridge.lock_step=true"}),
+                           Dds({"bridge.lock_step=true"}));
   ExpectCleanGoalOverDds(r);
   EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
 }
