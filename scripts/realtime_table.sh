@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The real-time table of docs/PERFORMANCE.md: `wbmppi run C --realtime --seed S` for each config
+# and seed, then one row per config with the medians over its seeds.
+#
+#   bash scripts/realtime_table.sh [--seeds N] [--set key=value ...] CONFIG...
+#
+# Runs go to $WBMPPI_RT_DIR (default /tmp/wbmppi-realtime)/<config>/seed<S>/. Configs are run
+# seed by seed in turn (config A seed 1, config B seed 1, ...), so a change of the machine's speed
+# spreads over all of them. Columns: successes, median time to goal [s], achieved planning rate [Hz]
+# (median, range), overruns (% of iterations, median), stale plans (% of control steps that ran on a
+# plan from a state over 1.5 periods old, median), latency p50 / p99 [ms] (medians), planning mean [ms].
+# Pause other jobs first: the numbers are the machine's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=${WBMPPI_BIN:-build/wbmppi}
+OUT=${WBMPPI_RT_DIR:-/tmp/wbmppi-realtime}
+SEEDS=5
+SETS=()
+CONFIGS=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seeds) SEEDS=$2; shift 2 ;;
+    --set) SETS+=(--set "$2"); shift 2 ;;
+    *) CONFIGS+=("$1"); shift ;;
+  esac
+done
+[ ${#CONFIGS[@]} -gt 0 ] || { echo "usage: $0 [--seeds N] [--set k=v ...] CONFIG..." >&2; exit 2; }
+for s in $(seq 1 "$SEEDS"); do
+  for c in "${CONFIGS[@]}"; do
+    name=$(basename "$c" .yaml)
+    dir="$OUT/$name/seed$s"
+    rm -rf "$dir"
+    "$BIN" run "$c" --realtime --seed "$s" --quiet --out "$dir" ${SETS[@]+"${SETS[@]}"} > /dev/null 2>&1 ||
+      echo "note: $name seed $s exited $?" >&2
+  done
+done
+python3 - "$OUT" "$SEEDS" "${CONFIGS[@]}" <<'PY'
+import json, os, statistics, sys
+out, seeds, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+print("| config | successes | median time to goal [s] | achieved rate [Hz] (median, range) | "
+      "overruns (median) | stale plans (median) | latency p50 / p99 [ms] | planning mean [ms] |")
+print("|---|---|---|---|---|---|---|---|")
+med = statistics.median
+for c in configs:
+    name = os.path.splitext(os.path.basename(c))[0]
+    runs = []
+    for s in range(1, seeds + 1):
+        p = os.path.join(out, name, "seed%d" % s, "summary.json")
+        if os.path.exists(p):
+            runs.append(json.load(open(p)))
+    if not runs:
+        print("| %s | no summary | | | | | | |" % name)
+        continue
+    ok = [r for r in runs if r.get("success")]
+    ttg = [r["time_to_goal_s"] for r in ok if r.get("time_to_goal_s") is not None]
+    rate = [r["achieved_rate_hz"] for r in runs]
+    over = [100.0 * r["overruns"] / max(1, r["iterations"]) for r in runs]
+    stale = [100.0 * r.get("stale_plan_fraction", 0.0) for r in runs]
+    print("| %s | %d/%d | %s | %.1f (%.1f–%.1f) | %.1f %% | %.1f %% | %.1f / %.1f | %.2f |" % (
+        name, len(ok), len(runs), "%.2f" % med(ttg) if ttg else "—", med(rate), min(rate),
+        max(rate), med(over), med(stale), med([r["latency_ms_p50"] for r in runs]),
+        med([r["latency_ms_p99"] for r in runs]), med([r["planning_ms_mean"] for r in runs])))
+PY
