@@ -6,6 +6,9 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground
+  planner_solver:         # planner fidelity trade for real time (docs/PERFORMANCE.md): Newton 3 without joint dry
+    iterations: 3         # friction, 10/10 seeds at +1.5 % time to goal and +3.2 % closed-loop cost against the
+    frictionloss: false   # model file's Newton 4 (the plant keeps its 0.2 N m)
 planner:
   samples: 30
   horizon: 40

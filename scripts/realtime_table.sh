@@ -7,8 +7,8 @@
 # Runs go to $WBMPPI_RT_DIR (default /tmp/wbmppi-realtime)/<config>/seed<S>/. Configs are run
 # seed by seed in turn (config A seed 1, config B seed 1, ...), so a change of the machine's speed
 # spreads over all of them. Columns: successes, median time to goal [s], achieved planning rate [Hz]
-# (median, range), overruns (% of iterations, median), stale plans (% of control steps that ran on a
-# plan from a state over 1.5 periods old, median), latency p50 / p99 [ms] (medians), planning mean [ms].
+# (median, range), overruns (% of iterations, median), stale plans (% of control steps with no new
+# plan since the step before, median), latency p50 / p99 [ms] (medians), planning mean [ms].
 # Pause other jobs first: the numbers are the machine's.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -122,19 +122,22 @@ TEST(RealtimeRunnerTest, PlansAndStepsConcurrentlyOnTheWallClock) {
 }
 
 TEST(RealtimeRunnerTest, AnIterationLongerThanTwoPeriodsLeavesTheControlStepsOnStalePlans) {
-  // Each iteration waits 30 ms (3 periods at 100 Hz) before it plans: from the second control
-  // step on (age 20 ms > 1.5 periods), every step runs on a plan from a state at least 20 ms old,
-  // however fast or busy the machine (a busy one is only later). The first step's plan is 10 ms
-  // old: 98 of 99 steps.
+  // Each iteration waits 60 ms (6 periods at 100 Hz) before it plans. A step is fresh only if a
+  // plan arrived since the step before, and each plan makes at most one step fresh: at least
+  // control steps - iterations are stale. With the plant within a factor 2 of the wall clock
+  // (asserted), 1 s of plant time is at most 2 s of wall time, so at most 2 / 0.06 + 1 = 34
+  // plans: at least 65 of the 99 steps are stale, however busy the machine.
   RunConfig config = LoadRunConfig(kWalk, {"run.duration_s=1.0", "planner.threads=1",
                                            "run.realtime=true", "run.stop_on_fall=false"});
   ClosedLoop loop(config, LoopSettings{LoopClock::kWallClock});
   loop.planner_thread()->set_between_iterations(
-      [] { std::this_thread::sleep_for(std::chrono::milliseconds(30)); });
+      [] { std::this_thread::sleep_for(std::chrono::milliseconds(60)); });
   const RunSummary s = loop.Run();
   ASSERT_TRUE(s.realtime.has_value());
+  EXPECT_GT(s.realtime->realtime_factor, 0.5);
   EXPECT_EQ(s.realtime->control_steps, 99);  // 1 s at 100 Hz, after the first
-  EXPECT_GE(s.realtime->stale_plan_steps, 98);
+  EXPECT_GE(s.realtime->stale_plan_steps, s.realtime->control_steps - s.iterations);
+  EXPECT_GE(s.realtime->stale_plan_steps, 65);
   EXPECT_EQ(loop.stale_steps(), s.realtime->stale_plan_steps);
 }
 

@@ -92,14 +92,15 @@ std::string ToText(const RunSummary& s) {
     text += buf;
   }
   if (s.realtime) {
-    std::snprintf(buf, sizeof(buf),
-                  "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "
-                  "realtime factor %.3f\n  stale plans: %.1f %% of control steps (%ld / %ld) ran "
-                  "on a plan from a state over 1.5 periods old\n",
-                  s.realtime->achieved_rate_hz, s.realtime->latency_ms_p50,
-                  s.realtime->latency_ms_p99, s.realtime->overruns, s.realtime->realtime_factor,
-                  100.0 * s.realtime->stale_plan_fraction(), s.realtime->stale_plan_steps,
-                  s.realtime->control_steps);
+    std::snprintf(
+        buf, sizeof(buf),
+        "  real time: %.1f Hz achieved, latency %.1f ms p50 / %.1f ms p99, %ld overruns, "
+        "realtime factor %.3f\n  stale plans: %.1f %% of control steps (%ld / %ld) had no "
+        "new plan since the step before\n",
+        s.realtime->achieved_rate_hz, s.realtime->latency_ms_p50, s.realtime->latency_ms_p99,
+        s.realtime->overruns, s.realtime->realtime_factor,
+        100.0 * s.realtime->stale_plan_fraction(), s.realtime->stale_plan_steps,
+        s.realtime->control_steps);
     text += buf;
   }
   return text;

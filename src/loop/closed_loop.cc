@@ -96,6 +96,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   }
   const double t_end = t_start + duration;
   long tick = 0;
+  bool fresh = false;  // wall clock: a new plan has arrived since the last control step
   auto stopped = [&] {
     if (!stop || !stop->load()) return false;
     s.interrupted = true;
@@ -105,7 +106,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     if (thread) {  // a wall-clock loop stops at once (a paused viewer has no ticks)
       if (stopped() || thread->failed()) break;
       clock_.WaitForStep(pass);
-      thread->plans().Fetch();
+      if (thread->plans().Fetch()) fresh = true;
       current = &thread->plans().front();
     }
     if (d->time >= t_start + tick * period - 1e-9) {  // a control tick
@@ -119,7 +120,8 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
       if (t_start + tick * period >= t_end - 1e-9) break;
       if (thread && tick > 0) {
         ++control_steps_;
-        if (d->time - current->state_time > kStalePeriods * period) ++stale_steps_;
+        if (!fresh) ++stale_steps_;  // no new plan since the last step: it runs on that one's
+        fresh = false;
       }
       // Lock step stops at a tick: every logged row is followed by its period and its score.
       if (!thread && stopped()) break;

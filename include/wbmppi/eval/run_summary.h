@@ -15,8 +15,8 @@ struct RealtimeStats {
   double latency_ms_p99 = 0;
   long overruns = 0;       ///< iterations longer than 1/rate_hz
   long control_steps = 0;  ///< control steps after the first
-  /// Of those, the steps that ran on a plan from a state more than 1.5 periods old (the
-  /// iteration due to replace it had not finished): how often the loop fell behind.
+  /// Of those, the steps with no new plan since the step before (the iteration due to replace it
+  /// had not finished): they ran on a plan more than one period old.
   long stale_plan_steps = 0;
   double stale_plan_fraction() const {
     return control_steps > 0 ? static_cast<double>(stale_plan_steps) / control_steps : 0.0;

@@ -88,10 +88,10 @@ class ClosedLoop {
   const PlanningStack& stack() const { return stack_; }
   /// The planner's thread (wall clock; nullptr in lock step). Set its hook before Run().
   PlannerThread* planner_thread() { return planner_thread_.get(); }
-  /// Wall clock: control steps so far, and those that ran on a stale plan (one planned from a
-  /// state more than kStalePeriods periods old: the iteration due to replace it had not
-  /// finished). Read on the loop's thread (in its hooks). Lock step plans every step: 0.
-  static constexpr double kStalePeriods = 1.5;
+  /// Wall clock: control steps so far (after the first), and those that ran on a stale plan: no
+  /// new plan had arrived since the step before (the iteration due to replace it had not
+  /// finished), so the step ran on a plan more than one period old. Read on the loop's thread
+  /// (in its hooks). Lock step plans every step: 0.
   long control_steps() const { return control_steps_; }
   long stale_steps() const { return stale_steps_; }
 
