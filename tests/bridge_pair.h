@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +95,25 @@ struct Result {
   int robot_exit = 0, controller_exit = 0;
   json summary, robot, controller;
 };
+
+// A walk sent to the navigation goal (gx, gy) [m]: the robot's last log row has its root within
+// 0.15 m of it (the walk's success radius plus its final stand's drift) and its goal columns at it
+// (the controller's status carries a moved goal), and the robot's score measures the final error
+// from it and counts the run a success.
+inline void ExpectTheRobotEndedAtTheMovedGoal(const Result& r, const fs::path& log_csv, double gx,
+                                              double gy) {
+  const std::vector<double> xy = FinalRootXY(log_csv);
+  ASSERT_EQ(xy.size(), 2u);
+  EXPECT_NEAR(xy[0], gx, 0.15);
+  EXPECT_NEAR(xy[1], gy, 0.15);
+  const std::vector<double> goal = FinalGoalXY(log_csv);
+  ASSERT_EQ(goal.size(), 2u);
+  EXPECT_NEAR(goal[0], gx, 1e-6);
+  EXPECT_NEAR(goal[1], gy, 1e-6);
+  EXPECT_NEAR(r.summary["final_position_error_m"].get<double>(), std::hypot(xy[0] - gx, xy[1] - gy),
+              0.01);
+  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+}
 
 class PairTest : public ::testing::Test {
  protected:

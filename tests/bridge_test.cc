@@ -286,8 +286,8 @@ TEST_F(BridgeTest, OverDdsTheGo2PushesTheBoxToItsTarget) {
 TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
   // The Go2's own climb on its own topics, with the controller's EKF in the loop (the config trusts
   // leg kinematics less while the feet strike the box's edge: docs/ROBOTS.md).
-  const Result r = RunPair("go2_box_climb.yaml", Dds({"bridge.lock_step=true"}),
-                           Dds({"bridge.lock_step=true"}));
+  const Result r =
+      RunPair("go2_box_climb.yaml", Dds({"bridge.lock_step=true"}), Dds({"bridge.lock_step=true"}));
   ExpectCleanGoalOverDds(r);
   EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
 }
@@ -369,20 +369,7 @@ TEST_F(BridgeTest, OverDdsAGoalOnGoalPoseMovesTheWalk) {
   EXPECT_NEAR(last_x, 0.5, 0.2);  // the last plan ends near the goal, at standing height
   EXPECT_NEAR(last_y, 0.5, 0.2);
   EXPECT_NEAR(start_z, 0.3, 0.1);
-  // Where the robot ended: the last row of its log.
-  const std::vector<double> xy = FinalRootXY(out_ / "robot" / "log.csv");
-  ASSERT_EQ(xy.size(), 2u);
-  EXPECT_NEAR(xy[0], 0.5, 0.15);
-  EXPECT_NEAR(xy[1], 0.5, 0.15);
-  // The robot's log and score follow the moved goal (the controller's status carries it): its
-  // goal columns read (0.5, 0.5), and its final error is measured from there.
-  const std::vector<double> goal = FinalGoalXY(out_ / "robot" / "log.csv");
-  ASSERT_EQ(goal.size(), 2u);
-  EXPECT_NEAR(goal[0], 0.5, 1e-6);
-  EXPECT_NEAR(goal[1], 0.5, 1e-6);
-  EXPECT_NEAR(r.summary["final_position_error_m"].get<double>(),
-              std::hypot(xy[0] - 0.5, xy[1] - 0.5), 0.01);
-  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  ExpectTheRobotEndedAtTheMovedGoal(r, out_ / "robot" / "log.csv", 0.5, 0.5);
 }
 
 TEST_F(BridgeTest, OverDdsDampCommandDampsAndStopEndsTheController) {

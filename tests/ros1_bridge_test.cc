@@ -182,18 +182,7 @@ TEST_F(Ros1BridgeTest, AGoalFromRvizsNavGoalMovesTheWalk) {
   ASSERT_EQ(r.robot_exit, 0);
   EXPECT_GT(r.controller["goals_received"].get<long>(), 10);
   EXPECT_FALSE(r.summary["fell"]);
-  const std::vector<double> xy = FinalRootXY(out_ / "robot" / "log.csv");
-  ASSERT_EQ(xy.size(), 2u);
-  EXPECT_NEAR(xy[0], 0.5, 0.15);
-  EXPECT_NEAR(xy[1], 0.5, 0.15);
-  // The robot's log and score follow the moved goal, which /wbmppi/status carries.
-  const std::vector<double> goal = FinalGoalXY(out_ / "robot" / "log.csv");
-  ASSERT_EQ(goal.size(), 2u);
-  EXPECT_NEAR(goal[0], 0.5, 1e-6);
-  EXPECT_NEAR(goal[1], 0.5, 1e-6);
-  EXPECT_NEAR(r.summary["final_position_error_m"].get<double>(),
-              std::hypot(xy[0] - 0.5, xy[1] - 0.5), 0.01);
-  EXPECT_TRUE(r.summary["success"]) << r.summary.dump(2);
+  ExpectTheRobotEndedAtTheMovedGoal(r, out_ / "robot" / "log.csv", 0.5, 0.5);
 }
 
 TEST_F(Ros1BridgeTest, TwentyPercentOfStatesDroppedStillReachesTheGoal) {
