@@ -92,18 +92,23 @@ wbmppi_module(plant
           src/plant/ode_world.cc
   DEPS wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
 target_include_directories(wbmppi_plant PRIVATE ${ODE_INCLUDE_DIR})
+wbmppi_module(identify
+  SOURCES src/identify/identify_config.cc src/identify/parameter_writer.cc
+          src/identify/model_identifier.cc
+  DEPS wbmppi_plant wbmppi_planner wbmppi_config mujoco::mujoco PRIVATE_DEPS Eigen3::Eigen)
 wbmppi_module(eval
   SOURCES src/eval/run_log.cc src/eval/log_reader.cc src/eval/run_monitor.cc src/eval/run_summary.cc
           src/eval/planner_benchmark.cc
   DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
 wbmppi_module(run_config SOURCES src/config/run_config.cc
-  DEPS wbmppi_task wbmppi_estimation wbmppi_planner wbmppi_plant wbmppi_eval wbmppi_config
-       Eigen3::Eigen)
+  DEPS wbmppi_task wbmppi_estimation wbmppi_identify wbmppi_planner wbmppi_plant wbmppi_eval
+       wbmppi_config Eigen3::Eigen)
 wbmppi_module(loop
   SOURCES src/loop/control_step.cc src/loop/planner_thread.cc src/loop/planning_stack.cc
           src/loop/estimation_loop.cc src/loop/closed_loop.cc src/loop/closed_loop_cost.cc
           src/loop/live_session.cc src/loop/state_predictor.cc
-  DEPS wbmppi_eval wbmppi_plant wbmppi_estimation wbmppi_task wbmppi_planner wbmppi_run_config)
+  DEPS wbmppi_eval wbmppi_plant wbmppi_estimation wbmppi_identify wbmppi_task wbmppi_planner
+       wbmppi_run_config)
 wbmppi_module(sweep SOURCES src/sweep/sweep_spec.cc DEPS wbmppi_run_config)
 
 # Everything above, for the command and the tests.

@@ -68,7 +68,7 @@ int RunCommand(const RunOptions& o) {
     throw wbmppi::IoError("cannot create output folder '" + out.string() + "': " + ec.message());
   WriteFile(out / "config.yaml", wbmppi::ToYaml(config));
   wbmppi::RunLog log((out / "log.csv").string(), plant_model, config.estimator.enabled,
-                     config.plant.perturb.actuation_delay_s > 0);
+                     config.plant.perturb.actuation_delay_s > 0, wbmppi::LogExtraColumns(config));
 
   std::unique_ptr<wbmppi::VideoRecorder> video;
   if (!o.video.empty()) {

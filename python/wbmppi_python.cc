@@ -134,7 +134,8 @@ py::object Run(const RunConfig& config, const std::string& out) {
       std::ofstream(std::filesystem::path(out) / "config.yaml") << ToYaml(config);
       log = std::make_unique<RunLog>((std::filesystem::path(out) / "log.csv").string(),
                                      runner.plant_model(), config.estimator.enabled,
-                                     config.plant.perturb.actuation_delay_s > 0);
+                                     config.plant.perturb.actuation_delay_s > 0,
+                                     LogExtraColumns(config));
     }
     summary = ToJson(runner.Run(log.get()));
     if (!out.empty()) std::ofstream(std::filesystem::path(out) / "summary.json") << summary;

@@ -48,8 +48,14 @@ std::vector<std::string> LogStateColumns(const mjModel* m) {
   return cols;
 }
 
-RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate, bool applied)
-    : nq_(m->nq), nv_(m->nv), nu_(m->nu), estimate_(estimate), applied_(applied) {
+RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate, bool applied,
+               std::vector<std::string> extra)
+    : nq_(m->nq),
+      nv_(m->nv),
+      nu_(m->nu),
+      estimate_(estimate),
+      applied_(applied),
+      extra_(static_cast<int>(extra.size())) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw IoError("cannot open log file '" + path + "' for writing");
   header_ = "time,phase,goal_x,goal_y,goal_z";
@@ -61,6 +67,7 @@ RunLog::RunLog(const std::string& path, const mjModel* m, bool estimate, bool ap
       const char* n = mj_id2name(m, mjOBJ_ACTUATOR, i);
       header_ += std::string(",applied_") + (n ? n : std::to_string(i).c_str());
     }
+  for (const std::string& c : extra) header_ += "," + c;
   std::fprintf(file_, "%s\n", header_.c_str());
   std::fflush(file_);
   line_.reserve(4096);
@@ -91,6 +98,7 @@ void RunLog::Write(const LogRow& r) {
     for (int i = 0; i < 10; ++i) Append(",%.6g", r.estimate ? r.estimate[i] : NAN);
   if (applied_)
     for (int i = 0; i < nu_; ++i) Append(",%.6g", r.applied ? r.applied[i] : NAN);
+  for (int i = 0; i < extra_; ++i) Append(",%.6g", r.extra ? r.extra[i] : NAN);
   std::fputs(line_.c_str(), file_);
   std::fputc('\n', file_);
   std::fflush(file_);

@@ -42,6 +42,16 @@ std::string ToJson(const RunSummary& s) {
                        {"position_max_m", e.position_max_m},
                        {"rejected_measurements", e.rejected_measurements}};
   }
+  if (s.identification) {
+    const IdentificationStats& id = *s.identification;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const IdentifiedValue& v : id.parameters)
+      params[v.name] = {
+          {"identified", v.identified}, {"estimate", v.estimate}, {"std", v.std},
+          {"prior_std", v.prior_std},   {"truth", v.truth},       {"error", v.error()}};
+    j["identification"] = {
+        {"parameters", params}, {"windows", id.windows}, {"step_ms_mean", id.step_ms_mean}};
+  }
   if (s.realtime) {
     j["achieved_rate_hz"] = s.realtime->achieved_rate_hz;
     j["latency_ms_p50"] = s.realtime->latency_ms_p50;
@@ -90,6 +100,19 @@ std::string ToText(const RunSummary& s) {
         s.estimation->linear_velocity_rms_mps, s.estimation->angular_velocity_rms_radps,
         s.estimation->joint_velocity_rms_radps, s.estimation->rejected_measurements);
     text += buf;
+  }
+  if (s.identification) {
+    text += "  identified:";
+    for (const IdentifiedValue& v : s.identification->parameters) {
+      if (v.identified)
+        std::snprintf(buf, sizeof(buf), " %s %.4g +- %.2g (plant %.4g);", v.name.c_str(),
+                      v.estimate, v.std, v.truth);
+      else
+        std::snprintf(buf, sizeof(buf), " %s not revealed by the motion (plant %.4g);",
+                      v.name.c_str(), v.truth);
+      text += buf;
+    }
+    text += "\n";
   }
   if (s.realtime) {
     std::snprintf(

@@ -3,12 +3,29 @@
 #include <chrono>
 #include <vector>
 
+#include "wbmppi/config/config_error.h"
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/closed_loop_cost.h"
 #include "wbmppi/loop/observation_delay.h"
 #include "wbmppi/loop/state_predictor.h"
+#include "wbmppi/plant/perturbation.h"
 
 namespace wbmppi {
+
+namespace {
+constexpr int kDelayParameter = static_cast<int>(IdentifiedParameter::kDelay);
+}  // namespace
+
+std::vector<std::string> LogExtraColumns(const RunConfig& config) {
+  std::vector<std::string> out;
+  if (!config.identify.enabled) return out;
+  for (int p = 0; p < kIdentifiedParameters; ++p) {
+    if (!config.identify.Estimates(p)) continue;
+    out.push_back(std::string("id_") + IdentifiedParameterName(p));
+    out.push_back(std::string("id_") + IdentifiedParameterName(p) + "_std");
+  }
+  return out;
+}
 
 ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
     : config_(config),
@@ -22,6 +39,34 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
         plant_.model(), plant_.robot(), stack_.model.get(),
         RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
         *stack_.from_plant, config.estimator, plant_.data());
+  if (config.identify.enabled) {
+    if (estimation_ && !stack_.from_plant->identity())
+      throw ConfigError(
+          "section 'identify': with estimator.enabled the identifier reads the estimate, which "
+          "needs the planner model's state layout to be the plant's (this planner model is "
+          "reduced)");
+    ModelPtr model = LoadPlantModel(PlantSetupOf(config));
+    identifier_ = std::make_unique<ModelIdentifier>(model.get(), plant_.robot().root_body,
+                                                    config.identify, plant_.data()->ctrl);
+    for (int g = 0; g < model->ngeom; ++g)
+      if (IsGroundGeom(model.get(), g)) {
+        nominal_friction_ = model->geom_friction[3 * g];
+        break;
+      }
+    const mjData* d = plant_.data();
+    identifier_->Reset(estimation_ ? estimation_->qpos() : d->qpos,
+                       estimation_ ? estimation_->qvel() : d->qvel, d->time);
+    if (config.identify.plan_on_estimate) {
+      mjModel* pm = stack_.planner->mutable_model();
+      if (!pm)
+        throw ConfigError(
+            "field 'identify.plan_on_estimate': the planner rolls out planner.robust's models; "
+            "plan on the estimate with planner.robust.models 1");
+      const int root = RobotDescription::FromModel(pm, config.robot, "planner").root_body;
+      planner_writer_ = std::make_unique<ParameterWriter>(pm, root, config.identify);
+      planner_scratch_ = DataPtr(mj_makeData(pm));
+    }
+  }
   if (settings.clock == LoopClock::kWallClock) {
     const StateView first = Source();
     StateSample initial;
@@ -39,6 +84,29 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
 }
 
 ClosedLoop::~ClosedLoop() = default;
+
+void ClosedLoop::PlanOnEstimate(const double* planned) {
+  planner_writer_->Write(stack_.planner->mutable_model(), planner_scratch_.get(), planned,
+                         identifier_->planned_mask());
+}
+
+IdentificationStats ClosedLoop::IdentificationSummary(double step_ms_total) const {
+  IdentificationStats out;
+  const IdentifyEstimate& e = identifier_->estimate();
+  const PerturbConfig& truth = config_.plant.perturb;
+  const double plant[kIdentifiedParameters] = {
+      truth.payload_kg, truth.kp_scale,
+      truth.floor_friction >= 0 ? truth.floor_friction : nominal_friction_,  // the model's
+      truth.actuation_delay_s};
+  for (int p = 0; p < kIdentifiedParameters; ++p) {
+    if (!e.estimated[p]) continue;
+    out.parameters.push_back(IdentifiedValue{IdentifiedParameterName(p), e.identified[p], e.mean[p],
+                                             e.std[p], e.prior_std[p], plant[p]});
+  }
+  out.windows = e.windows;
+  out.step_ms_mean = e.windows > 0 ? step_ms_total / e.windows : 0;
+  return out;
+}
 
 StateView ClosedLoop::Source() {
   if (estimation_) return StateView{estimation_->qpos(), estimation_->qvel()};
@@ -76,20 +144,38 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   // plans from is predicted ahead (lock step: the given latency and actuation delay, as the
   // planning latency is zero; the planner thread adds the measured latency).
   const CompensationConfig& comp = config_.planner.compensation;
-  const double lead = comp.command_lead_s();
-  const double ahead = comp.given_ahead_s();
+  double lead = comp.command_lead_s();
+  double ahead = comp.given_ahead_s();
+  // identify.plan_on_estimate with the delay estimated: the identified delay replaces the
+  // compensation's (lock step: commands lead by it, the planner plans that far ahead).
+  const bool plan_delay = planner_writer_ && config_.identify.actuation_delay;
+  auto identified_delay = [&] {
+    const IdentifyEstimate& e = identifier_->estimate();
+    const double delay = e.planned[kDelayParameter];
+    lead = delay;
+    ahead = (comp.enabled ? comp.latency_s : 0.0) + delay;
+  };
+  double identify_ms = 0;
+  double id_log[2 * kIdentifiedParameters];
   std::unique_ptr<StatePredictor> predictor;
   std::unique_ptr<ClosedLoopCost> cost;
   PlanSample inline_step(stack_.planner->plan());
   PlannerThread* thread = planner_thread_.get();
   if (!thread) {
-    if (comp.enabled)
+    if (comp.enabled || plan_delay)
       predictor = std::make_unique<StatePredictor>(pm, comp.step_s(config_.planner.dt));
     cost = std::make_unique<ClosedLoopCost>(pm, stack_.task->cost(), *stack_.from_plant,
                                             config_.planner.dt, config_.planner.horizon, t_start);
     inline_step.state_time = t_start;
   }
   const PlanSample* current = &inline_step;
+  if (thread && planner_writer_) {  // the planner's model changes between its iterations
+    std::function<void()> user = thread->between_iterations();
+    thread->set_between_iterations([this, user] {
+      if (user) user();
+      if (planned_.Fetch()) PlanOnEstimate(planned_.front().data());
+    });
+  }
   if (thread) {
     clock_.Start();
     thread->Start();
@@ -141,6 +227,16 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
         if (estimation_) estimation_->RootState(est);
         LogRow row = MakeLogRow(d, *current, u.data(), estimation_ ? est : nullptr);
         row.applied = plant_.next_applied_ctrl();
+        if (identifier_) {
+          const IdentifyEstimate& e = identifier_->estimate();
+          int n = 0;
+          for (int p = 0; p < kIdentifiedParameters; ++p) {
+            if (!e.estimated[p]) continue;
+            id_log[n++] = e.mean[p];
+            id_log[n++] = e.std[p];
+          }
+          row.extra = id_log;
+        }
         log->Write(row);
       }
       ++tick;
@@ -149,6 +245,24 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     plant_.Step(current->plan, lead);
     if (cost && d->time < t_end - 1e-9) cost->AddIfDue(d, current->state_time);
     if (estimation_) estimation_->AfterStep(plant_.model(), d);
+    if (identifier_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const bool changed =
+          identifier_->Step(plant_.sent_ctrl(), estimation_ ? estimation_->qpos() : d->qpos,
+                            estimation_ ? estimation_->qvel() : d->qvel, d->time);
+      identify_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (changed && planner_writer_) {
+        const double* planned = identifier_->estimate().planned;
+        if (thread) {
+          std::copy(planned, planned + kIdentifiedParameters, planned_.back().begin());
+          planned_.Publish();
+        } else {
+          PlanOnEstimate(planned);
+          if (plan_delay) identified_delay();
+        }
+      }
+    }
     if (delay) {
       const StateView now = Source();
       observed.Push(now.qpos, now.qvel);
@@ -169,6 +283,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     if (out.fell && rs.stop_on_fall) cost->ChargeRemaining(t_end);
     out.closed_loop_cost = cost->total();
     if (estimation_) out.estimation = estimation_->Stats();
+    if (identifier_) out.identification = IdentificationSummary(identify_ms);
     return out;
   }
   const double wall = clock_.Elapsed();
@@ -186,6 +301,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   rt.realtime_factor = wall > 0 ? (d->time - t_start) / wall : 0;
   out.realtime = rt;
   if (estimation_) out.estimation = estimation_->Stats();
+  if (identifier_) out.identification = IdentificationSummary(identify_ms);
   return out;
 }
 

@@ -16,7 +16,9 @@ namespace {
 
 std::string Field(const char* name) { return std::string("field 'plant.perturb.") + name + "'"; }
 
-bool IsGround(const mjModel* m, int g) {
+}  // namespace
+
+bool IsGroundGeom(const mjModel* m, int g) {
   const char* name = mj_id2name(m, mjOBJ_GEOM, g);
   if (!name) return false;
   if (!std::strcmp(name, "floor") || !std::strcmp(name, "terrain")) return true;
@@ -26,8 +28,6 @@ bool IsGround(const mjModel* m, int g) {
   return true;
 }
 
-// Adds a point mass `mass` at `p` (body frame) to body b: mass, centre of mass, and the inertia
-// about the new centre, re-diagonalised into body_inertia and body_iquat.
 void AddPointMass(mjModel* m, int b, double mass, const double p[3]) {
   const double M = m->body_mass[b];
   const double* c = m->body_ipos + 3 * b;
@@ -56,8 +56,6 @@ void AddPointMass(mjModel* m, int b, double mass, const double p[3]) {
   mju_copy3(m->body_inertia + 3 * b, eigval);
   mju_copy4(m->body_iquat + 4 * b, quat);
 }
-
-}  // namespace
 
 bool ChangesModel(const PerturbConfig& p) {
   return p.payload_kg > 0 || p.mass_scale != 1 || p.kp_scale != 1 || p.force_limit_scale != 1 ||
@@ -91,7 +89,7 @@ void ApplyPerturbation(mjModel* m, int root_body, const PerturbConfig& p, const 
   if (p.floor_friction >= 0) {
     int ground = 0;
     for (int g = 0; g < m->ngeom; ++g) {
-      if (!IsGround(m, g)) continue;
+      if (!IsGroundGeom(m, g)) continue;
       m->geom_friction[3 * g] = p.floor_friction;
       m->geom_priority[g] = top + 1;
       ++ground;

@@ -8,14 +8,19 @@
 
 namespace wbmppi {
 
+ModelPtr LoadPlantModel(const PlantSetup& config) {
+  ModelPtr m =
+      LoadScene(config.model.plant, "plant", config.scene, KeyframeXml(config.model.keyframes));
+  ApplySolver(m.get(), config.model.plant_solver);
+  ApplyMotorPd(m.get(), config.robot.motor_pd);
+  return m;
+}
+
 SimulatedPlant::SimulatedPlant(const PlantSetup& config)
     : push_(config.push),
       hold_dt_(config.plant.control_timing == ControlTiming::kRolloutHold ? config.planner_dt
                                                                           : 0.0) {
-  model_ =
-      LoadScene(config.model.plant, "plant", config.scene, KeyframeXml(config.model.keyframes));
-  ApplySolver(model_.get(), config.model.plant_solver);
-  ApplyMotorPd(model_.get(), config.robot.motor_pd);
+  model_ = LoadPlantModel(config);
   const int key =
       KeyframeId(model_.get(), config.model.keyframe, "plant '" + config.model.plant + "'");
   // The scored object is the scene's box (a free body named by the scene convention, see scene.h).

@@ -9,6 +9,7 @@
 #include "wbmppi/config/fields.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/eval/run_settings.h"
+#include "wbmppi/identify/identify_config.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/plant/plant_config.h"
 #include "wbmppi/render/video_config.h"
@@ -25,6 +26,7 @@ struct RunConfig {
   MppiConfig planner;
   WalkTaskConfig task;
   EstimatorConfig estimator;
+  IdentifyConfig identify;  ///< online model identification beside the estimator
   RunSettings run;
   BridgeConfig bridge;  ///< robot bridge and safety layer (`wbmppi control` / `sim-robot`)
   VideoConfig video;    ///< `wbmppi run --video` and `wbmppi render`
@@ -39,6 +41,7 @@ void Visit(V& v, RunConfig& c) {
   v.Struct("planner", c.planner);
   v.Struct("task", c.task);
   v.Struct("estimator", c.estimator);
+  v.Struct("identify", c.identify);
   v.Struct("run", c.run);
   v.Struct("bridge", c.bridge);
   v.Struct("video", c.video);

@@ -27,6 +27,8 @@ struct LogRow {
   /// nu, the ctrl the actuators apply from `time` on (logs with an actuation delay: the command
   /// given the delay earlier).
   const double* applied = nullptr;
+  /// The extra columns' values (logs with extra columns), in their order.
+  const double* extra = nullptr;
 };
 
 /// The names of the state columns of a log of this model, in order: qpos by joint, qvel by joint,
@@ -40,9 +42,10 @@ class RunLog {
  public:
   /// Opens `path` for writing; throws ConfigError if it cannot.
   /// @param estimate add the estimator's root pose and velocity columns (est_*) beside the truth.
-  /// @param applied add the applied ctrl columns (applied_<actuator>) after all others.
-  RunLog(const std::string& path, const mjModel* model, bool estimate = false,
-         bool applied = false);
+  /// @param applied add the applied ctrl columns (applied_<actuator>) after those.
+  /// @param extra the names of further columns after all others (the identifier's estimates).
+  RunLog(const std::string& path, const mjModel* model, bool estimate = false, bool applied = false,
+         std::vector<std::string> extra = {});
   ~RunLog();
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
@@ -64,6 +67,7 @@ class RunLog {
   std::function<void(const std::string&)> observer_;
   int nq_ = 0, nv_ = 0, nu_ = 0;
   bool estimate_ = false, applied_ = false;
+  int extra_ = 0;
 };
 
 }  // namespace wbmppi

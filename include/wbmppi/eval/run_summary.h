@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wbmppi {
 
@@ -34,6 +35,23 @@ struct EstimationStats {
   double joint_velocity_rms_radps = 0;  ///< per joint
   double position_max_m = 0;
   long rejected_measurements = 0;
+};
+
+/// One identified parameter at the end of a run (runs with identify.enabled).
+struct IdentifiedValue {
+  std::string name;         ///< payload_kg, kp_scale, floor_friction, actuation_delay_s
+  bool identified = false;  ///< the motion revealed it (std < identify.identified_ratio x prior's)
+  double estimate = 0;
+  double std = 0;        ///< the estimate's std
+  double prior_std = 0;  ///< the prior range's
+  double truth = 0;      ///< the plant's value (plant.perturb, or the model's own)
+  double error() const { return estimate - truth; }
+};
+
+struct IdentificationStats {
+  std::vector<IdentifiedValue> parameters;  ///< the estimated ones, in IdentifiedParameter order
+  long windows = 0;
+  double step_ms_mean = 0;  ///< the identifier's time per likelihood window [ms]
 };
 
 /// What a run achieved; written as summary.json.
@@ -68,6 +86,7 @@ struct RunSummary {
   std::string plant_warning;                  ///< the first one's text ("" if none)
   std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
+  std::optional<IdentificationStats> identification;  ///< present for runs with identify.enabled
 };
 
 /// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.

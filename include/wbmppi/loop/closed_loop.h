@@ -6,18 +6,24 @@
 /// delay, delay compensation, the estimator, the closed-loop cost, pushes (in the plant), logging,
 /// monitoring and fall checks live here, so every front end has all of them.
 
+#include <array>
 #include <atomic>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/eval/run_summary.h"
+#include "wbmppi/identify/model_identifier.h"
+#include "wbmppi/identify/parameter_writer.h"
 #include "wbmppi/loop/control_step.h"
 #include "wbmppi/loop/estimation_loop.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/plant/simulated_plant.h"
 
@@ -62,6 +68,10 @@ struct LoopHooks {
   std::function<void(const mjData*, const PlanSample&)> after_step;
 };
 
+/// The log's columns after the fixed ones for this config: with identify.enabled, id_<parameter>
+/// and id_<parameter>_std for each estimated parameter (RunLog's extra columns).
+std::vector<std::string> LogExtraColumns(const RunConfig& config);
+
 /// One control tick every 1/rate_hz of plant time: the monitor scores the state the last period
 /// produced (fall, goal: the run may end), the planner side takes its turn (lock step: observe and
 /// iterate from the state the planner sees; wall clock: the newest published plan is already in
@@ -94,9 +104,15 @@ class ClosedLoop {
   /// (in its hooks). Lock step plans every step: 0.
   long control_steps() const { return control_steps_; }
   long stale_steps() const { return stale_steps_; }
+  /// The online identifier (identify.enabled; else nullptr). Read on the loop's thread.
+  const ModelIdentifier* identifier() const { return identifier_.get(); }
 
  private:
   StateView Source();  // the estimate, or the plant's truth in the planner's layout
+  // identify.plan_on_estimate: the estimate's planned values into the planner's model (on the
+  // planner's thread, between iterations).
+  void PlanOnEstimate(const double* planned);
+  IdentificationStats IdentificationSummary(double step_ms_total) const;
 
   RunConfig config_;
   LoopSettings settings_;
@@ -107,6 +123,12 @@ class ClosedLoop {
   WallClock clock_;
   std::unique_ptr<PlannerThread> planner_thread_;  // wall clock
   long control_steps_ = 0, stale_steps_ = 0;
+  std::unique_ptr<ModelIdentifier> identifier_;      // identify.enabled
+  double nominal_friction_ = -1;                     // the identification model's floor friction
+  std::unique_ptr<ParameterWriter> planner_writer_;  // identify.plan_on_estimate
+  DataPtr planner_scratch_;
+  // Wall clock: the planned values for the planner thread.
+  TripleBuffer<std::array<double, kIdentifiedParameters>> planned_{{}};
 };
 
 }  // namespace wbmppi

@@ -39,6 +39,7 @@ class PlannerThread {
 
   /// Runs `hook` on the planner thread before every iteration. Set before Start().
   void set_between_iterations(std::function<void()> hook) { hook_ = std::move(hook); }
+  const std::function<void()>& between_iterations() const { return hook_; }
   /// Delay compensation (planner.compensation, when enabled): each iteration plans from the state
   /// predicted ahead over the given latency and actuation delay, plus the running mean of the
   /// measured latency if measure_latency and a plant clock is set. `model` is the planner model

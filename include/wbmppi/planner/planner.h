@@ -53,6 +53,10 @@ class Planner {
   virtual double temperature() const = 0;
   virtual const std::vector<double>& noise_scale() const = 0;
 
+  /// The planner's own copy of its model, for changes of its parameters between iterations
+  /// (masses, gains, friction: an identified model), never of its structure; nullptr in robust
+  /// mode (its rollouts run in other models).
+  virtual mjModel* mutable_model() = 0;
   /// Rollouts simulated per Iterate() call (for comparisons at an equal compute budget).
   virtual int rollouts_per_iteration() const = 0;
   /// Rollout threads, the caller included.

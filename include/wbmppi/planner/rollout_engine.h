@@ -47,6 +47,8 @@ class RolloutEngine {
   RolloutEngine& operator=(const RolloutEngine&) = delete;
 
   const mjModel* model() const { return model_; }
+  /// The engine's copy, for parameter changes between iterations (Planner::mutable_model).
+  mjModel* mutable_model() { return model_; }
   const SplineBasis& basis() const { return basis_; }
   int nu() const { return nu_; }
   int knots() const { return knots_; }

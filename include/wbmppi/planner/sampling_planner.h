@@ -35,6 +35,9 @@ class SamplingPlanner : public Planner {
     return engine_.samples() * engine_.rollouts_per_sample();
   }
   int threads() const override { return engine_.threads(); }
+  mjModel* mutable_model() override {
+    return engine_.rollout_models() > 1 ? nullptr : engine_.mutable_model();
+  }
   std::uint64_t iteration() const override { return iteration_; }
   void RecordRootPaths(int stride) override { engine_.RecordRootPaths(stride); }
   RootPaths root_paths() const override;

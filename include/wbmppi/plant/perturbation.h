@@ -54,6 +54,14 @@ void Visit(V& v, PerturbConfig& c) {
   v.Double("state_delay_s", c.state_delay_s, 0.0, 0.5);
 }
 
+/// True for the ground geoms plant.perturb.floor_friction changes: "floor", "terrain", "stepI".
+bool IsGroundGeom(const mjModel* m, int geom);
+
+/// Adds a point mass `mass` [kg] at `offset` (body frame) [m] to body `body`: its mass, centre of
+/// mass and inertia about the new centre (re-diagonalised). Derived constants are not updated
+/// (mj_setConst). Allocation-free.
+void AddPointMass(mjModel* m, int body, double mass, const double offset[3]);
+
 /// True if the config changes the model (any field but the two delays).
 bool ChangesModel(const PerturbConfig& p);
 

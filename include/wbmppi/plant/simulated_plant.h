@@ -15,6 +15,10 @@
 
 namespace wbmppi {
 
+/// The plant's model as SimulatedPlant loads it, before plant.perturb: the scene, the plant's
+/// physics overrides and robot.motor_pd (the model an identifier predicts the robot with).
+ModelPtr LoadPlantModel(const PlantSetup& config);
+
 /// Owns the plant model and data (MuJoCo, plant variant: dt 0.002 s, elliptic cone). Each Step()
 /// applies the plan evaluated at the plant's time as joint targets, the configured push when
 /// active, and advances one plant timestep, with MuJoCo or, with plant.engine: ode, with ODE
@@ -45,6 +49,8 @@ class SimulatedPlant {
   const double* next_applied_ctrl() const {
     return delay_steps_ > 0 ? ring_.data() + ring_pos_ * model_->nu : data_->ctrl;
   }
+  /// The command sent for the last step (nu), before any actuation delay.
+  const double* sent_ctrl() const { return delay_steps_ > 0 ? command_.data() : data_->ctrl; }
   /// Actuation delay in plant steps (plant.perturb.actuation_delay_s / timestep).
   int actuation_delay_steps() const { return delay_steps_; }
   /// plant.perturb.state_delay_s in plant steps (the loops feed the planner that late).

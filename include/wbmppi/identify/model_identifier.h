@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// Online model identification (identify.*): payload, gain scale, floor friction and actuation
+/// delay fitted to the measured state stream by recursive least squares on the model's own
+/// finite differences (a Gauss-Newton filter). Every window the model predicts
+/// the velocities at the window's end from the measured state at its start under the commands
+/// that were sent, at the estimate and with each parameter nudged; the prediction error and
+/// those sensitivities update the estimate and its information, which forgets towards the prior
+/// (docs/IDENTIFICATION.md).
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <vector>
+
+#include "wbmppi/identify/identify_config.h"
+#include "wbmppi/identify/parameter_writer.h"
+#include "wbmppi/plant/mujoco_model.h"
+
+namespace wbmppi {
+
+class ThreadPool;
+
+/// The estimate, per parameter in IdentifiedParameter order.
+struct IdentifyEstimate {
+  bool estimated[kIdentifiedParameters] = {};    ///< identify.<parameter> is on
+  bool identified[kIdentifiedParameters] = {};   ///< std below identified_ratio x the prior's
+  double mean[kIdentifiedParameters] = {};       ///< the estimate (the nominal value when off)
+  double std[kIdentifiedParameters] = {};        ///< its std (marginal, correlations included)
+  double prior_std[kIdentifiedParameters] = {};  ///< the prior range's std, range / sqrt(12)
+  /// The value to plan with: the estimate when identified, else the nominal (payload 0, gain
+  /// scale 1, the model's own floor friction, delay 0).
+  double planned[kIdentifiedParameters] = {};
+  long windows = 0;  ///< windows fitted so far
+};
+
+class ModelIdentifier {
+ public:
+  /// @param model the model predicted with (copied; its parameters are the nominal ones and the
+  /// estimate's start), in the layout of the states Step() is given; its timestep is the plant
+  /// step. @param root_body carries the payload. @param initial_ctrl the command in force before
+  /// the first Step (nu). Throws ConfigError when no parameter is estimated or the model cannot
+  /// take one.
+  ModelIdentifier(const mjModel* model, int root_body, const IdentifyConfig& config,
+                  const double* initial_ctrl);
+  ~ModelIdentifier();
+  ModelIdentifier(const ModelIdentifier&) = delete;
+  ModelIdentifier& operator=(const ModelIdentifier&) = delete;
+
+  /// Starts a window at the measured state (qpos: nq, qvel: nv) at `time` [s].
+  void Reset(const double* qpos, const double* qvel, double time);
+  /// After each plant step: the command sent for that step (nu, before any actuation delay) and
+  /// the measured state it led to. Every identify.window_steps calls the estimate is updated;
+  /// returns true every identify.update_windows windows (time to plan on the estimate).
+  /// Allocation-free.
+  bool Step(const double* sent_ctrl, const double* qpos, const double* qvel, double time);
+
+  const IdentifyEstimate& estimate() const { return estimate_; }
+  /// Which of estimate().planned differ from the nominal model (ParameterWriter::Write's apply).
+  const bool* planned_mask() const { return planned_mask_; }
+
+ private:
+  void Fit();  // one window: rollouts, Gauss-Newton step, information update
+  // Rolls slot s (its parameters written) over the window into `qvel_out` (nv); the delay [s].
+  void Predict(int slot, double delay, double* qvel_out);
+  void UpdateEstimate();
+
+  IdentifyConfig config_;
+  int nq_, nv_, nu_;
+  double dt_;
+  int ring_;                      // sent commands kept: the window, the longest delay and one more
+  std::vector<ModelPtr> models_;  // the estimate, then each parameter nudged
+  std::vector<DataPtr> data_;
+  std::unique_ptr<ParameterWriter> writer_;
+  std::unique_ptr<ThreadPool> pool_;
+  double theta_[kIdentifiedParameters] = {};
+  double nudged_[1 + kIdentifiedParameters][kIdentifiedParameters] = {};
+  double step_[kIdentifiedParameters] = {};  // each nudge's signed size
+  double information_[kIdentifiedParameters * kIdentifiedParameters] = {};  // row-major
+  double information_vector_[kIdentifiedParameters] = {};
+  double prior_information_[kIdentifiedParameters] = {};
+  double prior_mean_[kIdentifiedParameters] = {};
+  std::vector<double> predicted_;  // (1 + P) x nv
+  std::vector<double> start_qpos_, start_qvel_, end_qvel_;
+  double start_time_ = 0;
+  std::vector<double> commands_;  // ring_ sent commands, then the initial one
+  long step_count_ = 0;           // plant steps since construction
+  long window_start_ = 0;         // the step the window's start state was measured at
+  bool active_[kIdentifiedParameters] = {};
+  bool planned_mask_[kIdentifiedParameters] = {};
+  double lo_[kIdentifiedParameters] = {}, hi_[kIdentifiedParameters] = {};
+  double nominal_[kIdentifiedParameters] = {};
+  IdentifyEstimate estimate_;
+};
+
+}  // namespace wbmppi

@@ -1,0 +1,225 @@
+#include "wbmppi/identify/model_identifier.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/planner/thread_pool.h"
+#include "wbmppi/plant/perturbation.h"
+
+namespace wbmppi {
+
+namespace {
+
+constexpr int P = kIdentifiedParameters;
+constexpr int kFriction = static_cast<int>(IdentifiedParameter::kFloorFriction);
+constexpr int kDelay = static_cast<int>(IdentifiedParameter::kDelay);
+using Matrix = Eigen::Matrix<double, P, P, Eigen::RowMajor>;
+using Vector = Eigen::Matrix<double, P, 1>;
+
+}  // namespace
+
+ModelIdentifier::ModelIdentifier(const mjModel* model, int root_body, const IdentifyConfig& config,
+                                 const double* initial_ctrl)
+    : config_(config), nq_(model->nq), nv_(model->nv), nu_(model->nu), dt_(model->opt.timestep) {
+  bool any = false;
+  for (int p = 0; p < P; ++p) {
+    active_[p] = config.Estimates(p);
+    any = any || active_[p];
+    lo_[p] = config.Range(p)[0];
+    hi_[p] = config.Range(p)[1];
+    estimate_.estimated[p] = active_[p];
+  }
+  if (!any)
+    throw ConfigError(
+        "section 'identify': enabled, but no parameter is estimated (payload, kp_scale, "
+        "floor_friction and actuation_delay are all false)");
+  if (nu_ == 0) throw ConfigError("section 'identify': the model has no actuators");
+  // The nominal model: no payload, its own gains, its floor's friction, no delay.
+  nominal_[0] = 0;
+  nominal_[1] = 1;
+  nominal_[kFriction] = -1;
+  for (int g = 0; g < model->ngeom; ++g)
+    if (IsGroundGeom(model, g)) {
+      nominal_[kFriction] = model->geom_friction[3 * g];
+      break;
+    }
+  nominal_[kDelay] = 0;
+  writer_ = std::make_unique<ParameterWriter>(model, root_body, config);
+  for (int p = 0; p < P; ++p) {
+    theta_[p] = active_[p] ? std::clamp(nominal_[p], lo_[p], hi_[p]) : nominal_[p];
+    const double range = hi_[p] - lo_[p];
+    estimate_.prior_std[p] = active_[p] ? range / std::sqrt(12.0) : 0;
+    // A weak prior (identify.prior_weight of the range's): it keeps the fit defined before the
+    // motion reveals a parameter, and biases it little after.
+    prior_information_[p] = active_[p] ? config.prior_weight * 12.0 / (range * range) : 1.0;
+    prior_mean_[p] = theta_[p];
+    information_[P * p + p] = prior_information_[p];
+    information_vector_[p] = prior_information_[p] * prior_mean_[p];
+  }
+  for (int i = 0; i < 1 + P; ++i) {
+    models_.emplace_back(mj_copyModel(nullptr, model));
+    data_.emplace_back(mj_makeData(models_.back().get()));
+  }
+  predicted_.resize(static_cast<std::size_t>(1 + P) * nv_);
+  start_qpos_.resize(nq_);
+  start_qvel_.resize(nv_);
+  end_qvel_.resize(nv_);
+  const int max_delay = active_[kDelay] ? static_cast<int>(std::ceil(hi_[kDelay] / dt_ - 1e-9)) : 0;
+  ring_ = config.window_steps + max_delay + 2;
+  commands_.resize(static_cast<std::size_t>(ring_ + 1) * nu_);
+  for (int k = 0; k <= ring_; ++k) std::copy(initial_ctrl, initial_ctrl + nu_, &commands_[k * nu_]);
+  if (config.threads > 1) pool_ = std::make_unique<ThreadPool>(config.threads);
+  UpdateEstimate();
+}
+
+ModelIdentifier::~ModelIdentifier() = default;
+
+void ModelIdentifier::Reset(const double* qpos, const double* qvel, double time) {
+  std::copy(qpos, qpos + nq_, start_qpos_.begin());
+  std::copy(qvel, qvel + nv_, start_qvel_.begin());
+  start_time_ = time;
+  window_start_ = step_count_;
+}
+
+bool ModelIdentifier::Step(const double* sent_ctrl, const double* qpos, const double* qvel,
+                           double time) {
+  std::copy(sent_ctrl, sent_ctrl + nu_, &commands_[(step_count_ % ring_) * nu_]);
+  ++step_count_;
+  if (step_count_ - window_start_ < config_.window_steps) return false;
+  std::copy(qvel, qvel + nv_, end_qvel_.begin());
+  Fit();
+  ++estimate_.windows;
+  UpdateEstimate();
+  Reset(qpos, qvel, time);
+  return estimate_.windows % config_.update_windows == 0;
+}
+
+void ModelIdentifier::Predict(int slot, double delay, double* qvel_out) {
+  const mjModel* m = models_[slot].get();
+  mjData* d = data_[slot].get();
+  std::copy(start_qpos_.begin(), start_qpos_.end(), d->qpos);
+  std::copy(start_qvel_.begin(), start_qvel_.end(), d->qvel);
+  mju_zero(d->act, m->na);
+  d->time = start_time_;
+  // The delay in plant steps, fractional: between sent commands a Catmull-Rom spline, which
+  // passes through them and has a continuous slope there, so that the finite difference of the
+  // delay is the prediction's derivative also at whole steps (a line between them has a kink at
+  // every step, where a plant's whole-step delay sits).
+  const double lag = delay / dt_;
+  const long newest = window_start_ + config_.window_steps - 1;  // the last command sent
+  auto sent = [&](long k) {
+    k = std::min(k, newest);
+    return k < 0 ? &commands_[ring_ * nu_] : &commands_[(k % ring_) * nu_];
+  };
+  for (int s = 0; s < config_.window_steps; ++s) {
+    double f = static_cast<double>(window_start_ + s) - lag;  // the sent step acting now
+    if (std::abs(f - std::round(f)) < 1e-6) f = std::round(f);
+    const long k = static_cast<long>(std::floor(f));
+    const double w = f - static_cast<double>(k);
+    if (w == 0) {
+      const double* a = sent(k);
+      std::copy(a, a + nu_, d->ctrl);
+    } else {
+      const double *a = sent(k - 1), *b = sent(k), *c = sent(k + 1), *e = sent(k + 2);
+      const double w2 = w * w, w3 = w2 * w;
+      for (int i = 0; i < nu_; ++i)
+        d->ctrl[i] =
+            0.5 * (2 * b[i] + (c[i] - a[i]) * w + (2 * a[i] - 5 * b[i] + 4 * c[i] - e[i]) * w2 +
+                   (3 * b[i] - a[i] - 3 * c[i] + e[i]) * w3);
+    }
+    mj_step(m, d);
+  }
+  std::copy(d->qvel, d->qvel + nv_, qvel_out);
+}
+
+void ModelIdentifier::Fit() {
+  // The estimate and each active parameter nudged by `difference` of its range (backwards at
+  // the range's top).
+  for (int i = 0; i <= P; ++i) std::copy(theta_, theta_ + P, nudged_[i]);
+  for (int p = 0; p < P; ++p) {
+    if (!active_[p]) continue;
+    double h = config_.difference * (hi_[p] - lo_[p]);
+    if (theta_[p] + h > hi_[p]) h = -h;
+    step_[p] = h;
+    nudged_[1 + p][p] += h;
+  }
+  auto body = [this](int, int i) {
+    if (i > 0 && !active_[i - 1]) return;
+    writer_->Write(models_[i].get(), data_[i].get(), nudged_[i], active_);
+    Predict(i, active_[kDelay] ? nudged_[i][kDelay] : 0.0, &predicted_[i * nv_]);
+  };
+  if (pool_)
+    pool_->ParallelFor(1 + P, body);
+  else
+    for (int i = 0; i <= P; ++i) body(0, i);
+
+  // Recursive least squares of the window's linearised measurement z = y - h(t) + J t = J theta
+  // (y the measured velocities, h(t) the prediction at the estimate t, J its finite differences):
+  // A <- l (A - A0) + A0 + J'J / s^2, b <- l (b - A0 t0) + A0 t0 + J'z / s^2, target A^-1 b,
+  // where the prior A0, t0 (the nominal values) is never forgotten.
+  const double inv_var = 1.0 / (config_.velocity_noise * config_.velocity_noise);
+  Matrix jtj = Matrix::Zero();
+  Vector jtz = Vector::Zero();
+  const double* v0 = &predicted_[0];
+  bool finite = true;
+  for (int j = 0; j < nv_; ++j) {
+    double col[P] = {};
+    double z = end_qvel_[j] - v0[j];
+    for (int p = 0; p < P; ++p) {
+      if (!active_[p]) continue;
+      col[p] = (predicted_[(1 + p) * nv_ + j] - v0[j]) / step_[p];
+      z += col[p] * theta_[p];
+    }
+    finite = finite && std::isfinite(z);
+    for (int p = 0; p < P; ++p) {
+      finite = finite && std::isfinite(col[p]);
+      jtz[p] += col[p] * z;
+      for (int q = 0; q < P; ++q) jtj(p, q) += col[p] * col[q];
+    }
+  }
+  if (!finite) return;  // a diverged prediction teaches nothing
+  Eigen::Map<Matrix> a(information_);
+  Eigen::Map<Vector> b(information_vector_);
+  // Forgetting only as far as the window informs: a window whose information, over the prior
+  // ranges' variances, is below one (a robot standing still) keeps what earlier windows gave,
+  // so a payload found while walking is kept while standing.
+  double informs = 0;
+  for (int p = 0; p < P; ++p)
+    if (active_[p]) informs += inv_var * jtj(p, p) * (hi_[p] - lo_[p]) * (hi_[p] - lo_[p]) / 12.0;
+  const double lambda = 1.0 - (1.0 - config_.forgetting) * std::min(1.0, informs);
+  for (int p = 0; p < P; ++p) {
+    const double prior_b = prior_information_[p] * prior_mean_[p];
+    b[p] = lambda * (b[p] - prior_b) + prior_b + inv_var * jtz[p];
+    for (int q = 0; q < P; ++q) {
+      const double prior = p == q ? prior_information_[p] : 0.0;
+      a(p, q) = lambda * (a(p, q) - prior) + prior + inv_var * jtj(p, q);
+    }
+  }
+  const Vector target = a.ldlt().solve(b);
+  for (int p = 0; p < P; ++p) {
+    if (!active_[p] || !std::isfinite(target[p])) continue;
+    const double limit = config_.max_step * (hi_[p] - lo_[p]);
+    theta_[p] =
+        std::clamp(theta_[p] + std::clamp(target[p] - theta_[p], -limit, limit), lo_[p], hi_[p]);
+  }
+}
+
+void ModelIdentifier::UpdateEstimate() {
+  const Matrix covariance = Eigen::Map<const Matrix>(information_).inverse();
+  for (int p = 0; p < P; ++p) {
+    IdentifyEstimate& e = estimate_;
+    e.mean[p] = theta_[p];
+    if (!active_[p]) {
+      e.planned[p] = nominal_[p];
+      continue;
+    }
+    e.std[p] = std::sqrt(std::max(0.0, covariance(p, p)));
+    e.identified[p] = e.std[p] < config_.identified_ratio * e.prior_std[p];
+    planned_mask_[p] = e.identified[p];
+    e.planned[p] = e.identified[p] ? theta_[p] : nominal_[p];
+  }
+}
+
+}  // namespace wbmppi

@@ -1,0 +1,240 @@
+#include "wbmppi/identify/model_identifier.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/loop/sync_runner.h"
+#include "wbmppi/plant/simulated_plant.h"
+
+namespace wbmppi {
+namespace {
+
+constexpr int kPayload = static_cast<int>(IdentifiedParameter::kPayload);
+constexpr int kKp = static_cast<int>(IdentifiedParameter::kKpScale);
+constexpr int kFriction = static_cast<int>(IdentifiedParameter::kFloorFriction);
+constexpr int kDelay = static_cast<int>(IdentifiedParameter::kDelay);
+
+RunConfig Walk(const std::vector<std::string>& overrides = {}) {
+  return LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml", overrides);
+}
+
+// The Go1's plant stepped with joint targets that swing about the keyframe (each joint its own
+// frequency, so gains, payload and delay all show in the motion), the identifier fed with the
+// commands sent and the states measured. The identifier's model is the plant's own model file:
+// the answer is the plant's perturbation, exactly.
+struct SwingFixture {
+  RunConfig config;
+  std::unique_ptr<SimulatedPlant> plant;
+  std::unique_ptr<ModelIdentifier> identifier;
+  std::vector<double> home;
+
+  explicit SwingFixture(const std::vector<std::string>& overrides) : config(Walk(overrides)) {
+    plant = std::make_unique<SimulatedPlant>(PlantSetupOf(config));
+    ModelPtr model = LoadPlantModel(PlantSetupOf(config));
+    const mjData* d = plant->data();
+    home.assign(d->ctrl, d->ctrl + plant->model()->nu);
+    identifier = std::make_unique<ModelIdentifier>(model.get(), plant->robot().root_body,
+                                                   config.identify, d->ctrl);
+    identifier->Reset(d->qpos, d->qvel, d->time);
+  }
+  // The plant's stream over `seconds` with the swing (amplitude 0: the keyframe's targets held):
+  // per plant step the command sent, then qpos, qvel and time.
+  std::vector<double> Record(double seconds, double amplitude) {
+    const int nu = plant->model()->nu, nq = plant->model()->nq, nv = plant->model()->nv;
+    Plan plan(SplineBasis(Interpolation::kZero, {0.0}), nu);
+    const int steps = static_cast<int>(std::lround(seconds / plant->timestep()));
+    std::vector<double> stream;
+    for (int k = 0; k < steps; ++k) {
+      const double t = plant->time();
+      for (int i = 0; i < nu; ++i)
+        plan.knot_values()[i] = home[i] + amplitude * std::sin(2 * M_PI * (1.0 + 0.37 * i) * t);
+      plan.set_start_time(t);
+      plant->Step(plan);
+      const mjData* d = plant->data();
+      stream.insert(stream.end(), plant->sent_ctrl(), plant->sent_ctrl() + nu);
+      stream.insert(stream.end(), d->qpos, d->qpos + nq);
+      stream.insert(stream.end(), d->qvel, d->qvel + nv);
+      stream.push_back(d->time);
+    }
+    return stream;
+  }
+  // Feeds a recorded stream to the identifier.
+  void Feed(const std::vector<double>& stream) {
+    const int nu = plant->model()->nu, nq = plant->model()->nq, nv = plant->model()->nv;
+    const std::size_t row = nu + nq + nv + 1;
+    for (std::size_t k = 0; k + row <= stream.size(); k += row) {
+      const double* r = stream.data() + k;
+      identifier->Step(r, r + nu, r + nu + nq, r[nu + nq + nv]);
+    }
+  }
+  void Run(double seconds, double amplitude) { Feed(Record(seconds, amplitude)); }
+};
+
+TEST(ModelIdentifierTest, StartedAtAKnownPlantsValuesTheFitStaysThereExactly) {
+  // Each range starts at the plant's value (the fit starts from the nominal value clamped into
+  // its range): the model then predicts every window of the plant exactly (payload, gains, the
+  // floor's friction and contact priority, the delay's command ring as plant.perturb applies
+  // them), each window's linearised measurement is J theta_true, and the estimate never moves.
+  SwingFixture f({"identify.enabled=true", "plant.perturb.payload_kg=1.5",
+                  "plant.perturb.kp_scale=0.85", "plant.perturb.floor_friction=0.5",
+                  "plant.perturb.actuation_delay_s=0.01", "identify.payload_range_kg=[1.5, 3]",
+                  "identify.kp_scale_range=[0.5, 0.85]", "identify.floor_friction_range=[0.2, 0.5]",
+                  "identify.actuation_delay_range_s=[0.01, 0.04]"});
+  f.Run(1.0, 0.15);
+  const IdentifyEstimate& e = f.identifier->estimate();
+  EXPECT_NEAR(e.mean[kPayload], 1.5, 1e-9);
+  EXPECT_NEAR(e.mean[kKp], 0.85, 1e-9);
+  EXPECT_NEAR(e.mean[kFriction], 0.5, 1e-9);
+  EXPECT_NEAR(e.mean[kDelay], 0.01, 1e-12);
+  EXPECT_EQ(e.windows, 100);  // 500 plant steps in windows of 5
+}
+
+TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
+  // From the nominal values (no payload, gain scale 1, the floor's 0.8, no delay), 4 s of the
+  // swing (0.3 rad). Measured: payload 1.5005 kg, gain 0.8500, friction 0.4996 without a delay;
+  // with the 10 ms delay (and no payload or gain change) delay 10.06 ms, gain 1.0013, friction
+  // 0.506. The bounds are about three times those errors and a small fraction of each range (5 kg,
+  // 1, 1.3, 40 ms).
+  {
+    SwingFixture f({"identify.enabled=true", "plant.perturb.payload_kg=1.5",
+                    "plant.perturb.kp_scale=0.85", "plant.perturb.floor_friction=0.5"});
+    f.Run(4.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    EXPECT_NEAR(e.mean[kPayload], 1.5, 0.02);
+    EXPECT_NEAR(e.mean[kKp], 0.85, 0.002);
+    EXPECT_NEAR(e.mean[kFriction], 0.5, 0.005);
+    EXPECT_NEAR(e.mean[kDelay], 0.0, 2e-4);
+    for (int p = 0; p < kIdentifiedParameters; ++p) {
+      EXPECT_TRUE(e.identified[p]) << IdentifiedParameterName(p);
+      EXPECT_EQ(e.planned[p], e.mean[p]);
+    }
+  }
+  {
+    SwingFixture f({"identify.enabled=true", "plant.perturb.floor_friction=0.5",
+                    "plant.perturb.actuation_delay_s=0.01"});
+    f.Run(4.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    EXPECT_NEAR(e.mean[kDelay], 0.01, 2e-4);
+    EXPECT_NEAR(e.mean[kKp], 1.0, 0.005);
+    EXPECT_NEAR(e.mean[kFriction], 0.5, 0.02);
+    EXPECT_NEAR(e.mean[kPayload], 0.0, 0.05);
+  }
+}
+
+TEST(ModelIdentifierTest, ADelayThatCannotShowIsReportedUnidentifiedNotAsANumber) {
+  // The keyframe's targets held: every command is the same, so no delay changes the motion. The
+  // delay's sensitivity is exactly zero, its information stays the prior's, and the planner keeps
+  // the nominal (no delay).
+  SwingFixture f({"identify.enabled=true", "plant.perturb.payload_kg=2.0"});
+  f.Run(2.0, 0.0);
+  const IdentifyEstimate& e = f.identifier->estimate();
+  EXPECT_FALSE(e.identified[kDelay]);
+  EXPECT_DOUBLE_EQ(e.std[kDelay], e.prior_std[kDelay] / std::sqrt(f.config.identify.prior_weight));
+  EXPECT_EQ(e.mean[kDelay], 0.0);  // never moved from its start
+  EXPECT_EQ(e.planned[kDelay], 0.0);
+  EXPECT_FALSE(f.identifier->planned_mask()[kDelay]);
+}
+
+TEST(ModelIdentifierTest, AWindowAllocatesNothingAndTheThreadCountChangesNoResult) {
+  SwingFixture one({"identify.enabled=true", "plant.perturb.payload_kg=1.0"});
+  SwingFixture two({"identify.enabled=true", "plant.perturb.payload_kg=1.0", "identify.threads=2"});
+  one.Run(0.1, 0.1);  // warm up
+  const std::vector<double> stream = one.Record(0.2, 0.1);
+  {
+    testing::AllocationCounter allocations;
+    one.Feed(stream);  // 20 windows, each with 5 parameter writes (mj_setConst) and rollouts
+    EXPECT_EQ(allocations.count(), 0);
+  }
+  two.Run(0.3, 0.1);
+  for (int p = 0; p < kIdentifiedParameters; ++p) {
+    EXPECT_EQ(one.identifier->estimate().mean[p], two.identifier->estimate().mean[p]);
+    EXPECT_EQ(one.identifier->estimate().std[p], two.identifier->estimate().std[p]);
+  }
+}
+
+TEST(ModelIdentifierTest, TheWalkIdentifiesItsPayloadAndPlansOnIt) {
+  // The closed loop, lock step: the 1.5 kg payload within 0.3 kg by 3 s (the log's columns), the
+  // summary's final estimate and error, and the walk still reaches its goal.
+  RunConfig config = Walk({"identify.enabled=true", "plant.perturb.payload_kg=1.5"});
+  const std::string path = ::testing::TempDir() + "/identify_walk_log.csv";
+  SyncRunner runner(config);
+  RunSummary s;
+  {
+    RunLog log(path, runner.plant_model(), false, false, LogExtraColumns(config));
+    s = runner.Run(&log);
+  }
+  EXPECT_TRUE(s.success);
+  ASSERT_TRUE(s.identification.has_value());
+  ASSERT_EQ(s.identification->parameters.size(), 4u);
+  const IdentifiedValue& payload = s.identification->parameters[kPayload];
+  EXPECT_EQ(payload.name, "payload_kg");
+  EXPECT_EQ(payload.truth, 1.5);
+  EXPECT_LT(std::abs(payload.error()), 0.3);
+  EXPECT_EQ(s.identification->parameters[kFriction].truth, 0.8);  // the Go1 floor's own
+  // The log's id_payload_kg at 3 s.
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char line[1 << 16];
+  ASSERT_TRUE(std::fgets(line, sizeof(line), f));
+  std::vector<std::string> header;
+  for (char* c = std::strtok(line, ",\n"); c; c = std::strtok(nullptr, ",\n")) header.push_back(c);
+  const auto column = std::find(header.begin(), header.end(), "id_payload_kg") - header.begin();
+  ASSERT_LT(column, static_cast<long>(header.size()));
+  double at3 = NAN;
+  while (std::fgets(line, sizeof(line), f)) {
+    std::vector<double> row;
+    for (char* c = std::strtok(line, ",\n"); c; c = std::strtok(nullptr, ",\n"))
+      row.push_back(std::atof(c));
+    if (std::abs(row[0] - 3.0) < 1e-6) at3 = row[column];
+  }
+  std::fclose(f);
+  EXPECT_NEAR(at3, 1.5, 0.3);
+}
+
+TEST(ModelIdentifierTest, BadSettingsNameTheField) {
+  EXPECT_THROW(
+      {
+        try {
+          SyncRunner runner(
+              Walk({"identify.enabled=true", "identify.payload=false", "identify.kp_scale=false",
+                    "identify.floor_friction=false", "identify.actuation_delay=false"}));
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("no parameter is estimated"), std::string::npos);
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_THROW(
+      {
+        try {
+          Walk({"identify.kp_scale_range=[1.2, 0.8]"});
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("identify.kp_scale_range"), std::string::npos);
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_THROW(
+      {
+        try {
+          SyncRunner runner(Walk({"identify.enabled=true", "planner.robust.models=3"}));
+        } catch (const ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("identify.plan_on_estimate"), std::string::npos);
+          throw;
+        }
+      },
+      ConfigError);
+}
+
+}  // namespace
+}  // namespace wbmppi
