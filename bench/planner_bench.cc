@@ -1,11 +1,15 @@
 // One planning iteration at the paper's configuration (N 30, T 40, cubic K 4, Go1 flat walk), and
 // the raw mj_step throughput of the same planner model over the same N x T steps, for the
-// efficiency ratio.
+// efficiency ratio; and one window of the online identifier (identify.*, all four parameters, on
+// the plant model), which runs beside the planner every 10 ms.
 //   ./build/bench/planner_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <string>
 #include <vector>
 
+#include "wbmppi/identify/model_identifier.h"
 #include "wbmppi/planner/mppi_planner.h"
 #include "wbmppi/planner/thread_pool.h"
 #include "wbmppi/plant/mujoco_model.h"
@@ -72,6 +76,44 @@ void BM_RawRollouts(benchmark::State& state) {
       benchmark::Counter(state.iterations() * 30 * 40, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawRollouts)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// One identification window: 5 plant steps of a recorded stream (the Go1 swinging its joints about
+// the keyframe on the plant model), fed to an identifier of payload, gain scale, floor friction
+// and delay: 5 parameter writes and 5 rollouts of 5 plant steps.
+void BM_IdentifierWindow(benchmark::State& state) {
+  ModelPtr m = LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_plant.xml", "plant");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  IdentifyConfig config;
+  config.enabled = true;
+  config.threads = static_cast<int>(state.range(0));
+  ModelIdentifier identifier(m.get(), 1, config, d->ctrl);
+  identifier.Reset(d->qpos, d->qvel, d->time);
+  std::vector<double> home(d->ctrl, d->ctrl + m->nu), stream;
+  const int row = m->nu + m->nq + m->nv + 1;
+  for (int k = 0; k < 500; ++k) {
+    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = home[i] + 0.2 * std::sin(6.0 * d->time + i);
+    stream.insert(stream.end(), d->ctrl, d->ctrl + m->nu);
+    mj_step(m.get(), d.get());
+    stream.insert(stream.end(), d->qpos, d->qpos + m->nq);
+    stream.insert(stream.end(), d->qvel, d->qvel + m->nv);
+    stream.push_back(d->time);
+  }
+  int k = 0;
+  for (auto _ : state)
+    for (int s = 0; s < config.window_steps; ++s, k = (k + 1) % 500) {
+      const double* r = &stream[static_cast<std::size_t>(k) * row];
+      identifier.Step(r, r + m->nu, r + m->nu + m->nq, r[row - 1]);
+    }
+  state.counters["windows_per_s"] =
+      benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_IdentifierWindow)
     ->Arg(1)
     ->Arg(2)
     ->ArgName("threads")
