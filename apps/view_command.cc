@@ -194,6 +194,19 @@ void Overlay(const LiveSnapshot& s, const ViewerState& v, const mjrRect& view, m
       s.time, s.planning_hz, 100.0 * s.stale_plan_fraction, s.phase + 1, s.phases,
       s.algorithm.c_str(), s.lambda, s.sigma0, s.samples, s.rollouts, s.horizon, s.cost_nominal);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, left, right, c);
+  if (s.identifying) {  // the online identifier's estimate under the weights
+    weights += "\nidentified\n";
+    for (int i = 0; i < kIdentifiedParameters; ++i) {
+      if (!s.id_estimated[i]) continue;
+      char buf[128];
+      if (s.id_identified[i])
+        std::snprintf(buf, sizeof(buf), "  %s %.3g +- %.2g\n", IdentifiedParameterName(i),
+                      s.id_mean[i], s.id_std[i]);
+      else
+        std::snprintf(buf, sizeof(buf), "  %s not revealed\n", IdentifiedParameterName(i));
+      weights += buf;
+    }
+  }
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, "cost weights (Tab, =, -)", weights.c_str(), c);
   mjr_overlay(
       mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view,
@@ -317,6 +330,14 @@ int ViewCommand(const ViewOptions& o) {
     j["planning_hz"] = s.planning_hz;
     j["stale_plan_fraction"] = s.stale_plan_fraction;
     j["commands_applied"] = s.commands_applied;
+    if (s.identifying) {
+      nlohmann::json id = nlohmann::json::object();
+      for (int i = 0; i < kIdentifiedParameters; ++i)
+        if (s.id_estimated[i])
+          id[IdentifiedParameterName(i)] = {
+              {"identified", s.id_identified[i]}, {"estimate", s.id_mean[i]}, {"std", s.id_std[i]}};
+      j["identification"] = id;
+    }
     std::ofstream(o.status) << j.dump(2) << "\n";
   }
   mjr_freeContext(&gui.context);

@@ -13,6 +13,7 @@
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/loop/closed_loop.h"
 #include "wbmppi/loop/sync_runner.h"
 #include "wbmppi/plant/simulated_plant.h"
 
@@ -199,6 +200,25 @@ TEST(ModelIdentifierTest, TheWalkIdentifiesItsPayloadAndPlansOnIt) {
   }
   std::fclose(f);
   EXPECT_NEAR(at3, 1.5, 0.3);
+}
+
+TEST(ModelIdentifierTest, InRealTimeThePlannersModelTakesTheEstimateOnItsThread) {
+  // Wall clock: the estimate reaches the planner's own model on the planner's thread (through
+  // the triple buffer, before an iteration). A 1.5 kg payload; velocity_noise 0.01 makes even the
+  // standing robot's sag identify it (a loaded machine may leave the robot standing), so the
+  // verdict does not depend on how fast the planner runs: after 1.5 s the planner model's root
+  // carries the payload within 0.3 kg, and the nominal model (the task's) is untouched.
+  RunConfig config =
+      Walk({"identify.enabled=true", "plant.perturb.payload_kg=1.5", "identify.velocity_noise=0.01",
+            "run.duration_s=1.5", "planner.threads=1"});
+  ClosedLoop loop(config, LoopSettings{LoopClock::kWallClock});
+  const int root = loop.plant().robot().root_body;
+  const double nominal = loop.stack().model->body_mass[root];
+  const RunSummary s = loop.Run();
+  ASSERT_TRUE(s.identification.has_value());
+  EXPECT_TRUE(s.identification->parameters[kPayload].identified);
+  EXPECT_NEAR(loop.stack().planner->mutable_model()->body_mass[root] - nominal, 1.5, 0.3);
+  EXPECT_EQ(loop.stack().model->body_mass[root], nominal);
 }
 
 TEST(ModelIdentifierTest, BadSettingsNameTheField) {

@@ -291,6 +291,16 @@ void LiveSession::AfterStep(const mjData* d, const PlanSample& p) {
       loop_.control_steps() > 0
           ? static_cast<double>(loop_.stale_steps()) / static_cast<double>(loop_.control_steps())
           : 0.0;
+  if (const ModelIdentifier* id = loop_.identifier()) {
+    const IdentifyEstimate& e = id->estimate();
+    snapshot_.identifying = true;
+    for (int i = 0; i < kIdentifiedParameters; ++i) {
+      snapshot_.id_estimated[i] = e.estimated[i];
+      snapshot_.id_identified[i] = e.identified[i];
+      snapshot_.id_mean[i] = e.mean[i];
+      snapshot_.id_std[i] = e.std[i];
+    }
+  }
   snapshot_.plan_knots = p.plan.knots();
   snapshot_.plan_span_s = p.plan.basis().times().back();
   std::copy(d->qpos, d->qpos + snapshot_.qpos.size(), snapshot_.qpos.begin());

@@ -40,6 +40,11 @@ struct LiveSnapshot {
   double planning_hz = 0;          ///< iterations per second over the last second
   /// Control steps so far that ran on a stale plan (ClosedLoop::stale_steps), as a fraction.
   double stale_plan_fraction = 0;
+  /// The online identifier's estimate (identify.enabled), per parameter in IdentifiedParameter
+  /// order: estimated, identified, value and std.
+  bool identifying = false;
+  std::array<bool, kIdentifiedParameters> id_estimated{}, id_identified{};
+  std::array<double, kIdentifiedParameters> id_mean{}, id_std{};
   long iterations = 0;  ///< planner iterations since Start()
   double cost_nominal = 0;
   long commands_applied = 0;
