@@ -115,10 +115,25 @@ TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
     EXPECT_NEAR(e.mean[kKp], 0.85, 0.002);
     EXPECT_NEAR(e.mean[kFriction], 0.5, 0.005);
     EXPECT_NEAR(e.mean[kDelay], 0.0, 2e-4);
-    for (int p = 0; p < kIdentifiedParameters; ++p) {
+    for (int p = 0; p < kIdentifiedParameters; ++p)
       EXPECT_TRUE(e.identified[p]) << IdentifiedParameterName(p);
-      EXPECT_EQ(e.planned[p], e.mean[p]);
-    }
+    // The planner takes the identified payload and gains; friction and delay stay nominal unless
+    // identify.plan_floor_friction / plan_actuation_delay (off by default).
+    EXPECT_EQ(e.planned[kPayload], e.mean[kPayload]);
+    EXPECT_EQ(e.planned[kKp], e.mean[kKp]);
+    EXPECT_EQ(e.planned[kFriction], 0.8);  // the model's floor
+    EXPECT_EQ(e.planned[kDelay], 0.0);
+    const bool* mask = f.identifier->planned_mask();
+    EXPECT_TRUE(mask[kPayload] && mask[kKp] && !mask[kFriction] && !mask[kDelay]);
+  }
+  {
+    SwingFixture f({"identify.enabled=true", "plant.perturb.floor_friction=0.5",
+                    "identify.plan_floor_friction=true", "identify.plan_actuation_delay=true"});
+    f.Run(1.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    EXPECT_TRUE(e.identified[kFriction]);
+    EXPECT_EQ(e.planned[kFriction], e.mean[kFriction]);
+    EXPECT_TRUE(f.identifier->planned_mask()[kFriction]);
   }
   {
     SwingFixture f({"identify.enabled=true", "plant.perturb.floor_friction=0.5",

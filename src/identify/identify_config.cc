@@ -22,6 +22,17 @@ bool IdentifyConfig::Estimates(int p) const {
   return false;
 }
 
+bool IdentifyConfig::Plans(int p) const {
+  if (!plan_on_estimate || !Estimates(p)) return false;
+  switch (static_cast<IdentifiedParameter>(p)) {
+    case IdentifiedParameter::kPayload: return plan_payload;
+    case IdentifiedParameter::kKpScale: return plan_kp_scale;
+    case IdentifiedParameter::kFloorFriction: return plan_floor_friction;
+    case IdentifiedParameter::kDelay: return plan_actuation_delay;
+  }
+  return false;
+}
+
 const std::vector<double>& IdentifyConfig::Range(int p) const {
   switch (static_cast<IdentifiedParameter>(p)) {
     case IdentifiedParameter::kPayload:

@@ -217,8 +217,8 @@ void ModelIdentifier::UpdateEstimate() {
     }
     e.std[p] = std::sqrt(std::max(0.0, covariance(p, p)));
     e.identified[p] = e.std[p] < config_.identified_ratio * e.prior_std[p];
-    planned_mask_[p] = e.identified[p];
-    e.planned[p] = e.identified[p] ? theta_[p] : nominal_[p];
+    planned_mask_[p] = e.identified[p] && config_.Plans(p);
+    e.planned[p] = planned_mask_[p] ? theta_[p] : nominal_[p];
   }
 }
 

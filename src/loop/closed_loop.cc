@@ -148,7 +148,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   double ahead = comp.given_ahead_s();
   // identify.plan_on_estimate with the delay estimated: the identified delay replaces the
   // compensation's (lock step: commands lead by it, the planner plans that far ahead).
-  const bool plan_delay = planner_writer_ && config_.identify.actuation_delay;
+  const bool plan_delay = planner_writer_ && config_.identify.Plans(kDelayParameter);
   auto identified_delay = [&] {
     const IdentifyEstimate& e = identifier_->estimate();
     const double delay = e.planned[kDelayParameter];

@@ -46,9 +46,17 @@ struct IdentifyConfig {
   int update_windows = 10;
   int threads = 1;  ///< the window's rollouts in parallel (1: on the caller's thread), 1 .. 256
   /// Plan on the estimate: every update_windows windows the planner model takes the identified
-  /// parameters (the others stay nominal), and the identified delay replaces
-  /// planner.compensation.actuation_delay_s (lock step).
+  /// parameters that plan_<parameter> selects (the others stay nominal).
   bool plan_on_estimate = true;
+  bool plan_payload = true;   ///< the planner model takes the identified payload
+  bool plan_kp_scale = true;  ///< ... the identified gain scale
+  /// ... the identified floor friction. Off by default: the coarse planner models slip more than
+  /// the plant at low friction, and the walk planning on an identified 0.3 reached its goal 3/10
+  /// (on the model's 0.8: 10/10; docs/IDENTIFICATION.md).
+  bool plan_floor_friction = false;
+  /// ... the identified delay, which then replaces planner.compensation.actuation_delay_s (lock
+  /// step). Off by default: lock-step compensation of a delay costs time (docs/ROBUSTNESS.md).
+  bool plan_actuation_delay = false;
   bool payload = true;                                ///< estimate a payload on the root body
   std::vector<double> payload_range_kg = {0.0, 5.0};  ///< its prior range [kg], within 0 .. 50
   /// Where the payload sits in the root body's frame [m] (not estimated), each in [-0.5, 0.5].
@@ -61,6 +69,8 @@ struct IdentifyConfig {
   std::vector<double> actuation_delay_range_s = {0.0, 0.04};  ///< [s], within 0 .. 0.2
 
   bool Estimates(int p) const;
+  /// Whether the planner takes parameter p's identified value (plan_on_estimate and plan_<p>).
+  bool Plans(int p) const;
   const std::vector<double>& Range(int p) const;
 };
 
@@ -77,6 +87,10 @@ void Visit(V& v, IdentifyConfig& c) {
   v.Int("update_windows", c.update_windows, 1, 10000);
   v.Int("threads", c.threads, 1, 256);
   v.Bool("plan_on_estimate", c.plan_on_estimate);
+  v.Bool("plan_payload", c.plan_payload);
+  v.Bool("plan_kp_scale", c.plan_kp_scale);
+  v.Bool("plan_floor_friction", c.plan_floor_friction);
+  v.Bool("plan_actuation_delay", c.plan_actuation_delay);
   v.Bool("payload", c.payload);
   v.Doubles("payload_range_kg", c.payload_range_kg, 2, 2, 0.0, 50.0);
   v.Doubles("payload_offset", c.payload_offset, 3, 3, -0.5, 0.5);
