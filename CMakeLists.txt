@@ -174,7 +174,8 @@ wbmppi_module(bridge
           src/bridge/sim_robot_node.cc src/bridge/dds_endpoints.cc src/bridge/dds_transport.cc
           src/bridge/ros2_control_transport.cc src/bridge/joint_bounds.cc
           src/bridge/unitree_messages.cc src/bridge/status_fields.cc ${WBMPPI_ROS1_SOURCES}
-  DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_plant ${LCM_LIBRARY}
+  DEPS wbmppi_loop wbmppi_eval wbmppi_safety wbmppi_estimation wbmppi_identify wbmppi_plant
+       ${LCM_LIBRARY}
   PRIVATE_DEPS nlohmann_json::nlohmann_json CycloneDDS::ddsc wbmppi_ddstypes ${WBMPPI_ROS1_LIBS})
 add_dependencies(wbmppi_bridge wbmppi_lcmtypes)
 if(WBMPPI_ROS1)

@@ -292,6 +292,22 @@ TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
   EXPECT_GT(r.summary["max_height_m"].get<double>(), 0.45);  // it stood on the 0.24 m box
 }
 
+TEST_F(BridgeTest, OverDdsTheControllerIdentifiesTheRobotsPayloadAndPlansOnIt) {
+  // The simulated Go1 carries 1.5 kg the controller's model lacks; the controller identifies it
+  // from its EKF's estimate and the targets it sent (lock step), plans on it, and walks. The
+  // EKF's errors bias the fit (1.06 kg here with seed 42, from the truth 1.50: docs/
+  // IDENTIFICATION.md), so this checks that the payload is seen and planned with, not its
+  // accuracy: identified, and between a third and 1.67 times the truth.
+  const Result r =
+      RunPair("walk.yaml", Dds({"bridge.lock_step=true", "plant.perturb.payload_kg=1.5"}),
+              Dds({"bridge.lock_step=true", "identify.enabled=true"}));
+  ExpectCleanGoalOverDds(r);
+  const json& payload = r.controller["identification"]["payload_kg"];
+  EXPECT_TRUE(payload["identified"]) << r.controller.dump(2);
+  EXPECT_GT(payload["estimate"].get<double>(), 0.5);
+  EXPECT_LT(payload["estimate"].get<double>(), 2.5);
+}
+
 TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
   // The Go1 behind ros2_control's topics (JointState + Imu in, a forward position controller's
   // Float64MultiArray out): positions only, the robot's own servo gains, no foot contact.

@@ -11,10 +11,14 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
+#include "wbmppi/identify/model_identifier.h"
+#include "wbmppi/identify/parameter_writer.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/state_predictor.h"
 #include "wbmppi/loop/triple_buffer.h"
+#include "wbmppi/plant/simulated_plant.h"
+#include "wbmppi/plant/state_map.h"
 #include "wbmppi/safety/joint_limit_clamp.h"
 #include "wbmppi/safety/tilt_check.h"
 #include "wbmppi/safety/torque_limit.h"
@@ -54,6 +58,15 @@ std::string ToJson(const ControllerReport& r) {
   j["targets_corrupted"] = r.targets_corrupted;
   j["joints_clamped"] = r.joints_clamped;
   j["torques_limited"] = r.torques_limited;
+  if (!r.identified.empty()) {
+    nlohmann::json id = nlohmann::json::object();
+    for (const IdentifiedValue& v : r.identified)
+      id[v.name] = {{"identified", v.identified},
+                    {"estimate", v.estimate},
+                    {"std", v.std},
+                    {"prior_std", v.prior_std}};
+    j["identification"] = id;
+  }
   j["iterations"] = r.iterations;
   j["overruns"] = r.overruns;
   j["planning_rate_hz"] = r.planning_rate_hz;
@@ -85,6 +98,25 @@ struct ControllerNode::Impl final : ControllerEvents {
     qvel.assign(m->nv, 0.0);
     q_init.assign(m->nu, 0.0);
     BridgeGains(bc.controller, layout, &kp, &kd);
+    if (c.identify.enabled) {  // the identifier predicts with the robot's model file, unperturbed
+      identify_model = LoadPlantModel(PlantSetupOf(c));
+      if (!StateMap(identify_model.get(), m).identity())
+        throw ConfigError(
+            "section 'identify': the controller identifies from the estimate, which needs the "
+            "planner model's state layout to be the robot model's (this planner model is "
+            "reduced)");
+      identify_qpos.resize(m->nq);
+      identify_qvel.resize(m->nv);
+      if (c.identify.plan_on_estimate) {
+        mjModel* pm = stack.planner->mutable_model();
+        if (!pm)
+          throw ConfigError(
+              "field 'identify.plan_on_estimate': the planner rolls out planner.robust's models; "
+              "plan on the estimate with planner.robust.models 1");
+        planner_writer = std::make_unique<ParameterWriter>(pm, layout.root_body, c.identify);
+        planner_scratch = DataPtr(mj_makeData(pm));
+      }
+    }
     // Plans for a transport that publishes them: the rollouts record their root paths.
     if (transport->WantsPlans() && bc.controller.plan_rate_hz > 0)
       stack.planner->RecordRootPaths(bc.controller.plan_stride);
@@ -141,6 +173,7 @@ struct ControllerNode::Impl final : ControllerEvents {
       estimator.Update(sample, dt);
     }
     sample.mocap = false;
+    Identify();
     state_watchdog.Feed(Now());
     last_state_wall = Now();
     PublishEstimate();
@@ -150,6 +183,32 @@ struct ControllerNode::Impl final : ControllerEvents {
       state_watchdog.Feed(Now());
       last_state_wall = Now();
     }
+  }
+
+  // identify.enabled: while running, the targets sent at the last state (the position servos'
+  // ctrl) and the estimate this state gave; the identifier starts at each running epoch.
+  void Identify() {
+    if (!identify_model || supervisor.mode() != SafetyMode::kRunning) return;
+    estimator.State(identify_qpos.data(), identify_qvel.data());
+    if (identify_epoch != epoch) {  // a new running epoch: its targets started at q_init
+      identifier = std::make_unique<ModelIdentifier>(identify_model.get(), layout.root_body,
+                                                     config.identify, q_init.data());
+      identifier->Reset(identify_qpos.data(), identify_qvel.data(), sample.time);
+      identify_epoch = epoch;
+      return;
+    }
+    if (!identifier->Step(last_command.q_des.data(), identify_qpos.data(), identify_qvel.data(),
+                          sample.time) ||
+        !planner_writer)
+      return;
+    const double* planned = identifier->estimate().planned;
+    if (bc.lock_step) return PlanOnEstimate(planned);  // between two inline iterations
+    std::copy(planned, planned + kIdentifiedParameters, planned_mailbox.back().begin());
+    planned_mailbox.Publish();
+  }
+  void PlanOnEstimate(const double* planned) {
+    planner_writer->Write(stack.planner->mutable_model(), planner_scratch.get(), planned,
+                          identifier->planned_mask());
   }
 
   // Lock step: one planner iteration from `x` when 1/rate_hz of robot time has passed since the
@@ -370,6 +429,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     planner->set_between_iterations([this] {
       if (goal_mailbox.Fetch()) ApplyGoal(goal_mailbox.front()[0], goal_mailbox.front()[1]);
+      if (planned_mailbox.Fetch()) PlanOnEstimate(planned_mailbox.front().data());
     });
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
@@ -419,6 +479,14 @@ struct ControllerNode::Impl final : ControllerEvents {
     report.overruns = planner->overruns();
     report.planning_rate_hz = PlanningRate();
     report.wall_s = Now();
+    if (identifier) {
+      const IdentifyEstimate& e = identifier->estimate();
+      for (int p = 0; p < kIdentifiedParameters; ++p)
+        if (e.estimated[p])
+          report.identified.push_back(IdentifiedValue{IdentifiedParameterName(p), e.identified[p],
+                                                      e.mean[p], e.std[p], e.prior_std[p],
+                                                      std::nan("")});
+    }
     return report;
   }
 
@@ -467,6 +535,14 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::unique_ptr<PlanSample> inline_plan;
   std::unique_ptr<StatePredictor> predictor;
   long inline_epoch = 0, inline_iterations = 0;
+  // identify.enabled
+  ModelPtr identify_model;
+  std::unique_ptr<ModelIdentifier> identifier;  // the running epoch's
+  long identify_epoch = 0;
+  std::vector<double> identify_qpos, identify_qvel;
+  std::unique_ptr<ParameterWriter> planner_writer;  // identify.plan_on_estimate
+  DataPtr planner_scratch;
+  TripleBuffer<std::array<double, kIdentifiedParameters>> planned_mailbox{{}};
   std::int64_t last_leg_us = -1;  // the newest valid leg_control_data's stamp
   double next_plan_s = 0, inline_planning_s = 0;
 };

@@ -25,10 +25,14 @@ bool IdentifyConfig::Estimates(int p) const {
 bool IdentifyConfig::Plans(int p) const {
   if (!plan_on_estimate || !Estimates(p)) return false;
   switch (static_cast<IdentifiedParameter>(p)) {
-    case IdentifiedParameter::kPayload: return plan_payload;
-    case IdentifiedParameter::kKpScale: return plan_kp_scale;
-    case IdentifiedParameter::kFloorFriction: return plan_floor_friction;
-    case IdentifiedParameter::kDelay: return plan_actuation_delay;
+    case IdentifiedParameter::kPayload:
+      return plan_payload;
+    case IdentifiedParameter::kKpScale:
+      return plan_kp_scale;
+    case IdentifiedParameter::kFloorFriction:
+      return plan_floor_friction;
+    case IdentifiedParameter::kDelay:
+      return plan_actuation_delay;
   }
   return false;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_summary.h"
 #include "wbmppi/safety/safety_supervisor.h"
 
 namespace wbmppi {
@@ -34,6 +35,8 @@ struct ControllerReport {
   double wall_s = 0;
   bool interrupted = false;
   std::string last_error;
+  /// identify.enabled: the online identifier's final estimate (truth unknown here: NaN).
+  std::vector<IdentifiedValue> identified;
 
   long rejected() const { return rejected_leg + rejected_imu + rejected_mocap + rejected_command; }
 };
