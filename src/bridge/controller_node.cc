@@ -201,14 +201,14 @@ struct ControllerNode::Impl final : ControllerEvents {
                           sample.time) ||
         !planner_writer)
       return;
-    const double* planned = identifier->estimate().planned;
-    if (bc.lock_step) return PlanOnEstimate(planned);  // between two inline iterations
-    std::copy(planned, planned + kIdentifiedParameters, planned_mailbox.back().begin());
+    if (bc.lock_step) return PlanOnEstimate(identifier->planned());  // between inline iterations
+    planned_mailbox.back() = identifier->planned();
     planned_mailbox.Publish();
   }
-  void PlanOnEstimate(const double* planned) {
-    planner_writer->Write(stack.planner->mutable_model(), planner_scratch.get(), planned,
-                          identifier->planned_mask());
+  // On the thread that plans: the identifier (the transport thread's) is not touched here.
+  void PlanOnEstimate(const PlannedParameters& planned) {
+    planner_writer->Write(stack.planner->mutable_model(), planner_scratch.get(),
+                          planned.value.data(), planned.apply.data());
   }
 
   // Lock step: one planner iteration from `x` when 1/rate_hz of robot time has passed since the
@@ -429,7 +429,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     planner->set_between_iterations([this] {
       if (goal_mailbox.Fetch()) ApplyGoal(goal_mailbox.front()[0], goal_mailbox.front()[1]);
-      if (planned_mailbox.Fetch()) PlanOnEstimate(planned_mailbox.front().data());
+      if (planned_mailbox.Fetch()) PlanOnEstimate(planned_mailbox.front());
     });
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
@@ -542,7 +542,7 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::vector<double> identify_qpos, identify_qvel;
   std::unique_ptr<ParameterWriter> planner_writer;  // identify.plan_on_estimate
   DataPtr planner_scratch;
-  TripleBuffer<std::array<double, kIdentifiedParameters>> planned_mailbox{{}};
+  TripleBuffer<PlannedParameters> planned_mailbox{{}};
   std::int64_t last_leg_us = -1;  // the newest valid leg_control_data's stamp
   double next_plan_s = 0, inline_planning_s = 0;
 };

@@ -206,6 +206,15 @@ void ModelIdentifier::Fit() {
   }
 }
 
+PlannedParameters ModelIdentifier::planned() const {
+  PlannedParameters out;
+  for (int p = 0; p < P; ++p) {
+    out.value[p] = estimate_.planned[p];
+    out.apply[p] = planned_mask_[p];
+  }
+  return out;
+}
+
 void ModelIdentifier::UpdateEstimate() {
   const Matrix covariance = Eigen::Map<const Matrix>(information_).inverse();
   for (int p = 0; p < P; ++p) {

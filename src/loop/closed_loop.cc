@@ -85,9 +85,9 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
 
 ClosedLoop::~ClosedLoop() = default;
 
-void ClosedLoop::PlanOnEstimate(const double* planned) {
-  planner_writer_->Write(stack_.planner->mutable_model(), planner_scratch_.get(), planned,
-                         identifier_->planned_mask());
+void ClosedLoop::PlanOnEstimate(const PlannedParameters& planned) {
+  planner_writer_->Write(stack_.planner->mutable_model(), planner_scratch_.get(),
+                         planned.value.data(), planned.apply.data());
 }
 
 IdentificationStats ClosedLoop::IdentificationSummary(double step_ms_total) const {
@@ -173,7 +173,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     std::function<void()> user = thread->between_iterations();
     thread->set_between_iterations([this, user] {
       if (user) user();
-      if (planned_.Fetch()) PlanOnEstimate(planned_.front().data());
+      if (planned_.Fetch()) PlanOnEstimate(planned_.front());
     });
   }
   if (thread) {
@@ -253,12 +253,11 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
       identify_ms +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (changed && planner_writer_) {
-        const double* planned = identifier_->estimate().planned;
-        if (thread) {
-          std::copy(planned, planned + kIdentifiedParameters, planned_.back().begin());
+        if (thread) {  // the planner thread applies it before its next iteration
+          planned_.back() = identifier_->planned();
           planned_.Publish();
         } else {
-          PlanOnEstimate(planned);
+          PlanOnEstimate(identifier_->planned());
           if (plan_delay) identified_delay();
         }
       }

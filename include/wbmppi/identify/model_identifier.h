@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,13 @@ struct IdentifyEstimate {
   /// friction, delay 0).
   double planned[kIdentifiedParameters] = {};
   long windows = 0;  ///< windows fitted so far
+};
+
+/// What the planner's model takes (ParameterWriter::Write's values and apply flags): passed as
+/// one value between threads.
+struct PlannedParameters {
+  std::array<double, kIdentifiedParameters> value{};
+  std::array<bool, kIdentifiedParameters> apply{};
 };
 
 class ModelIdentifier {
@@ -59,6 +67,8 @@ class ModelIdentifier {
   const IdentifyEstimate& estimate() const { return estimate_; }
   /// Which of estimate().planned differ from the nominal model (ParameterWriter::Write's apply).
   const bool* planned_mask() const { return planned_mask_; }
+  /// estimate().planned and planned_mask() as one value.
+  PlannedParameters planned() const;
 
  private:
   void Fit();  // one window: rollouts, Gauss-Newton step, information update

@@ -111,7 +111,7 @@ class ClosedLoop {
   StateView Source();  // the estimate, or the plant's truth in the planner's layout
   // identify.plan_on_estimate: the estimate's planned values into the planner's model (on the
   // planner's thread, between iterations).
-  void PlanOnEstimate(const double* planned);
+  void PlanOnEstimate(const PlannedParameters& planned);
   IdentificationStats IdentificationSummary(double step_ms_total) const;
 
   RunConfig config_;
@@ -128,7 +128,7 @@ class ClosedLoop {
   std::unique_ptr<ParameterWriter> planner_writer_;  // identify.plan_on_estimate
   DataPtr planner_scratch_;
   // Wall clock: the planned values for the planner thread.
-  TripleBuffer<std::array<double, kIdentifiedParameters>> planned_{{}};
+  TripleBuffer<PlannedParameters> planned_{{}};
 };
 
 }  // namespace wbmppi
