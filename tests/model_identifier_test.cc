@@ -102,7 +102,7 @@ TEST(ModelIdentifierTest, StartedAtAKnownPlantsValuesTheFitStaysThereExactly) {
 
 TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
   // From the nominal values (no payload, gain scale 1, the floor's 0.8, no delay), 4 s of the
-  // swing (0.3 rad). Measured: payload 1.5005 kg, gain 0.8500, friction 0.4996 without a delay;
+  // swing (0.3 rad). Measured: payload 1.5005 kg, gain 0.8500, friction 0.4996 without a delay, and
   // with the 10 ms delay (and no payload or gain change) delay 10.06 ms, gain 1.0013, friction
   // 0.506. The bounds are about three times those errors and a small fraction of each range (5 kg,
   // 1, 1.3, 40 ms).

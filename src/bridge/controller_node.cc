@@ -12,7 +12,7 @@
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/identify/model_identifier.h"
-#include "wbmppi/identify/parameter_writer.h"
+#include "wbmppi/loop/identified_planner_model.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/state_predictor.h"
@@ -100,22 +100,12 @@ struct ControllerNode::Impl final : ControllerEvents {
     BridgeGains(bc.controller, layout, &kp, &kd);
     if (c.identify.enabled) {  // the identifier predicts with the robot's model file, unperturbed
       identify_model = LoadPlantModel(PlantSetupOf(c));
-      if (!StateMap(identify_model.get(), m).identity())
-        throw ConfigError(
-            "section 'identify': the controller identifies from the estimate, which needs the "
-            "planner model's state layout to be the robot model's (this planner model is "
-            "reduced)");
+      RequireIdentifiableEstimate(StateMap(identify_model.get(), m).identity());
       identify_qpos.resize(m->nq);
       identify_qvel.resize(m->nv);
-      if (c.identify.plan_on_estimate) {
-        mjModel* pm = stack.planner->mutable_model();
-        if (!pm)
-          throw ConfigError(
-              "field 'identify.plan_on_estimate': the planner rolls out planner.robust's models; "
-              "plan on the estimate with planner.robust.models 1");
-        planner_writer = std::make_unique<ParameterWriter>(pm, layout.root_body, c.identify);
-        planner_scratch = DataPtr(mj_makeData(pm));
-      }
+      if (c.identify.plan_on_estimate)
+        planner_model =
+            std::make_unique<IdentifiedPlannerModel>(*stack.planner, c.robot, c.identify);
     }
     // Plans for a transport that publishes them: the rollouts record their root paths.
     if (transport->WantsPlans() && bc.controller.plan_rate_hz > 0)
@@ -199,16 +189,11 @@ struct ControllerNode::Impl final : ControllerEvents {
     }
     if (!identifier->Step(last_command.q_des.data(), identify_qpos.data(), identify_qvel.data(),
                           sample.time) ||
-        !planner_writer)
+        !planner_model)
       return;
-    if (bc.lock_step) return PlanOnEstimate(identifier->planned());  // between inline iterations
-    planned_mailbox.back() = identifier->planned();
+    if (bc.lock_step) return planner_model->Apply(identifier->planned());  // between iterations
+    planned_mailbox.back() = identifier->planned();  // the planner thread applies it
     planned_mailbox.Publish();
-  }
-  // On the thread that plans: the identifier (the transport thread's) is not touched here.
-  void PlanOnEstimate(const PlannedParameters& planned) {
-    planner_writer->Write(stack.planner->mutable_model(), planner_scratch.get(),
-                          planned.value.data(), planned.apply.data());
   }
 
   // Lock step: one planner iteration from `x` when 1/rate_hz of robot time has passed since the
@@ -429,7 +414,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     planner->set_between_iterations([this] {
       if (goal_mailbox.Fetch()) ApplyGoal(goal_mailbox.front()[0], goal_mailbox.front()[1]);
-      if (planned_mailbox.Fetch()) PlanOnEstimate(planned_mailbox.front());
+      if (planned_mailbox.Fetch()) planner_model->Apply(planned_mailbox.front());
     });
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
@@ -540,8 +525,7 @@ struct ControllerNode::Impl final : ControllerEvents {
   std::unique_ptr<ModelIdentifier> identifier;  // the running epoch's
   long identify_epoch = 0;
   std::vector<double> identify_qpos, identify_qvel;
-  std::unique_ptr<ParameterWriter> planner_writer;  // identify.plan_on_estimate
-  DataPtr planner_scratch;
+  std::unique_ptr<IdentifiedPlannerModel> planner_model;  // identify.plan_on_estimate
   TripleBuffer<PlannedParameters> planned_mailbox{{}};
   std::int64_t last_leg_us = -1;  // the newest valid leg_control_data's stamp
   double next_plan_s = 0, inline_planning_s = 0;

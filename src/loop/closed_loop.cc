@@ -8,7 +8,6 @@
 #include "wbmppi/loop/closed_loop_cost.h"
 #include "wbmppi/loop/observation_delay.h"
 #include "wbmppi/loop/state_predictor.h"
-#include "wbmppi/plant/perturbation.h"
 
 namespace wbmppi {
 
@@ -40,32 +39,16 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
         RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
         *stack_.from_plant, config.estimator, plant_.data());
   if (config.identify.enabled) {
-    if (estimation_ && !stack_.from_plant->identity())
-      throw ConfigError(
-          "section 'identify': with estimator.enabled the identifier reads the estimate, which "
-          "needs the planner model's state layout to be the plant's (this planner model is "
-          "reduced)");
+    if (estimation_) RequireIdentifiableEstimate(stack_.from_plant->identity());
     ModelPtr model = LoadPlantModel(PlantSetupOf(config));
     identifier_ = std::make_unique<ModelIdentifier>(model.get(), plant_.robot().root_body,
                                                     config.identify, plant_.data()->ctrl);
-    for (int g = 0; g < model->ngeom; ++g)
-      if (IsGroundGeom(model.get(), g)) {
-        nominal_friction_ = model->geom_friction[3 * g];
-        break;
-      }
     const mjData* d = plant_.data();
     identifier_->Reset(estimation_ ? estimation_->qpos() : d->qpos,
                        estimation_ ? estimation_->qvel() : d->qvel, d->time);
-    if (config.identify.plan_on_estimate) {
-      mjModel* pm = stack_.planner->mutable_model();
-      if (!pm)
-        throw ConfigError(
-            "field 'identify.plan_on_estimate': the planner rolls out planner.robust's models; "
-            "plan on the estimate with planner.robust.models 1");
-      const int root = RobotDescription::FromModel(pm, config.robot, "planner").root_body;
-      planner_writer_ = std::make_unique<ParameterWriter>(pm, root, config.identify);
-      planner_scratch_ = DataPtr(mj_makeData(pm));
-    }
+    if (config.identify.plan_on_estimate)
+      planner_model_ =
+          std::make_unique<IdentifiedPlannerModel>(*stack_.planner, config.robot, config.identify);
   }
   if (settings.clock == LoopClock::kWallClock) {
     const StateView first = Source();
@@ -85,18 +68,15 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
 
 ClosedLoop::~ClosedLoop() = default;
 
-void ClosedLoop::PlanOnEstimate(const PlannedParameters& planned) {
-  planner_writer_->Write(stack_.planner->mutable_model(), planner_scratch_.get(),
-                         planned.value.data(), planned.apply.data());
-}
-
 IdentificationStats ClosedLoop::IdentificationSummary(double step_ms_total) const {
   IdentificationStats out;
   const IdentifyEstimate& e = identifier_->estimate();
   const PerturbConfig& truth = config_.plant.perturb;
   const double plant[kIdentifiedParameters] = {
       truth.payload_kg, truth.kp_scale,
-      truth.floor_friction >= 0 ? truth.floor_friction : nominal_friction_,  // the model's
+      truth.floor_friction >= 0 ? truth.floor_friction
+                                : identifier_->nominal(static_cast<int>(
+                                      IdentifiedParameter::kFloorFriction)),  // the model's
       truth.actuation_delay_s};
   for (int p = 0; p < kIdentifiedParameters; ++p) {
     if (!e.estimated[p]) continue;
@@ -148,7 +128,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   double ahead = comp.given_ahead_s();
   // identify.plan_on_estimate with the delay estimated: the identified delay replaces the
   // compensation's (lock step: commands lead by it, the planner plans that far ahead).
-  const bool plan_delay = planner_writer_ && config_.identify.Plans(kDelayParameter);
+  const bool plan_delay = planner_model_ && config_.identify.Plans(kDelayParameter);
   auto identified_delay = [&] {
     const IdentifyEstimate& e = identifier_->estimate();
     const double delay = e.planned[kDelayParameter];
@@ -169,11 +149,11 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     inline_step.state_time = t_start;
   }
   const PlanSample* current = &inline_step;
-  if (thread && planner_writer_) {  // the planner's model changes between its iterations
+  if (thread && planner_model_) {  // the planner's model changes between its iterations
     std::function<void()> user = thread->between_iterations();
     thread->set_between_iterations([this, user] {
       if (user) user();
-      if (planned_.Fetch()) PlanOnEstimate(planned_.front());
+      if (planned_.Fetch()) planner_model_->Apply(planned_.front());
     });
   }
   if (thread) {
@@ -252,12 +232,12 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
                             estimation_ ? estimation_->qvel() : d->qvel, d->time);
       identify_ms +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (changed && planner_writer_) {
+      if (changed && planner_model_) {
         if (thread) {  // the planner thread applies it before its next iteration
           planned_.back() = identifier_->planned();
           planned_.Publish();
         } else {
-          PlanOnEstimate(identifier_->planned());
+          planner_model_->Apply(identifier_->planned());
           if (plan_delay) identified_delay();
         }
       }

@@ -59,14 +59,17 @@ class ModelIdentifier {
   /// Starts a window at the measured state (qpos: nq, qvel: nv) at `time` [s].
   void Reset(const double* qpos, const double* qvel, double time);
   /// After each plant step: the command sent for that step (nu, before any actuation delay) and
-  /// the measured state it led to. Every identify.window_steps calls the estimate is updated;
-  /// returns true every identify.update_windows windows (time to plan on the estimate).
+  /// the measured state it led to. Every identify.window_steps calls the estimate is updated, and
+  /// it returns true every identify.update_windows windows (time to plan on the estimate).
   /// Allocation-free.
   bool Step(const double* sent_ctrl, const double* qpos, const double* qvel, double time);
 
   const IdentifyEstimate& estimate() const { return estimate_; }
   /// Which of estimate().planned differ from the nominal model (ParameterWriter::Write's apply).
   const bool* planned_mask() const { return planned_mask_; }
+  /// Parameter p's nominal value: no payload, gain scale 1, the model's floor friction (-1 for a
+  /// model without ground geoms), no delay.
+  double nominal(int p) const { return nominal_[p]; }
   /// estimate().planned and planned_mask() as one value.
   PlannedParameters planned() const;
 

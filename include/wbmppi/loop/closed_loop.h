@@ -18,9 +18,9 @@
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/eval/run_summary.h"
 #include "wbmppi/identify/model_identifier.h"
-#include "wbmppi/identify/parameter_writer.h"
 #include "wbmppi/loop/control_step.h"
 #include "wbmppi/loop/estimation_loop.h"
+#include "wbmppi/loop/identified_planner_model.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/loop/triple_buffer.h"
@@ -109,9 +109,6 @@ class ClosedLoop {
 
  private:
   StateView Source();  // the estimate, or the plant's truth in the planner's layout
-  // identify.plan_on_estimate: the estimate's planned values into the planner's model (on the
-  // planner's thread, between iterations).
-  void PlanOnEstimate(const PlannedParameters& planned);
   IdentificationStats IdentificationSummary(double step_ms_total) const;
 
   RunConfig config_;
@@ -123,10 +120,8 @@ class ClosedLoop {
   WallClock clock_;
   std::unique_ptr<PlannerThread> planner_thread_;  // wall clock
   long control_steps_ = 0, stale_steps_ = 0;
-  std::unique_ptr<ModelIdentifier> identifier_;      // identify.enabled
-  double nominal_friction_ = -1;                     // the identification model's floor friction
-  std::unique_ptr<ParameterWriter> planner_writer_;  // identify.plan_on_estimate
-  DataPtr planner_scratch_;
+  std::unique_ptr<ModelIdentifier> identifier_;            // identify.enabled
+  std::unique_ptr<IdentifiedPlannerModel> planner_model_;  // identify.plan_on_estimate
   // Wall clock: the planned values for the planner thread.
   TripleBuffer<PlannedParameters> planned_{{}};
 };
