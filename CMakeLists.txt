@@ -77,7 +77,7 @@ wbmppi_module(planner
 wbmppi_module(task
   SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_residual.cc
           src/task/body_terms.cc src/task/leg_terms.cc src/task/box_terms.cc
-          src/task/terrain_probe.cc src/task/walk_task.cc
+          src/task/terrain_probe.cc src/task/walk_task.cc src/task/task_registry.cc
   DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
 wbmppi_module(estimation
   SOURCES src/estimation/sensors.cc src/estimation/state_estimator.cc
@@ -98,6 +98,7 @@ wbmppi_module(identify
   DEPS wbmppi_plant wbmppi_planner wbmppi_config mujoco::mujoco PRIVATE_DEPS Eigen3::Eigen)
 wbmppi_module(eval
   SOURCES src/eval/run_log.cc src/eval/log_reader.cc src/eval/run_monitor.cc src/eval/run_summary.cc
+          src/eval/success_predicates.cc
           src/eval/planner_benchmark.cc
   DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
 wbmppi_module(run_config SOURCES src/config/run_config.cc

@@ -36,6 +36,7 @@ wbmppi_add_test(realtime_runner_test LABELS unit SOURCES realtime_runner_test.cc
 wbmppi_add_test(scene_test LABELS unit SOURCES scene_test.cc)
 wbmppi_add_test(state_estimator_test LABELS unit SOURCES state_estimator_test.cc alloc_counter.cc)
 wbmppi_add_test(model_identifier_test LABELS unit SOURCES model_identifier_test.cc alloc_counter.cc)
+wbmppi_add_test(success_predicates_test LABELS unit SOURCES success_predicates_test.cc test_models.cc)
 wbmppi_add_test(cli_test LABELS integration SOURCES cli_test.cc)
 add_dependencies(cli_test wbmppi_cli)
 wbmppi_add_test(walk_closed_loop_test LABELS closed_loop SOURCES walk_closed_loop_test.cc)

@@ -12,6 +12,8 @@ namespace {
 // As the wbmppi command does at start: rollouts that diverge print nothing.
 [[maybe_unused]] const bool kQuiet = (QuietMujocoWarnings(), true);
 
+}  // namespace
+
 ModelPtr FromString(const std::string& xml, const std::string& name) {
   const std::string path = "/tmp/wbmppi_test_" + name + "_" + std::to_string(getpid()) + ".xml";
   std::ofstream(path) << xml;
@@ -19,8 +21,6 @@ ModelPtr FromString(const std::string& xml, const std::string& name) {
   std::remove(path.c_str());
   return m;
 }
-
-}  // namespace
 
 ModelPtr SliderModel() {
   return FromString(R"(

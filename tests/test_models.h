@@ -10,6 +10,9 @@
 
 namespace wbmppi::testing {
 
+/// Compiles MJCF text (`name` in error messages and the temporary file's name).
+ModelPtr FromString(const std::string& xml, const std::string& name);
+
 /// A 1-DoF slider (mass 1 kg) driven by a position servo (kp 20, ctrl in [-1, 1]).
 ModelPtr SliderModel();
 

@@ -26,6 +26,8 @@ RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& target
   summary_.seed = seed;
   if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
+  if (settings_.success == SuccessMode::kPredicates)
+    predicates_.emplace(plant.model(), settings_.predicates, plant.robot().root_body);
 }
 
 bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases_completed) {
@@ -47,7 +49,8 @@ bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases
   } else if (settings_.success == SuccessMode::kAllPhases) {
     // Waypoint loops end where they start: the time counts to the last waypoint being reached.
     if (!s.time_to_goal_s && phases_completed >= s.waypoints_total) s.time_to_goal_s = s.sim_time_s;
-  } else if (!s.time_to_goal_s && s.final_position_error_m <= settings_.success_radius) {
+  } else if (settings_.success == SuccessMode::kFinalGoal && !s.time_to_goal_s &&
+             s.final_position_error_m <= settings_.success_radius) {
     s.time_to_goal_s = s.sim_time_s;
   }
   s.phases_reached = phase_index + 1;
@@ -61,6 +64,13 @@ bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases
   plant_warning_ = plant.first_warning();
   if (plant.root_height() < settings_.fall_height || plant.root_upright() < settings_.min_upright)
     s.fell = true;
+  if (predicates_) {
+    // The task's own rule: time to goal is the first step at which every predicate is met; the
+    // error is the first within predicate's distance.
+    predicates_->Update(plant.model(), plant.data(), s.sim_time_s, phases_completed, s.fell);
+    if (!s.time_to_goal_s && predicates_->AllMet()) s.time_to_goal_s = s.sim_time_s;
+    if (predicates_->within_error() >= 0) s.final_position_error_m = predicates_->within_error();
+  }
   return s.fell;
 }
 
@@ -73,6 +83,8 @@ bool RunMonitor::GoalMet() const {
       return s.waypoints_reached == s.waypoints_total;
     case SuccessMode::kBox:
       return s.box_min_error_m && *s.box_min_error_m <= settings_.box_radius;
+    case SuccessMode::kPredicates:
+      return predicates_->AllMet();
   }
   return false;
 }
@@ -91,6 +103,7 @@ RunSummary RunMonitor::Finish() {
   s.success = GoalMet() && !s.fell && !s.interrupted && s.reached_top.value_or(true);
   s.plant_warnings = plant_warnings_;
   s.plant_warning = plant_warning_;
+  if (predicates_) s.predicates = predicates_->Values();
   return s;
 }
 

@@ -30,6 +30,12 @@ std::string ToJson(const RunSummary& s) {
   if (s.box_min_error_m) j["box_min_error_m"] = *s.box_min_error_m;
   if (s.box_final_error_m) j["box_final_error_m"] = *s.box_final_error_m;
   if (s.closed_loop_cost) j["closed_loop_cost"] = *s.closed_loop_cost;
+  if (!s.predicates.empty()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const PredicateValue& v : s.predicates)
+      list.push_back({{"name", v.name}, {"value", v.value}, {"measure", v.measure}});
+    j["predicates"] = list;
+  }
   j["plant_warnings"] = s.plant_warnings;
   if (!s.plant_warning.empty()) j["plant_warning"] = s.plant_warning;
   if (s.estimation) {
@@ -91,6 +97,11 @@ std::string ToText(const RunSummary& s) {
     text += buf;
   }
   text += "\n";
+  for (const PredicateValue& v : s.predicates) {
+    std::snprintf(buf, sizeof(buf), "  %s %s (%.3f)\n", v.value ? "met    " : "NOT met",
+                  v.name.c_str(), v.measure);
+    text += buf;
+  }
   if (s.estimation) {
     std::snprintf(
         buf, sizeof(buf),

@@ -13,6 +13,7 @@ int ResidualSize(WalkResidual r) {
       return 1;
     case WalkResidual::kSitePosition:
     case WalkResidual::kComVelocity:
+    case WalkResidual::kBodyPosition:
       return 3;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kComOverFeet:
@@ -57,18 +58,19 @@ TermSet TermSetOf(WalkResidual r) {
       return TermSet::kBox;
     case WalkResidual::kSiteHeight:
     case WalkResidual::kSitePosition:
+    case WalkResidual::kBodyPosition:
       return TermSet::kSite;
   }
   return TermSet::kBody;
 }
 
-int SiteResidual(WalkResidual kind, int site, const double* target, const mjData* d, double* r) {
-  const double* p = d->site_xpos + 3 * site;
+int SiteResidual(WalkResidual kind, int id, const double* target, const mjData* d, double* r) {
+  const double* p = (kind == WalkResidual::kBodyPosition ? d->xpos : d->site_xpos) + 3 * id;
   if (kind == WalkResidual::kSiteHeight) {
     r[0] = p[2] - target[0];
     return 1;
   }
-  if (kind == WalkResidual::kSitePosition) {
+  if (kind == WalkResidual::kSitePosition || kind == WalkResidual::kBodyPosition) {
     for (int i = 0; i < 3; ++i) r[i] = p[i] - target[i];
     return 3;
   }

@@ -4,11 +4,13 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "wbmppi/eval/run_settings.h"
 #include "wbmppi/eval/run_summary.h"
+#include "wbmppi/eval/success_predicates.h"
 #include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/task/task_program.h"
 
@@ -20,6 +22,8 @@ class RunMonitor {
  public:
   /// @param settings success and fall rules. @param targets the task's goal, box target and phase
   /// count. @param seed the planner seed (reported). @param plant its initial state.
+  /// With success: predicates, throws ConfigError for a predicate the plant's model cannot
+  /// evaluate (SuccessPredicates).
   RunMonitor(const RunSettings& settings, const ScoringTargets& targets, std::uint64_t seed,
              const SimulatedPlant& plant);
 
@@ -44,6 +48,7 @@ class RunMonitor {
   double start_time_ = 0;
   std::vector<double> planning_ms_;
   bool GoalMet() const;
+  std::optional<SuccessPredicates> predicates_;  // success: predicates
   RunSummary summary_;
   long plant_warnings_ = 0;
   std::string plant_warning_;

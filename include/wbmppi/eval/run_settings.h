@@ -2,7 +2,10 @@
 /// @file
 /// A run's settings as the monitor scores it: duration, success rule and radii, falls, a push.
 
+#include <vector>
+
 #include "wbmppi/config/fields.h"
+#include "wbmppi/eval/success_predicates.h"
 #include "wbmppi/plant/plant_config.h"
 
 namespace wbmppi {
@@ -13,12 +16,14 @@ enum class SuccessMode {
                ///< end
   kAllPhases,  ///< every phase's completion condition met, in order (waypoint loops)
   kBox,        ///< the box within box_radius of task.box_target at any time
+  kPredicates,  ///< every entry of run.predicates met (success_predicates.h)
 };
 
 inline const EnumNames<SuccessMode>& SuccessModeNames() {
   static const EnumNames<SuccessMode> names = {{"final_goal", SuccessMode::kFinalGoal},
                                                {"all_phases", SuccessMode::kAllPhases},
-                                               {"box", SuccessMode::kBox}};
+                                               {"box", SuccessMode::kBox},
+                                               {"predicates", SuccessMode::kPredicates}};
   return names;
 }
 
@@ -38,6 +43,8 @@ struct RunSettings {
   double require_height = 0;  ///< if > 0, success also needs the root to have reached this height
                               ///< [m]
   PushConfig push;
+  /// success: predicates: what success is, every entry met (and require_height, if set).
+  std::vector<SuccessPredicateConfig> predicates;
 };
 
 template <class V>
@@ -53,6 +60,11 @@ void Visit(V& v, RunSettings& c) {
   v.Double("box_radius", c.box_radius, 1e-3, 100.0);
   v.Double("require_height", c.require_height, 0.0, 100.0);
   v.Struct("push", c.push);
+  v.List("predicates", c.predicates, 0);
+  if (c.success == SuccessMode::kPredicates && c.predicates.empty())
+    v.Fail("predicates", "is required by success: predicates (a list of predicates)");
+  if (c.success != SuccessMode::kPredicates && !c.predicates.empty())
+    v.Fail("predicates", "applies only with success: predicates");
 }
 
 }  // namespace wbmppi

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "wbmppi/eval/success_predicates.h"
+
 namespace wbmppi {
 
 /// Real-time mode only: how the planner kept up with the wall clock.
@@ -77,8 +79,6 @@ struct RunSummary {
   std::optional<bool> reached_top;        ///< root reached run.require_height (climbs)
   std::optional<double> box_min_error_m;  ///< closest the box came to its target (box scenes)
   std::optional<double> box_final_error_m;
-  /// Synchronous runs: the task's stage cost on the plant's true trajectory, summed over every
-  /// planner dt (0.01 s) of the run: the paper's Fig. 5/6 "cost", comparable across control rates.
   /// Synchronous runs: the task's stage cost of the true state every planner dt, summed over the
   /// run; a run stopped by a fall adds its fallen state's stage cost for every remaining stage.
   std::optional<double> closed_loop_cost;
@@ -87,6 +87,7 @@ struct RunSummary {
   std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
   std::optional<IdentificationStats> identification;  ///< present for runs with identify.enabled
+  std::vector<PredicateValue> predicates;  ///< success: predicates: each one's outcome
 };
 
 /// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.

@@ -34,7 +34,9 @@ struct CostTermConfig {
   std::vector<double> scale;   ///< empty = all ones; otherwise one per residual dimension
   double delta = 0.1;          ///< smooth_l1 transition [residual units]
   std::string site;            ///< site residuals: the MJCF site they measure
-  std::vector<double> target;  ///< site residuals: target height (1) or position (3), world [m]
+  std::string body;            ///< body residuals: the MJCF body whose origin they measure
+  std::vector<double> target;  ///< site/body residuals: target height (1) or position (3),
+                               ///< world [m]
 };
 
 }  // namespace wbmppi

@@ -41,6 +41,8 @@ enum class WalkResidual {
                    ///< Flat ground: heights are world z. Needs a robot that can trot
   kJointAcceleration,  ///< [joints] joint accelerations of the last step (rad/s^2): smoothness
   kComVelocity,        ///< [3] the robot's centre-of-mass velocity (world, m/s); last velocity pass
+  kBodyPosition,  ///< [3] the term's `body` origin - `target` (world, m); last position pass (a
+                  ///< hand or an object where the model has no site)
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -62,7 +64,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"site_position", WalkResidual::kSitePosition},
       {"foot_clearance", WalkResidual::kFootClearance},
       {"joint_acceleration", WalkResidual::kJointAcceleration},
-      {"com_velocity", WalkResidual::kComVelocity}};
+      {"com_velocity", WalkResidual::kComVelocity},
+      {"body_position", WalkResidual::kBodyPosition}};
   return names;
 }
 
@@ -77,13 +80,14 @@ inline int ResidualSize(WalkResidual r, int joints, int feet) {
   return n == kPerJoint ? joints : n == kPerFoot ? feet : n;
 }
 
-/// The term set that evaluates a residual (kSite: SiteResidual, with the term's site and target).
+/// The term set that evaluates a residual (kSite: SiteResidual, with the term's site or body and
+/// target).
 enum class TermSet { kBody, kLegs, kBox, kSite };
 TermSet TermSetOf(WalkResidual r);
 
-/// A site residual (TermSetOf(kind) == TermSet::kSite) of site `site` against `target` (1 or 3
-/// values); returns its size, 0 for other residuals.
-int SiteResidual(WalkResidual kind, int site, const double* target, const mjData* d, double* r);
+/// A site residual (TermSetOf(kind) == TermSet::kSite) of site (or, for body_position, body) `id`
+/// against `target` (1 or 3 values); returns its size, 0 for other residuals.
+int SiteResidual(WalkResidual kind, int id, const double* target, const mjData* d, double* r);
 
 using WalkCostTerm = CostTermConfig<WalkResidual>;
 
@@ -95,12 +99,16 @@ void Visit(V& v, WalkCostTerm& c) {
   v.Doubles("scale", c.scale, 0, kMaxJoints, 0.0, 1e12);
   v.Double("delta", c.delta, 1e-9, 1e6);
   v.String("site", c.site);
+  v.String("body", c.body);
   v.Doubles("target", c.target, 0, 3, -1e4, 1e4);
   const int n = ResidualSize(c.residual);
-  const bool site = TermSetOf(c.residual) == TermSet::kSite;
+  const bool by_body = c.residual == WalkResidual::kBodyPosition;
+  const bool site = TermSetOf(c.residual) == TermSet::kSite && !by_body;
   if (site && c.site.empty()) v.Fail("site", "is required by this residual (an MJCF site name)");
   if (!site && !c.site.empty()) v.Fail("site", "applies only to site_height and site_position");
-  const size_t targets = c.residual == WalkResidual::kSiteHeight ? 1 : site ? 3 : 0;
+  if (by_body && c.body.empty()) v.Fail("body", "is required by body_position (an MJCF body)");
+  if (!by_body && !c.body.empty()) v.Fail("body", "applies only to body_position");
+  const size_t targets = c.residual == WalkResidual::kSiteHeight ? 1 : site || by_body ? 3 : 0;
   if (c.target.size() != targets)
     v.Fail("target", "has " + std::to_string(c.target.size()) + " entries; allowed " +
                          std::to_string(targets) + " for this residual");

@@ -18,6 +18,7 @@
 #include "wbmppi/task/leg_terms.h"
 #include "wbmppi/task/task.h"
 #include "wbmppi/task/task_program.h"
+#include "wbmppi/task/task_registry.h"
 #include "wbmppi/task/terrain_probe.h"
 #include "wbmppi/task/walk_residual.h"
 
@@ -37,7 +38,10 @@ inline const EnumNames<PitchReference>& PitchReferenceNames() {
   return names;
 }
 
+/// The `task` section. Its fields are the walk kind's (the one kind wbmppi ships; other kinds read
+/// the fields they need and state which: docs/TASKS.md).
 struct WalkTaskConfig {
+  std::string kind = "walk";  ///< a registered task kind (task_registry.h)
   GaitConfig gait;
   std::vector<WalkCostTerm> costs = DefaultCosts();
   std::vector<GoalPhase> goals = {GoalPhase{}};
@@ -60,6 +64,9 @@ struct WalkTaskConfig {
 
 template <class V>
 void Visit(V& v, WalkTaskConfig& c) {
+  v.String("kind", c.kind);
+  if (!IsTaskKind(c.kind))
+    v.Fail("kind", "'" + c.kind + "' is not a registered task kind; registered: " + TaskKindNames());
   v.Struct("gait", c.gait);
   v.List("costs", c.costs, 1);
   v.List("goals", c.goals, 1);
