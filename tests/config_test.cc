@@ -112,6 +112,38 @@ TEST(ConfigTest, UnknownFieldsAndNamesAreRejected) {
   ExpectError(kWalk, {"run.stop_on_fall=maybe"}, {"run.stop_on_fall", "true, false"});
   ExpectError(kWalk, {"task.goals[7].speed=1"}, {"index 7", "[0, 3)"});
   ExpectError(kWalk, {"planner.samples"}, {"expected key.path=value"});
+  ExpectError(kWalk, {"task.kind=dance"},
+              {"walk.yaml", "field 'task.kind'", "'dance' is not a registered task kind", "walk"});
+}
+
+TEST(ConfigTest, TaskErrorsOfTheWalksTermsAndPredicatesNameFieldAndModel) {
+  // A body the planner model lacks (the term) and the plant model lacks (the predicate), and a
+  // predicate without its target: each names the field and, for names, what the model has.
+  const std::string reach = std::string(WBMPPI_SOURCE_DIR) + "/configs/humanoid_reach.yaml";
+  try {
+    SyncRunner runner(LoadRunConfig(reach, {"task.costs[7].body=right_glove"}));
+    runner.Run();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("task.costs[7].body"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("right_hand"), std::string::npos) << msg;
+  }
+  try {
+    SyncRunner runner(LoadRunConfig(reach, {"run.predicates[0].body=right_glove"}));
+    runner.Run();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("run.predicates[0].body"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'right_glove'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("right_hand"), std::string::npos) << msg;
+  }
+  ExpectError(reach, {"run.predicates[0].target=[]"},
+              {"humanoid_reach.yaml", "run.predicates[0].target", "within needs 2"});
+  ExpectError(reach, {"task.costs[7].target=[0.4]"}, {"task.costs[7].target", "allowed 3"});
+  ExpectError(kWalk, {"task.costs[0].body=trunk"},
+              {"task.costs[0].body", "applies only to body_position"});
 }
 
 TEST(ConfigTest, MissingAndMalformedFiles) {

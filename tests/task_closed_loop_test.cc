@@ -87,5 +87,20 @@ TEST(TaskClosedLoopTest, HumanoidStandsThroughALateralShove) {
   EXPECT_LT(s.final_position_error_m, 0.3);
 }
 
+TEST(TaskClosedLoopTest, HumanoidHoldsItsHandAtATargetItWasNotTunedFor) {
+  // configs/humanoid_reach.yaml with another target, low and to the right (0.3, -0.35, 1.05):
+  // 0.35 m from where the hand starts. The task's own predicates decide: the hand within 0.05 m
+  // of it for 1 s without a break, in 2.5 s, and no fall.
+  const RunSummary s = RunFor("humanoid_reach.yaml", {"run.duration_s=2.5", "planner.seed=3",
+                                                      "task.costs[7].target=[0.3, -0.35, 1.05]",
+                                                      "run.predicates[0].target=[0.3, -0.35, 1.05]"});
+  ASSERT_EQ(s.predicates.size(), 2u);
+  EXPECT_TRUE(s.predicates[0].value) << "held " << s.predicates[0].measure << " s";
+  EXPECT_TRUE(s.predicates[1].value);
+  EXPECT_TRUE(s.success);
+  ASSERT_TRUE(s.time_to_goal_s.has_value());
+  EXPECT_GE(*s.time_to_goal_s, 1.0);  // a hold of 1 s cannot complete sooner
+}
+
 }  // namespace
 }  // namespace wbmppi

@@ -7,6 +7,7 @@
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/goal_sequence.h"
@@ -691,6 +692,41 @@ TEST(ResolveGaitTest, LegLengthsHomeAndStanceComeFromTheModelUnlessSet) {
     ADD_FAILURE() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("task.gait.home"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(TaskRegistryTest, AKindRegisteredInItsOwnFileIsBuiltByTheLoopFromTheConfig) {
+  // A kind registered here, as a task's own source file would: the planning stack builds it
+  // when task.kind names it, with the config's task and robot sections and keyframe.
+  static int built = 0;
+  static std::string keyframe;
+  const bool first = RegisterTaskKind("registry_test", [](const TaskSetup& s) {
+    ++built;
+    keyframe = s.keyframe;
+    return std::make_unique<WalkTask>(s.model, *s.config, s.max_horizon, *s.robot, s.keyframe);
+  });
+  EXPECT_TRUE(first);
+  EXPECT_FALSE(RegisterTaskKind("registry_test", nullptr)) << "a second registration is refused";
+  EXPECT_TRUE(IsTaskKind("walk"));
+  EXPECT_NE(TaskKindNames().find("registry_test"), std::string::npos);
+  const RunConfig c = LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml",
+                                    {"task.kind=registry_test"});
+  const PlanningStack stack = BuildPlanningStack(c, c.planner.horizon);
+  EXPECT_EQ(built, 1);
+  EXPECT_EQ(keyframe, "home");
+  EXPECT_EQ(stack.task->cost_term_names().size(), c.task.costs.size());
+  try {
+    MakeTask("no_such_kind", TaskSetup{});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("registered: registry_test, walk"), std::string::npos)
+        << e.what();
   }
 }
 
