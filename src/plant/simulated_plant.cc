@@ -23,9 +23,9 @@ SimulatedPlant::SimulatedPlant(const PlantSetup& config)
   model_ = LoadPlantModel(config);
   const int key =
       KeyframeId(model_.get(), config.model.keyframe, "plant '" + config.model.plant + "'");
-  // The scored object is the scene's box (a free body named by the scene convention, see scene.h).
+  // The scored object: the task's free body (the scene's box by default, see scene.h).
   try {
-    robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", kSceneBoxName);
+    robot_ = RobotDescription::FromModel(model_.get(), config.robot, "plant", config.object);
   } catch (const ConfigError& e) {  // name the model file the names were looked up in
     throw ConfigError("model '" + config.model.plant + "': " + e.what());
   }

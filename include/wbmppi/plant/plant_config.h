@@ -110,6 +110,9 @@ struct PlantSetup {
   PlantConfig plant;
   PushConfig push;
   double planner_dt = 0.01;  ///< [s]: plant.control_timing rollout_hold holds controls this long
+  /// The free body the run scores and logs as its object (task.box_body): the scene's box, a
+  /// ball, ...; a model without it has no object.
+  std::string object = "box";
 };
 
 }  // namespace wbmppi
