@@ -1,8 +1,12 @@
 # Ball dribble: a free 0.2 m, 0.4 kg ball 0.6 m ahead of the Go1 (models/go1/ball_world.xml);
 # dribble it to a goal 2.5 m ahead. The walk cost with the object terms on the ball (task.box_body):
-# Q * L1 on the ball's xy against the goal and the push-line alignment; the robot walks behind the
-# ball on the line to the goal, then trots into it. Success is the task's own (run.predicates): the
-# ball within 0.25 m of the goal at the end, and no fall. docs/TASKS.md has the results.
+# Q * L1 on the ball's xy against the goal, and its velocity against the commanded speed toward the
+# goal (a hard kick rolls it past). The robot walks to a point behind the ball, 0.13 m left of the
+# line to the goal, so that the ball is in front of its right front foot (between the feet it would
+# roll under the trunk, whose underside is 0.21 m up), then trots on past the ball, kicking it
+# along; whenever it loses the ball it walks back behind it. Success is the task's own
+# (run.predicates): the ball within 0.25 m of the goal at the end, and no fall. docs/TASKS.md has
+# the results.
 model:
   planner: ../models/go1/ball_planner.xml
   plant: ../models/go1/ball_plant.xml
@@ -26,7 +30,8 @@ task:
     stance_height: 0.2648
     cycle_s: 0.5
     duty: 0.7
-    swing_height: 0.10
+    swing_height: 0.07     # the walk: 0.10; a lower swing kicks the ball less hard
+  slowdown_distance: 0.05  # the push goal runs ahead of the ball: keep the speed up to it
   costs:
     - {residual: base_position, norm: l1, weight: 1, scale: [300, 300, 500]}
     - {residual: orientation, norm: quadratic, weight: 2.0e+5}
@@ -36,17 +41,20 @@ task:
     - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}
     - {residual: effort, norm: quadratic, weight: 1.0e-3}
     - {residual: box_position, norm: l1, weight: 1, scale: [1000, 1000]}
-    - {residual: push_alignment, norm: l1, weight: 300}
+    - {residual: box_velocity, norm: quadratic, weight: 30}
   box_body: ball
   box_target: [2.5, 0.0]
   goals:
     - {position: [0, 0, 0.27], gait: stand, threshold: 0.2, dwell_s: 1.0}
-    # Walk to a point 0.5 m behind the ball on the line to the goal, then into the ball along it.
-    - {target: box, box_offset: 0.5, face: goal, position: [0, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.15}
-    - {target: box, box_offset: 0.2, face: push, position: [0, 0, 0.27], gait: trot, speed: 0.2, done_when: box, threshold: 0.15}
+    # Walk to a point 0.5 m behind the ball on the line to the goal; then trot at a point 0.2 m
+    # beyond the ball, pushing it with the trunk's front. Whenever the robot is less than 0.2 m
+    # behind the ball or more than 0.2 m off the line through it, back to the approach point.
+    - {target: box, box_offset: 0.5, box_lateral: 0.13, face: goal, position: [0, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.1}
+    - {target: box, box_offset: -0.2, box_lateral: 0.13, face: push, position: [0, 0, 0.27], gait: trot, speed: 0.25,
+       done_when: box, threshold: 0.15, realign_distance: 0.2}
     - {target: hold, position: [0, 0, 0.27], gait: stand, box_weight: 0}
 run:
-  duration_s: 15.0
+  duration_s: 20.0
   success: predicates
   predicates:
     - {kind: within, body: ball, target: [2.5, 0.0], radius: 0.25, when: end}

@@ -144,6 +144,8 @@ TEST(ConfigTest, TaskErrorsOfTheWalksTermsAndPredicatesNameFieldAndModel) {
   ExpectError(reach, {"task.costs[7].target=[0.4]"}, {"task.costs[7].target", "allowed 3"});
   ExpectError(kWalk, {"task.costs[0].body=trunk"},
               {"task.costs[0].body", "applies only to body_position"});
+  ExpectError(kWalk, {"task.goals[1].realign_distance=0.2"},
+              {"task.goals[1].realign_distance", "applies only to a phase with target: box"});
 }
 
 TEST(ConfigTest, MissingAndMalformedFiles) {

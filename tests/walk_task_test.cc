@@ -414,7 +414,7 @@ TEST(TermSetTest, EachResidualIsEvaluatedByExactlyItsOwnTermSet) {
   mj_forward(m.get(), d.get());
   body.Prepare(d->qpos, {1, 0, 0.27}, 0.3, nullptr, nullptr);
   legs.Prepare(false, 0.0, 10, 0.01, 0.0, nullptr, 0.0);
-  box.Prepare(1.0);
+  box.Prepare(1.0, 0.0);
   for (const auto& [name, kind] : WalkResidualNames()) {
     double r[kMaxJoints];
     const double target[3] = {0, 0, 0};
@@ -728,6 +728,88 @@ TEST(TaskRegistryTest, AKindRegisteredInItsOwnFileIsBuiltByTheLoopFromTheConfig)
     EXPECT_NE(std::string(e.what()).find("registered: registry_test, walk"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(GoalSequenceTest, ALateralOffsetAndRealignWalkBackBehindALostBox) {
+  // Approach 0.5 m behind the box and 0.13 m left of the push line, then push from that line with
+  // realign_distance 0.2: the sequence goes back to the approach while the root is less than
+  // 0.2 m behind the box or more than 0.2 m off its line.
+  GoalPhase approach, push;
+  approach.target = push.target = GoalTarget::kBox;
+  approach.box_offset = 0.5;
+  push.box_offset = -0.2;
+  approach.box_lateral = push.box_lateral = 0.13;
+  approach.threshold = 0.05;
+  push.done_when = DoneWhen::kBox;
+  push.threshold = 0.1;
+  push.realign_distance = 0.2;
+  GoalSequence s({approach, push}, {2.5, 0.0});
+  double box[3] = {1.0, 0.0, 0.1};
+  auto goal = s.Goal(box);
+  EXPECT_NEAR(goal[0], 0.5, 1e-12);
+  EXPECT_NEAR(goal[1], 0.13, 1e-12);
+  const double behind[3] = {0.5, 0.13, 0.27};
+  s.Update(behind, box, 0.0);
+  EXPECT_EQ(s.index(), 1);
+  goal = s.Goal(box);
+  EXPECT_NEAR(goal[0], 1.2, 1e-12);
+  EXPECT_NEAR(goal[1], 0.13, 1e-12);
+  const double pushing[3] = {0.7, 0.13, 0.27};  // 0.3 m behind, on its line
+  s.Update(pushing, box, 0.1);
+  EXPECT_EQ(s.index(), 1);
+  const double past[3] = {0.9, 0.13, 0.27};  // only 0.1 m behind
+  s.Update(past, box, 0.2);
+  EXPECT_EQ(s.index(), 0);
+  s.Update(behind, box, 0.3);
+  EXPECT_EQ(s.index(), 1);
+  // The box rolled to (1, 0.5): the push line turns; the root is 0.51 m right of the new line.
+  box[1] = 0.5;
+  s.Update(behind, box, 0.4);
+  EXPECT_EQ(s.index(), 0);
+  // Without realign_distance the push phase keeps its goal however the root stands.
+  GoalPhase keep = push;
+  keep.realign_distance = 0;
+  GoalSequence k({approach, keep}, {2.5, 0.0});
+  box[1] = 0;
+  k.Update(behind, box, 0.0);
+  k.Update(past, box, 0.1);
+  EXPECT_EQ(k.index(), 1);
+  EXPECT_THROW(GoalSequence({push, approach}, {2.5, 0.0}), ConfigError);  // nothing to go back to
+}
+
+TEST(BoxTermsTest, VelocityResidualIsTheBoxVelocityLessTheCommandedSpeedTowardItsTarget) {
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/box_push_planner.xml", "planner");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);  // the box at (1, 0)
+  const int dof = m->jnt_dofadr[m->body_jntadr[mj_name2id(m.get(), mjOBJ_BODY, "box")]];
+  d->qvel[dof] = 0.5;
+  d->qvel[dof + 1] = 0.1;
+  BoxTerms box(m.get(), "box", {1.0, 2.0});  // straight ahead of it in +y
+  box.Prepare(2.0, 0.3);                     // phase box_weight 2, commanded 0.3 m/s
+  double r[2];
+  ASSERT_EQ(box.Residual(WalkResidual::kBoxVelocity, d.get(), d->qpos, r), 2);
+  EXPECT_NEAR(r[0], 2.0 * 0.5, 1e-12);
+  EXPECT_NEAR(r[1], 2.0 * (0.1 - 0.3), 1e-12);
+}
+
+TEST(GenericResidualTest, BodyPositionIsTheBodysOriginLessItsTarget) {
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml", "planner");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  const int foot = mj_name2id(m.get(), mjOBJ_BODY, "FR_calf");
+  const double target[3] = {0.1, -0.2, 0.3};
+  double r[3];
+  ASSERT_EQ(SiteResidual(WalkResidual::kBodyPosition, foot, target, d.get(), r), 3);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], d->xpos[3 * foot + i] - target[i], 1e-12);
 }
 
 }  // namespace

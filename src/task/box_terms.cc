@@ -16,6 +16,7 @@ BoxTerms::BoxTerms(const mjModel* m, const std::string& body, const std::array<d
                       "' (or a planar one: slides along x and y first, at the world's origin) in "
                       "the planner model (field 'task.box_body')");
   qpos_ = m->jnt_qposadr[m->body_jntadr[box]];
+  dof_ = m->jnt_dofadr[m->body_jntadr[box]];
 }
 
 double BoxTerms::PushYaw(const double* qpos) const {
@@ -30,6 +31,14 @@ int BoxTerms::Residual(WalkResidual kind, const mjData* d, const double* p, doub
       r[0] = weight_ * (b[0] - target_[0]);
       r[1] = weight_ * (b[1] - target_[1]);
       return 2;
+    case WalkResidual::kBoxVelocity: {
+      const double ux = target_[0] - b[0], uy = target_[1] - b[1];
+      const double n = std::hypot(ux, uy);
+      const double s = n > 1e-9 ? speed_ / n : 0.0;
+      r[0] = weight_ * (d->qvel[dof_] - s * ux);
+      r[1] = weight_ * (d->qvel[dof_ + 1] - s * uy);
+      return 2;
+    }
     case WalkResidual::kPushAlignment: {
       const double ux = target_[0] - b[0], uy = target_[1] - b[1];
       const double n = std::hypot(ux, uy);

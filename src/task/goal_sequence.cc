@@ -11,6 +11,10 @@ namespace wbmppi {
 GoalSequence::GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target)
     : phases_(std::move(phases)), box_target_(box_target) {
   if (phases_.empty()) throw ConfigError("goal sequence: at least one phase is required");
+  if (phases_[0].realign_distance > 0)
+    throw ConfigError(
+        "field 'task.goals[0].realign_distance': the first phase has no phase before it to go "
+        "back to");
 }
 
 bool GoalSequence::uses_box() const {
@@ -28,7 +32,8 @@ std::array<double, 3> GoalSequence::Goal(const double* box) const {
         const double dx = box_target_[0] - box[0], dy = box_target_[1] - box[1];
         const double n = std::hypot(dx, dy);
         const double ux = n > 1e-9 ? dx / n : 0.0, uy = n > 1e-9 ? dy / n : 0.0;
-        return {box[0] - p.box_offset * ux, box[1] - p.box_offset * uy, p.position[2]};
+        return {box[0] - p.box_offset * ux - p.box_lateral * uy,
+                box[1] - p.box_offset * uy + p.box_lateral * ux, p.position[2]};
       }
       break;
     case GoalTarget::kHold:
@@ -72,10 +77,28 @@ void GoalSequence::Navigate(double x, double y) {
     if (phases_[i].target == GoalTarget::kFixed) SetPosition(i, x, y);
 }
 
+bool GoalSequence::LostTheBox(const double* trunk, const double* box) const {
+  const double d = current().realign_distance;
+  if (d <= 0 || !box || reached_time_ >= 0) return false;
+  const double dx = box_target_[0] - box[0], dy = box_target_[1] - box[1];
+  const double n = std::hypot(dx, dy);
+  if (n < 1e-9) return false;
+  const double ux = dx / n, uy = dy / n;
+  const double rx = trunk[0] - box[0], ry = trunk[1] - box[1];
+  // along: ahead of the box (> 0) or behind it; left: to the left of the push line.
+  const double along = rx * ux + ry * uy, left = ry * ux - rx * uy;
+  return along > -d || std::abs(left - current().box_lateral) > d;
+}
+
 void GoalSequence::Update(const double* trunk, const double* box, double t) {
   if (!started_) {
     hold_ = {trunk[0], trunk[1]};
     started_ = true;
+  }
+  if (LostTheBox(trunk, box)) {
+    --index_;
+    reached_time_ = -1;
+    hold_ = {trunk[0], trunk[1]};
   }
   for (;;) {
     if (reached_time_ < 0 && DoneDistance(trunk, box) < current().threshold) reached_time_ = t;

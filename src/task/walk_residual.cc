@@ -17,6 +17,7 @@ int ResidualSize(WalkResidual r) {
       return 3;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kComOverFeet:
+    case WalkResidual::kBoxVelocity:
       return 2;
     case WalkResidual::kPushAlignment:
       return 1;
@@ -55,6 +56,7 @@ TermSet TermSetOf(WalkResidual r) {
       return TermSet::kLegs;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kPushAlignment:
+    case WalkResidual::kBoxVelocity:
       return TermSet::kBox;
     case WalkResidual::kSiteHeight:
     case WalkResidual::kSitePosition:

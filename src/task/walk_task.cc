@@ -164,9 +164,9 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
                               double dt) {
   const std::array<double, 3> goal = Goal(start->qpos);
   const GoalPhase& phase = goals_.current();
-  if (box_) box_->Prepare(phase.box_weight);
   const double* p = start->qpos + root_qpos_;
   const double speed = CommandedSpeed(std::hypot(goal[0] - p[0], goal[1] - p[1]));
+  if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
   legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, speed, depth_offsets().data(),

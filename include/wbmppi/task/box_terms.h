@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The walk family's box terms: the box's horizontal distance to its target, and the root's
-/// offset from the line along which it pushes the box there.
+/// The walk family's box terms: the box's horizontal distance to its target, its horizontal
+/// velocity, and the root's offset from the line along which it pushes the box there.
 
 #include <mujoco/mujoco.h>
 
@@ -25,8 +25,12 @@ class BoxTerms {
   /// Yaw [rad] of the push direction box -> target for the box in qpos.
   double PushYaw(const double* qpos) const;
 
-  /// Scales both residuals by the current phase's box weight.
-  void Prepare(double weight) { weight_ = weight; }
+  /// Scales the residuals by the current phase's box weight; `speed` [m/s] is the velocity
+  /// residual's reference along the push direction (the commanded speed).
+  void Prepare(double weight, double speed) {
+    weight_ = weight;
+    speed_ = speed;
+  }
   /// Writes residual `kind` of state d into r; `root` is the root's position [m]. Returns its
   /// size.
   int Residual(WalkResidual kind, const mjData* d, const double* root, double* r) const;
@@ -35,8 +39,10 @@ class BoxTerms {
 
  private:
   int qpos_ = -1;
+  int dof_ = -1;  // its x, y velocity (free: world linear velocity; planar: the slides)
   std::array<double, 2> target_;
   double weight_ = 1;
+  double speed_ = 0;
 };
 
 }  // namespace wbmppi

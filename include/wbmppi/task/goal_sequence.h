@@ -24,8 +24,8 @@ inline const EnumNames<GaitKind>& GaitKindNames() {
 enum class GoalTarget {
   kFixed,  ///< `position`
   kBox,  ///< the box centre (x, y) as observed, moved back by `box_offset` along the push direction
-         ///< (box -> box target), at `position` z. Offset 0: walk into the box (paper); > 0: an
-         ///< approach point behind the box
+         ///< (box -> box target) and left of it by `box_lateral`, at `position` z. Offset 0: walk
+         ///< into the box (paper); > 0: an approach point behind the box
   kHold,  ///< the root position (x, y) when the phase began, at `position` z (stay where you are)
 };
 
@@ -70,6 +70,15 @@ struct GoalPhase {
   DoneWhen done_when = DoneWhen::kRobot;
   double box_weight = 1.0;  ///< scale on box cost terms in this phase (0 drops them)
   double box_offset = 0.0;  ///< see GoalTarget::kBox [m]
+  /// GoalTarget::kBox: the goal moved this far to the left of the push direction [m] (negative:
+  /// right), e.g. to put the box in front of one leg rather than under the body.
+  double box_lateral = 0.0;
+  /// Box-target phases after another: go back to the phase before (its approach point) while the
+  /// root is not at least this far behind the box along the push direction, or is farther than
+  /// this from the line it should be on (the push line through the box, moved by box_lateral)
+  /// [m]; 0 = never. A dribble's push that lost the ball (it rolled aside, or the robot went past
+  /// it) walks around to behind it again.
+  double realign_distance = 0.0;
 };
 
 template <class V>
@@ -84,13 +93,18 @@ void Visit(V& v, GoalPhase& p) {
   v.Enum("done_when", p.done_when, DoneWhenNames());
   v.Double("box_weight", p.box_weight, 0.0, 1e6);
   v.Double("box_offset", p.box_offset, -100.0, 100.0);
+  v.Double("box_lateral", p.box_lateral, -100.0, 100.0);
+  v.Double("realign_distance", p.realign_distance, 0.0, 100.0);
+  if (p.realign_distance > 0 && p.target != GoalTarget::kBox)
+    v.Fail("realign_distance", "applies only to a phase with target: box");
 }
 
 /// Tracks which phase is active. Single-threaded; called once per control step with the observed
 /// state.
 class GoalSequence {
  public:
-  /// @param phases at least one phase. @param box_target where the box should go (x, y) [m].
+  /// @param phases at least one phase (the first without realign_distance). @param box_target where
+  /// the box should go (x, y) [m].
   GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target = {0, 0});
 
   /// Advances phases given the observed root position (x, y, z) and box position (x, y, z; nullptr
@@ -123,6 +137,7 @@ class GoalSequence {
 
  private:
   double DoneDistance(const double* trunk, const double* box) const;
+  bool LostTheBox(const double* trunk, const double* box) const;  // realign_distance
 
   std::vector<GoalPhase> phases_;
   std::array<double, 2> box_target_;

@@ -43,6 +43,9 @@ enum class WalkResidual {
   kComVelocity,        ///< [3] the robot's centre-of-mass velocity (world, m/s); last velocity pass
   kBodyPosition,  ///< [3] the term's `body` origin - `target` (world, m); last position pass (a
                   ///< hand or an object where the model has no site)
+  kBoxVelocity,   ///< [2] the box's horizontal velocity - the commanded speed along the push
+                  ///< direction (world, m/s); scaled by the phase's box_weight: a ball kicked
+                  ///< hard or aside rolls past its goal
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -65,7 +68,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"foot_clearance", WalkResidual::kFootClearance},
       {"joint_acceleration", WalkResidual::kJointAcceleration},
       {"com_velocity", WalkResidual::kComVelocity},
-      {"body_position", WalkResidual::kBodyPosition}};
+      {"body_position", WalkResidual::kBodyPosition},
+      {"box_velocity", WalkResidual::kBoxVelocity}};
   return names;
 }
 
