@@ -15,6 +15,9 @@ model:
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase)
     - {a: [subtree:trunk], b: [world, ball]}   # every robot geom against the ground and the ball
     - {a: [ball], b: [world]}                  # the ball on the ground
+scene:
+  objects:   # the ball's layout (the model file's own values; change them here for other layouts)
+    - {name: ball, position: [0.6, 0.0], size: [0.2], mass: 0.4, friction: 0.5, rolling_friction: 0.02}
 planner:
   samples: 30
   horizon: 40

@@ -225,3 +225,95 @@ TEST(SceneTest, StairsHaveTheConfiguredRiseAndRun) {
 
 }  // namespace
 }  // namespace wbmppi
+
+namespace wbmppi {
+namespace {
+
+TEST(SceneObjectTest, ANamedBallTakesSizeMassFrictionAndPoseAndRestsOnTheFloor) {
+  ModelPtr m = Load("ball");
+  SceneConfig s;
+  SceneObjectConfig ball;
+  ball.name = "ball";
+  ball.position = {0.9, 0.4};
+  ball.size = {0.3};  // diameter
+  ball.mass = 1.5;
+  ball.friction = 0.7;
+  ball.rolling_friction = 0.01;
+  s.objects = {ball};
+  ApplyScene(m.get(), s);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "ball");
+  const int geom = m->body_geomadr[body];
+  EXPECT_DOUBLE_EQ(m->geom_size[3 * geom], 0.15);
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * geom], 0.7);
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * geom + 2], 0.01);
+  EXPECT_DOUBLE_EQ(m->body_mass[body], 1.5);
+  for (int i = 0; i < 3; ++i)  // a solid sphere: 2/5 m r^2
+    EXPECT_NEAR(m->body_inertia[3 * body + i], 0.4 * 1.5 * 0.15 * 0.15, 1e-12);
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 0], 0.9);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 1], 0.4);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 2], 0.15);
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  for (int i = 0; i < 100; ++i) mj_step(m.get(), d.get());
+  EXPECT_NEAR(d->qpos[adr + 2], 0.15, 0.005);  // resting: it neither sinks nor falls
+  EXPECT_NEAR(d->qpos[adr + 0], 0.9, 0.005);
+}
+
+TEST(SceneObjectTest, ABoxObjectTakesItsExtentsAndUnsetFieldsKeepTheModels) {
+  ModelPtr m = Load("box_push");
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "box");
+  const double mass = m->body_mass[body];
+  SceneConfig s;
+  s.box.position = {3.0, 0.0};  // the placeholder moved away; the object entry sets it after
+  SceneObjectConfig box;
+  box.name = "box";
+  box.position = {1.5, -1.0};
+  box.size = {0.2, 0.4, 0.1};
+  s.objects = {box};
+  ApplyScene(m.get(), s);
+  const int geom = m->body_geomadr[body];
+  EXPECT_DOUBLE_EQ(m->geom_size[3 * geom + 1], 0.2);
+  EXPECT_DOUBLE_EQ(m->body_mass[body], mass);  // mass 0: the model's
+  EXPECT_NEAR(m->body_inertia[3 * body + 2], mass / 12 * (0.04 + 0.16), 1e-12);
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 1], -1.0);
+  EXPECT_DOUBLE_EQ(m->key_qpos[adr + 2], 0.05);
+}
+
+TEST(SceneObjectTest, AnObjectTheModelLacksOrCannotTakeIsAConfigErrorNamingTheField) {
+  const auto error = [](const std::string& scene, SceneObjectConfig o) {
+    ModelPtr m = Load(scene);
+    SceneConfig s;
+    s.objects = {SceneObjectConfig{}, o};
+    s.objects[0].name = scene == "ball" ? "ball" : "box";
+    s.objects[0].position = {1.5, 0.0};
+    try {
+      ApplyScene(m.get(), s);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  SceneObjectConfig o;
+  o.name = "cube";
+  std::string e = error("ball", o);
+  EXPECT_NE(e.find("scene.objects[1].name"), std::string::npos) << e;
+  EXPECT_NE(e.find("ball"), std::string::npos) << e;  // what the model has
+  o.position = {2.0, 0.0};
+  o.name = "FR_thigh";  // a hinged body
+  e = error("ball", o);
+  EXPECT_NE(e.find("not a free body"), std::string::npos) << e;
+  o.name = "ball";
+  o.size = {0.2, 0.2, 0.2};  // a sphere takes one value
+  e = error("ball", o);
+  EXPECT_NE(e.find("scene.objects[1].size"), std::string::npos) << e;
+  o.size = {};
+  o.position = {0.2, 0.0};  // under the robot
+  e = error("ball", o);
+  EXPECT_NE(e.find("scene.objects[1].position"), std::string::npos) << e;
+  EXPECT_NE(e.find("overlaps the robot"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace wbmppi

@@ -1,7 +1,7 @@
-<!-- A ball to dribble: 0.2 m across, 0.4 kg (a size-4 football's size and mass), 0.6 m ahead of
-     the robot. Every contact of the ball has condim 6, so its rolling is resisted (the 0.005 m
-     rolling friction of a ball on short grass or carpet: it stops within about 0.1 m of losing a
-     0.3 m/s push). -->
+<!-- A ball to dribble: 0.2 m across, 0.4 kg (about a size-4 football), 0.6 m ahead of the robot;
+     scene.objects may change its pose, size, mass and friction. Every contact of the ball has
+     condim 6, so its rolling is resisted: rolling friction 0.02 m slows it at 5/7 g 0.02 / 0.1 =
+     1.4 m/s^2 (a ball on grass; a 1 m/s kick rolls about 0.36 m). -->
 <mujoco>
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.1 0.15 0.25" width="128" height="128"/>

@@ -172,6 +172,58 @@ void ApplyStairs(mjModel* m, int steps, const StairsConfig& c) {
   }
 }
 
+void ApplyObject(mjModel* m, const SceneObjectConfig& c, std::size_t index) {
+  const std::string field = "field 'scene.objects[" + std::to_string(index) + "].";
+  const int body = mj_name2id(m, mjOBJ_BODY, c.name.c_str());
+  if (body < 0)
+    throw ConfigError(field + "name': the model has no body '" + c.name + "' (bodies: " +
+                      ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
+  if (m->body_jntnum[body] != 1 || m->jnt_type[m->body_jntadr[body]] != mjJNT_FREE ||
+      m->body_geomnum[body] < 1)
+    throw ConfigError(field + "name': body '" + c.name +
+                      "' is not a free body with a geom (one free joint)");
+  const int geom = m->body_geomadr[body];
+  const bool sphere = m->geom_type[geom] == mjGEOM_SPHERE;
+  if (!sphere && m->geom_type[geom] != mjGEOM_BOX)
+    throw ConfigError(field + "name': the first geom of body '" + c.name +
+                      "' is neither a sphere nor a box");
+  double* size = m->geom_size + 3 * geom;
+  if (!c.size.empty()) {
+    if (c.size.size() != (sphere ? 1u : 3u))
+      throw ConfigError(field + "size': has " + std::to_string(c.size.size()) +
+                        " entries; allowed " + (sphere ? "1 (the sphere's diameter)" : "3") +
+                        " for body '" + c.name + "'");
+    for (std::size_t i = 0; i < c.size.size(); ++i) size[i] = c.size[i] / 2;
+    m->geom_rbound[geom] = sphere ? size[0] : mju_norm3(size);
+  }
+  const double half_height = sphere ? size[0] : size[2];
+  const double reach = (sphere ? size[0] : std::hypot(size[0], size[1])) + RobotFootprint(m, body);
+  if (std::hypot(c.position[0], c.position[1]) < reach)
+    throw ConfigError(field + "position': the object overlaps the robot's start pose; its centre "
+                              "must be at least " +
+                      std::to_string(reach) + " m from the origin");
+  if (c.mass > 0 || !c.size.empty()) {
+    if (c.mass > 0) m->body_mass[body] = c.mass;
+    const double mass = m->body_mass[body];
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * size[(i + 1) % 3], b = 2 * size[(i + 2) % 3];
+      m->body_inertia[3 * body + i] =
+          sphere ? 0.4 * mass * size[0] * size[0] : mass / 12 * (a * a + b * b);
+    }
+  }
+  if (c.friction >= 0) m->geom_friction[3 * geom] = c.friction;
+  if (c.rolling_friction >= 0) m->geom_friction[3 * geom + 2] = c.rolling_friction;
+  const double pos[3] = {c.position[0], c.position[1], half_height};
+  const double quat[4] = {std::cos(c.yaw / 2), 0, 0, std::sin(c.yaw / 2)};
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  mju_copy3(m->qpos0 + adr, pos);
+  mju_copy4(m->qpos0 + adr + 3, quat);
+  for (int k = 0; k < m->nkey; ++k) {
+    mju_copy3(m->key_qpos + k * m->nq + adr, pos);
+    mju_copy4(m->key_qpos + k * m->nq + adr + 3, quat);
+  }
+}
+
 }  // namespace
 
 SceneContents FindSceneContents(const mjModel* m) {
@@ -214,6 +266,7 @@ void ApplyScene(mjModel* m, const SceneConfig& scene) {
   if (s.box_body >= 0) ApplyBox(m, s.box_body, s.box_kind, scene.box);
   if (s.terrain >= 0) ApplyTerrain(m, s.terrain, scene.terrain);
   if (s.steps > 0) ApplyStairs(m, s.steps, scene.stairs);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) ApplyObject(m, scene.objects[i], i);
   DataPtr d(mj_makeData(m));
   mj_setConst(m, d.get());
 }

@@ -83,10 +83,38 @@ void Visit(V& v, StairsConfig& c) {
   v.Double("landing", c.landing, 0.3, 100.0);
 }
 
+/// A named free object of the scene (a ball, a block): the free body `name`, whose first geom is a
+/// sphere or a box, gets this start pose and whichever of size, mass and friction are given (the
+/// model's own otherwise). It starts resting on the floor (z = 0). Given a size or a mass, its
+/// inertia becomes a solid one's.
+struct SceneObjectConfig {
+  std::string name;                           ///< the MJCF body (with a free joint)
+  std::vector<double> position = {1.0, 0.0};  ///< centre x, y [m]
+  double yaw = 0.0;                           ///< [rad]
+  std::vector<double> size;  ///< sphere: [diameter]; box: [x, y, z] full extents [m]; [] = model's
+  double mass = 0.0;         ///< [kg]; 0 = the model's
+  double friction = -1.0;    ///< the geom's sliding friction; < 0 = the model's
+  double rolling_friction = -1.0;  ///< the geom's rolling friction [m]; < 0 = the model's
+};
+
+template <class V>
+void Visit(V& v, SceneObjectConfig& c) {
+  v.String("name", c.name);
+  if (c.name.empty()) v.Fail("name", "is required (the object's MJCF body)");
+  v.Doubles("position", c.position, 2, 2, -1e3, 1e3);
+  v.Double("yaw", c.yaw, -10.0, 10.0);
+  v.Doubles("size", c.size, 0, 3, 0.005, 5.0);
+  if (c.size.size() == 2) v.Fail("size", "has 2 entries; allowed 1 (a sphere's diameter) or 3");
+  v.Double("mass", c.mass, 0.0, 1000.0);
+  v.Double("friction", c.friction, -1.0, 5.0);
+  v.Double("rolling_friction", c.rolling_friction, -1.0, 1.0);
+}
+
 struct SceneConfig {
   BoxConfig box;
   TerrainConfig terrain;
   StairsConfig stairs;
+  std::vector<SceneObjectConfig> objects;  ///< named free objects besides the box
 };
 
 template <class V>
@@ -94,6 +122,7 @@ void Visit(V& v, SceneConfig& c) {
   v.Struct("box", c.box);
   v.Struct("terrain", c.terrain);
   v.Struct("stairs", c.stairs);
+  v.List("objects", c.objects, 0);
 }
 
 /// How the box moves: welded to the world (climb), free (push), or planar (a reduced planner
@@ -113,7 +142,7 @@ SceneContents FindSceneContents(const mjModel* m);
 
 /// Applies the scene to a compiled model (geometry, masses, inertias, keyframes) and recomputes its
 /// derived constants. Throws ConfigError naming the field if the scene is inconsistent, e.g. a box
-/// that overlaps the robot's start pose.
+/// that overlaps the robot's start pose, or an object the model lacks.
 void ApplyScene(mjModel* m, const SceneConfig& scene);
 
 /// Loads an MJCF file (with `extra_xml` as LoadModel's) and applies the scene to it (LoadModel +
