@@ -50,11 +50,12 @@ task:
   goals:
     - {position: [0, 0, 0.27], gait: stand, threshold: 0.2, dwell_s: 1.0}
     # Walk to a point 0.5 m behind the ball on the line to the goal; then trot at a point 0.2 m
-    # beyond the ball, pushing it with the trunk's front. Whenever the robot is less than 0.2 m
-    # behind the ball or more than 0.2 m off the line through it, back to the approach point.
+    # beyond the ball (kicking it along with the right front foot) until the ball has stayed within
+    # 0.15 m of the goal for 0.5 s. Whenever the robot is less than 0.2 m behind the ball or more
+    # than 0.2 m off its line, back to the approach point.
     - {target: box, box_offset: 0.5, box_lateral: 0.13, face: goal, position: [0, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.1}
     - {target: box, box_offset: -0.2, box_lateral: 0.13, face: push, position: [0, 0, 0.27], gait: trot, speed: 0.25,
-       done_when: box, threshold: 0.15, realign_distance: 0.2}
+       done_when: box, threshold: 0.15, settle_s: 0.5, realign_distance: 0.2}
     - {target: hold, position: [0, 0, 0.27], gait: stand, box_weight: 0}
 run:
   duration_s: 20.0

@@ -783,6 +783,22 @@ TEST(GoalSequenceTest, ALateralOffsetAndRealignWalkBackBehindALostBox) {
   EXPECT_THROW(GoalSequence({push, approach}, {2.5, 0.0}), ConfigError);  // nothing to go back to
 }
 
+TEST(GoalSequenceTest, SettleNeedsAnUnbrokenStretchWithinTheThreshold) {
+  // settle_s 0.5: a box that passes through its target (within 0.1 m at t = 0.0 .. 0.3, out at
+  // 0.4) has not reached it; within again from 0.5, the phase is reached at 1.0.
+  GoalPhase push, hold;
+  push.done_when = DoneWhen::kBox;
+  push.threshold = 0.1;
+  push.settle_s = 0.5;
+  GoalSequence s({push, hold}, {2.0, 0.0});
+  const double root[3] = {0, 0, 0.27};
+  for (int k = 0; k <= 10; ++k) {
+    const double box[3] = {k == 4 ? 2.3 : 2.05, 0.0, 0.1};
+    s.Update(root, box, 0.1 * k);
+    EXPECT_EQ(s.index(), k < 10 ? 0 : 1) << "t = " << 0.1 * k;
+  }
+}
+
 TEST(BoxTermsTest, VelocityResidualIsTheBoxVelocityLessTheCommandedSpeedTowardItsTarget) {
   ModelPtr m =
       LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/box_push_planner.xml", "planner");

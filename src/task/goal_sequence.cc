@@ -56,6 +56,7 @@ double GoalSequence::DoneDistance(const double* trunk, const double* box) const 
 void GoalSequence::Jump(int index) {
   index_ = std::clamp(index, 0, size() - 1);
   reached_time_ = -1;
+  within_since_ = -1;
   started_ = false;  // the next Update captures the hold position anew
 }
 
@@ -63,7 +64,7 @@ void GoalSequence::SetPosition(int index, double x, double y) {
   if (index < 0 || index >= size()) return;
   phases_[index].position[0] = x;
   phases_[index].position[1] = y;
-  if (index == index_) reached_time_ = -1;
+  if (index == index_) reached_time_ = within_since_ = -1;
 }
 
 void GoalSequence::Navigate(double x, double y) {
@@ -97,15 +98,22 @@ void GoalSequence::Update(const double* trunk, const double* box, double t) {
   }
   if (LostTheBox(trunk, box)) {
     --index_;
-    reached_time_ = -1;
+    reached_time_ = within_since_ = -1;
     hold_ = {trunk[0], trunk[1]};
   }
   for (;;) {
-    if (reached_time_ < 0 && DoneDistance(trunk, box) < current().threshold) reached_time_ = t;
+    if (reached_time_ < 0) {
+      if (DoneDistance(trunk, box) >= current().threshold)
+        within_since_ = -1;
+      else if (within_since_ < 0)
+        within_since_ = t;
+      if (within_since_ >= 0 && t - within_since_ >= current().settle_s) reached_time_ = t;
+    }
     if (index_ + 1 >= size()) return;
     if (reached_time_ < 0 || t - reached_time_ < current().dwell_s) return;
     ++index_;
     reached_time_ = -1;
+    within_since_ = -1;
     hold_ = {trunk[0], trunk[1]};
   }
 }

@@ -67,6 +67,9 @@ struct GoalPhase {
   GaitKind gait = GaitKind::kStand;
   double threshold = 0.2;  ///< reach radius [m]
   double dwell_s = 0.0;    ///< time to stay after reaching [s]
+  /// The done distance must stay below threshold this long without a break before the phase
+  /// counts as reached [s] (0: at once). A rolling ball that passes through its goal is not there.
+  double settle_s = 0.0;
   DoneWhen done_when = DoneWhen::kRobot;
   double box_weight = 1.0;  ///< scale on box cost terms in this phase (0 drops them)
   double box_offset = 0.0;  ///< see GoalTarget::kBox [m]
@@ -90,6 +93,7 @@ void Visit(V& v, GoalPhase& p) {
   v.Enum("gait", p.gait, GaitKindNames());
   v.Double("threshold", p.threshold, 1e-3, 100.0);
   v.Double("dwell_s", p.dwell_s, 0.0, 1e6);
+  v.Double("settle_s", p.settle_s, 0.0, 1e6);
   v.Enum("done_when", p.done_when, DoneWhenNames());
   v.Double("box_weight", p.box_weight, 0.0, 1e6);
   v.Double("box_offset", p.box_offset, -100.0, 100.0);
@@ -143,6 +147,7 @@ class GoalSequence {
   std::array<double, 2> box_target_;
   int index_ = 0;
   double reached_time_ = -1;          // time the current phase was first reached, -1 if not yet
+  double within_since_ = -1;          // start of the current stretch within threshold (settle_s)
   std::array<double, 2> hold_{0, 0};  // root xy when the current phase began
   bool started_ = false;
 };
