@@ -59,7 +59,7 @@ task:
        done_when: box, threshold: 0.15, settle_s: 0.5, realign_distance: 0.2}
     - {target: hold, position: [0, 0, 0.27], gait: stand, box_weight: 0}
 run:
-  duration_s: 20.0
+  duration_s: 30.0
   success: predicates
   predicates:
     - {kind: within, body: ball, target: [0.6, -2.5], radius: 0.25, when: end}
