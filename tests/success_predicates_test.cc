@@ -9,9 +9,9 @@
 #include <memory>
 #include <string>
 
+#include "test_models.h"
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/eval/run_settings.h"
-#include "test_models.h"
 
 namespace wbmppi {
 namespace {
@@ -174,7 +174,7 @@ TEST_F(PredicatesTest, ContactWithTheWorldOrABodyAtTheEndOrAnyTime) {
   v = p.Values();
   EXPECT_FALSE(v[0].value);  // not at the end
   EXPECT_TRUE(v[1].value);   // it was once
-  Place(2.75, 0, 0.3);  // 0.05 m into the ledge's side (its face at x = 2.8)
+  Place(2.75, 0, 0.3);       // 0.05 m into the ledge's side (its face at x = 2.8)
   p.Update(m, d, 0.2, 0, false);
   EXPECT_TRUE(p.Values()[2].value);
   EXPECT_TRUE(p.Values()[0].value);  // the ledge is welded to the world
@@ -237,8 +237,8 @@ TEST(SuccessPredicateConfigTest, EachFieldErrorNamesTheFieldAndWhatIsAllowed) {
             "");
   expect("{success: predicates}", "run.predicates", "required by success: predicates");
   expect("{predicates: [{kind: no_fall}]}", "run.predicates", "only with success: predicates");
-  expect("{success: predicates, predicates: [{kind: within, body: b}]}",
-         "run.predicates[0].target", "2 (x, y: horizontal) or 3");
+  expect("{success: predicates, predicates: [{kind: within, body: b}]}", "run.predicates[0].target",
+         "2 (x, y: horizontal) or 3");
   expect("{success: predicates, predicates: [{kind: within, target: [0, 0]}]}",
          "run.predicates[0].body", "exactly one of body and site");
   expect("{success: predicates, predicates: [{kind: within, body: b, site: s, target: [0, 0]}]}",
@@ -247,13 +247,14 @@ TEST(SuccessPredicateConfigTest, EachFieldErrorNamesTheFieldAndWhatIsAllowed) {
          "run.predicates[1].body", "required by a contact predicate");
   expect("{success: predicates, predicates: [{kind: contact, body: b, when: hold}]}",
          "run.predicates[0].when", "applies only to within");
-  expect("{success: predicates, predicates: [{kind: upright, body: b}]}",
-         "run.predicates[0].kind", "takes no body");
+  expect("{success: predicates, predicates: [{kind: upright, body: b}]}", "run.predicates[0].kind",
+         "takes no body");
   expect("{success: predicates, predicates: [{kind: touching}]}", "run.predicates[0].kind",
          "within, upright, no_fall, phase_reached, contact");
-  expect("{success: predicates, predicates: [{kind: within, body: b, target: [0, 0], "
-         "radius: 0}]}",
-         "run.predicates[0].radius", "0.0001");
+  expect(
+      "{success: predicates, predicates: [{kind: within, body: b, target: [0, 0], "
+      "radius: 0}]}",
+      "run.predicates[0].radius", "0.0001");
 }
 
 }  // namespace

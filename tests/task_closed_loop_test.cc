@@ -3,6 +3,8 @@
 // robust.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/loop/sync_runner.h"
 
@@ -87,13 +89,26 @@ TEST(TaskClosedLoopTest, HumanoidStandsThroughALateralShove) {
   EXPECT_LT(s.final_position_error_m, 0.3);
 }
 
+TEST(TaskClosedLoopTest, BallDribbleMovesTheBallTowardAGoalOffTheShippedLayout) {
+  // configs/ball_dribble.yaml with the ball at (0.7, 0.2) and its goal at (2.2, 0.8), neither
+  // shipped: 1.62 m apart. Within 10 s the robot must have brought the ball >= 0.5 m closer (it
+  // rolls under the trunk, or is kicked aside, when the approach goes wrong) without a fall.
+  const RunSummary s = RunFor(
+      "ball_dribble.yaml", {"run.duration_s=10", "scene.objects[0].position=[0.7, 0.2]",
+                            "task.box_target=[2.2, 0.8]", "run.predicates[0].target=[2.2, 0.8]"});
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.box_min_error_m.has_value());
+  EXPECT_LE(*s.box_min_error_m, std::hypot(1.5, 0.6) - 0.5);
+}
+
 TEST(TaskClosedLoopTest, HumanoidHoldsItsHandAtATargetItWasNotTunedFor) {
   // configs/humanoid_reach.yaml with another target, low and to the right (0.3, -0.35, 1.05):
   // 0.35 m from where the hand starts. The task's own predicates decide: the hand within 0.05 m
   // of it for 1 s without a break, in 2.5 s, and no fall.
-  const RunSummary s = RunFor("humanoid_reach.yaml", {"run.duration_s=2.5", "planner.seed=3",
-                                                      "task.costs[7].target=[0.3, -0.35, 1.05]",
-                                                      "run.predicates[0].target=[0.3, -0.35, 1.05]"});
+  const RunSummary s =
+      RunFor("humanoid_reach.yaml",
+             {"run.duration_s=2.5", "planner.seed=3", "task.costs[7].target=[0.3, -0.35, 1.05]",
+              "run.predicates[0].target=[0.3, -0.35, 1.05]"});
   ASSERT_EQ(s.predicates.size(), 2u);
   EXPECT_TRUE(s.predicates[0].value) << "held " << s.predicates[0].measure << " s";
   EXPECT_TRUE(s.predicates[1].value);

@@ -104,8 +104,8 @@ void SuccessPredicates::Update(const mjModel* m, const mjData* d, double t, int 
           const auto other = [&](int b) {
             return it.other < 0 ? m->body_weldid[b] == 0 : InSubtree(m, b, it.other);
           };
-          it.contact_now = (InSubtree(m, b1, it.body) && other(b2)) ||
-                           (InSubtree(m, b2, it.body) && other(b1));
+          it.contact_now =
+              (InSubtree(m, b1, it.body) && other(b2)) || (InSubtree(m, b2, it.body) && other(b1));
         }
         it.contact_ever = it.contact_ever || it.contact_now;
         break;

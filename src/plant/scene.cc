@@ -176,8 +176,8 @@ void ApplyObject(mjModel* m, const SceneObjectConfig& c, std::size_t index) {
   const std::string field = "field 'scene.objects[" + std::to_string(index) + "].";
   const int body = mj_name2id(m, mjOBJ_BODY, c.name.c_str());
   if (body < 0)
-    throw ConfigError(field + "name': the model has no body '" + c.name + "' (bodies: " +
-                      ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
+    throw ConfigError(field + "name': the model has no body '" + c.name +
+                      "' (bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
   if (m->body_jntnum[body] != 1 || m->jnt_type[m->body_jntadr[body]] != mjJNT_FREE ||
       m->body_geomnum[body] < 1)
     throw ConfigError(field + "name': body '" + c.name +
@@ -199,8 +199,9 @@ void ApplyObject(mjModel* m, const SceneObjectConfig& c, std::size_t index) {
   const double half_height = sphere ? size[0] : size[2];
   const double reach = (sphere ? size[0] : std::hypot(size[0], size[1])) + RobotFootprint(m, body);
   if (std::hypot(c.position[0], c.position[1]) < reach)
-    throw ConfigError(field + "position': the object overlaps the robot's start pose; its centre "
-                              "must be at least " +
+    throw ConfigError(field +
+                      "position': the object overlaps the robot's start pose; its centre "
+                      "must be at least " +
                       std::to_string(reach) + " m from the origin");
   if (c.mass > 0 || !c.size.empty()) {
     if (c.mass > 0) m->body_mass[body] = c.mass;

@@ -99,8 +99,8 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
     if (t.residual == WalkResidual::kBodyPosition) {
       site = mj_name2id(m, mjOBJ_BODY, t.body.c_str());
       if (site < 0)
-        throw ConfigError(field + ".body': the model has no body '" + t.body + "' (bodies: " +
-                          Names(m, mjOBJ_BODY, m->nbody) + ")");
+        throw ConfigError(field + ".body': the model has no body '" + t.body +
+                          "' (bodies: " + Names(m, mjOBJ_BODY, m->nbody) + ")");
     } else if (TermSetOf(t.residual) == TermSet::kSite) {
       site = mj_name2id(m, mjOBJ_SITE, t.site.c_str());
       if (site < 0)

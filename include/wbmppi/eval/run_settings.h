@@ -12,10 +12,10 @@ namespace wbmppi {
 
 /// What counts as success (besides never falling).
 enum class SuccessMode {
-  kFinalGoal,  ///< the last phase's position reached within success_radius and still there at the
-               ///< end
-  kAllPhases,  ///< every phase's completion condition met, in order (waypoint loops)
-  kBox,        ///< the box within box_radius of task.box_target at any time
+  kFinalGoal,   ///< the last phase's position reached within success_radius and still there at the
+                ///< end
+  kAllPhases,   ///< every phase's completion condition met, in order (waypoint loops)
+  kBox,         ///< the box within box_radius of task.box_target at any time
   kPredicates,  ///< every entry of run.predicates met (success_predicates.h)
 };
 

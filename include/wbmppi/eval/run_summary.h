@@ -87,7 +87,7 @@ struct RunSummary {
   std::optional<RealtimeStats> realtime;      ///< present for real-time runs
   std::optional<EstimationStats> estimation;  ///< present for runs with the estimator in the loop
   std::optional<IdentificationStats> identification;  ///< present for runs with identify.enabled
-  std::vector<PredicateValue> predicates;  ///< success: predicates: each one's outcome
+  std::vector<PredicateValue> predicates;             ///< success: predicates: each one's outcome
 };
 
 /// summary.json text: every field above; time_to_goal_s is null if the goal was never reached.

@@ -53,9 +53,9 @@ struct SuccessPredicateConfig {
   std::vector<double> target;
   double radius = 0.1;  ///< within [m]
   PredicateWhen when = PredicateWhen::kEnd;
-  double hold_s = 1.0;        ///< when: hold [s]
-  double min_upright = 0.5;   ///< upright: cos of the largest tilt allowed
-  int phase = 1;              ///< phase_reached: phases completed at least
+  double hold_s = 1.0;          ///< when: hold [s]
+  double min_upright = 0.5;     ///< upright: cos of the largest tilt allowed
+  int phase = 1;                ///< phase_reached: phases completed at least
   std::string other = "world";  ///< contact: the other side (subtree; "world" = static geoms)
 };
 

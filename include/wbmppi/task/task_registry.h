@@ -24,9 +24,9 @@ struct WalkTaskConfig;
 
 /// What a task factory is given: the planner model and the config's task and robot sections.
 struct TaskSetup {
-  const mjModel* model = nullptr;  ///< the planner model
+  const mjModel* model = nullptr;          ///< the planner model
   const WalkTaskConfig* config = nullptr;  ///< the `task` section
-  int max_horizon = 0;             ///< the longest horizon an iteration will ask for [steps]
+  int max_horizon = 0;  ///< the longest horizon an iteration will ask for [steps]
   const RobotConfig* robot = nullptr;
   std::string keyframe;  ///< model.keyframe
 };

@@ -66,7 +66,8 @@ template <class V>
 void Visit(V& v, WalkTaskConfig& c) {
   v.String("kind", c.kind);
   if (!IsTaskKind(c.kind))
-    v.Fail("kind", "'" + c.kind + "' is not a registered task kind; registered: " + TaskKindNames());
+    v.Fail("kind",
+           "'" + c.kind + "' is not a registered task kind; registered: " + TaskKindNames());
   v.Struct("gait", c.gait);
   v.List("costs", c.costs, 1);
   v.List("goals", c.goals, 1);
