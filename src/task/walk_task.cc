@@ -153,11 +153,15 @@ JointTargets WalkTask::Reference(double t, double v) const {
                          root_pitch_);
 }
 
-double WalkTask::CommandedSpeed(double distance) const {
+double WalkTask::CommandedSpeed(double distance, double object_distance) const {
   const GoalPhase& p = goals_.current();
   if (p.gait != GaitKind::kTrot) return 0.0;
-  if (config_.slowdown_distance <= 0) return p.speed;
-  return p.speed * std::min(1.0, distance / config_.slowdown_distance);
+  double speed = p.speed;
+  if (config_.slowdown_distance > 0)
+    speed *= std::min(1.0, distance / config_.slowdown_distance);
+  if (config_.object_slowdown_distance > 0 && p.done_when == DoneWhen::kBox)
+    speed *= std::min(1.0, object_distance / config_.object_slowdown_distance);
+  return speed;
 }
 
 void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
@@ -165,7 +169,12 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   const std::array<double, 3> goal = Goal(start->qpos);
   const GoalPhase& phase = goals_.current();
   const double* p = start->qpos + root_qpos_;
-  const double speed = CommandedSpeed(std::hypot(goal[0] - p[0], goal[1] - p[1]));
+  double object_distance = kInf;
+  if (box_) {
+    const double* b = box_->Pose(start->qpos);
+    object_distance = std::hypot(b[0] - box_->target()[0], b[1] - box_->target()[1]);
+  }
+  const double speed = CommandedSpeed(std::hypot(goal[0] - p[0], goal[1] - p[1]), object_distance);
   if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);

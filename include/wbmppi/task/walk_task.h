@@ -55,6 +55,10 @@ struct WalkTaskConfig {
   /// Commanded speed ramps down linearly inside this distance to the goal [m] (0 = constant speed),
   /// so the Raibert stride shrinks to trotting in place at the goal.
   double slowdown_distance = 0.3;
+  /// In a phase with done_when: box, the commanded speed also ramps down linearly as the object
+  /// comes within this distance of its target [m] (0 = off): the push arrives instead of kicking
+  /// the object past its target.
+  double object_slowdown_distance = 0.0;
   std::string box_body = "box";                 ///< free body the box terms and phases refer to
   std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
@@ -78,6 +82,7 @@ void Visit(V& v, WalkTaskConfig& c) {
   if (c.pitch_reference == PitchReference::kTerrain && !c.gait.terrain_aware)
     v.Fail("pitch_reference", "is 'terrain', which needs gait.terrain_aware: true");
   v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
+  v.Double("object_slowdown_distance", c.object_slowdown_distance, 0.0, 100.0);
   v.String("box_body", c.box_body);
   v.Doubles("box_target", c.box_target, 2, 2, -1e4, 1e4);
 }
@@ -129,8 +134,8 @@ class WalkTask : public Task, public TaskProgram {
   double terrain_pitch() const { return terrain_ ? terrain_->pitch() : 0.0; }
 
   /// Commanded forward speed [m/s] of the current phase at horizontal distance `distance` [m] to
-  /// its goal.
-  double CommandedSpeed(double distance) const;
+  /// its goal and `object_distance` [m] of the object to its target (object_slowdown_distance).
+  double CommandedSpeed(double distance, double object_distance = kInf) const;
 
   const WalkTaskConfig& config() const { return config_; }
   const TrotGait& gait() const { return legs_.gait(); }
