@@ -17,6 +17,7 @@ PACKAGES=(
   slurmctld slurmd slurm-client munge  # sweep --executor slurm: its test starts a one-node Slurm
   cyclonedds-dev cyclonedds-tools      # DDS transport (Unitree unitree_sdk2 topics, ROS 2 messages); idlc
   ros-core-dev libtf2-msgs-dev python3-tf2-msgs python3-rostest rviz  # ROS 1: roscpp, gencpp, roscore, RViz
+  python3-nav-msgs python3-diagnostic-msgs python3-visualization-msgs  # rostopic decodes what the tests read
 )
 
 missing=()
