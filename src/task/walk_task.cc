@@ -157,8 +157,7 @@ double WalkTask::CommandedSpeed(double distance, double object_distance) const {
   const GoalPhase& p = goals_.current();
   if (p.gait != GaitKind::kTrot) return 0.0;
   double speed = p.speed;
-  if (config_.slowdown_distance > 0)
-    speed *= std::min(1.0, distance / config_.slowdown_distance);
+  if (config_.slowdown_distance > 0) speed *= std::min(1.0, distance / config_.slowdown_distance);
   if (config_.object_slowdown_distance > 0 && p.done_when == DoneWhen::kBox)
     speed *= std::min(1.0, object_distance / config_.object_slowdown_distance);
   return speed;

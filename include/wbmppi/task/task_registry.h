@@ -1,12 +1,8 @@
 #pragma once
 /// @file
 /// Task kinds by name (`task.kind`): each task program registers a factory once, in its own source
-/// file, and the loop builds the kind a config names.
-///
-///   // in my_task.cc
-///   const bool kRegistered = RegisterTaskKind("my_task", [](const TaskSetup& s) {
-///     return std::make_unique<MyTask>(s.model, s.config, s.max_horizon, s.robot);
-///   });
+/// file (RegisterTaskKind from a namespace-scope initialiser; docs/TASKS.md has the example), and
+/// the loop builds the kind a config names.
 
 #include <mujoco/mujoco.h>
 
