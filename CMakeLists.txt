@@ -78,6 +78,7 @@ wbmppi_module(task
   SOURCES src/task/cost_term.cc src/task/gait.cc src/task/goal_sequence.cc src/task/walk_residual.cc
           src/task/body_terms.cc src/task/leg_terms.cc src/task/box_terms.cc
           src/task/terrain_probe.cc src/task/walk_task.cc src/task/task_registry.cc
+          src/task/manipulation_task.cc
   DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
 wbmppi_module(estimation
   SOURCES src/estimation/sensors.cc src/estimation/state_estimator.cc

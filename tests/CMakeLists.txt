@@ -28,6 +28,7 @@ wbmppi_add_test(robust_rollouts_test LABELS unit
                 SOURCES robust_rollouts_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(gait_test LABELS unit SOURCES gait_test.cc)
 wbmppi_add_test(walk_task_test LABELS unit SOURCES walk_task_test.cc alloc_counter.cc)
+wbmppi_add_test(manipulation_task_test LABELS unit SOURCES manipulation_task_test.cc alloc_counter.cc)
 wbmppi_add_test(robots_test LABELS unit SOURCES robots_test.cc)
 wbmppi_add_test(config_test LABELS unit SOURCES config_test.cc)
 # Real time (wall-clock loops, progress toward a goal): run alone, like the other real-time tests.

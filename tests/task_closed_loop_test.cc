@@ -117,5 +117,22 @@ TEST(TaskClosedLoopTest, HumanoidHoldsItsHandAtATargetItWasNotTunedFor) {
   EXPECT_GE(*s.time_to_goal_s, 1.0);  // a hold of 1 s cannot complete sooner
 }
 
+TEST(TaskClosedLoopTest, AFixedBaseArmPushesAHeavierBlockAlongALineItWasNotTunedFor) {
+  // configs/arm_push.yaml (the block 0.25 m sideways) with another layout: a 0.3 kg block (the
+  // shipped one is 0.1 kg) with more table friction, pushed 0.25 m diagonally, away from the base
+  // and to the left. The task's own predicate decides: the block within 0.03 m of its target at
+  // the end of 4 s (the shipped layout's eval reaches it in about 1 s).
+  const RunSummary s =
+      RunFor("arm_push.yaml",
+             {"run.duration_s=4", "scene.objects[0].position=[0.35, 0.2]",
+              "scene.objects[0].mass=0.3", "scene.objects[0].friction=0.7",
+              "task.manipulation.target=[0.55, 0.35]", "run.predicates[0].target=[0.55, 0.35]"});
+  ASSERT_EQ(s.predicates.size(), 1u);
+  EXPECT_TRUE(s.predicates[0].value) << "block " << s.predicates[0].measure << " m from target";
+  EXPECT_TRUE(s.success);
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.box_min_error_m.has_value()) << "the plant tracks the task's object";
+}
+
 }  // namespace
 }  // namespace wbmppi

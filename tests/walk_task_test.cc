@@ -725,7 +725,7 @@ TEST(TaskRegistryTest, AKindRegisteredInItsOwnFileIsBuiltByTheLoopFromTheConfig)
     MakeTask("no_such_kind", TaskSetup{});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: registry_test, walk"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("registered: manipulation, registry_test, walk"), std::string::npos)
         << e.what();
   }
 }

@@ -93,6 +93,7 @@ struct ControllerNode::Impl final : ControllerEvents {
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
         layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
+    layout.RequireFloating("bridge", "the robot state on the wire (a trunk pose and an IMU)");
     const mjModel* m = stack.model.get();
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);

@@ -6,7 +6,9 @@ namespace wbmppi {
 
 SimulatedSensors::SimulatedSensors(const mjModel*, const SensorConfig& config,
                                    const RobotDescription& robot)
-    : config_(config), noise_(config.seed, 0, 0), layout_(robot) {}
+    : config_(config), noise_(config.seed, 0, 0), layout_(robot) {
+  robot.RequireFloating("estimator.sensors", "the mocap and IMU simulation");
+}
 
 void SimulatedSensors::Sample(const mjModel* m, const mjData* d, SensorSample* out) {
   const SensorConfig& c = config_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wbmppi/config/config_error.h"
+
 namespace wbmppi {
 
 namespace {
@@ -36,6 +38,7 @@ Vec3 Log(Eigen::Quaterniond q) {
 StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config,
                                const RobotDescription& robot)
     : config_(config), layout_(robot) {
+  if (config.enabled) robot.RequireFloating("estimator", "the state estimator");
   model_ = ModelPtr(mj_copyModel(nullptr, m));
   scratch_ = DataPtr(mj_makeData(model_.get()));
   jac_.assign(3 * m->nv, 0.0);

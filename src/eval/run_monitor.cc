@@ -27,7 +27,8 @@ RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& target
   if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
   if (settings_.success == SuccessMode::kPredicates)
-    predicates_.emplace(plant.model(), settings_.predicates, plant.robot().root_body);
+    predicates_.emplace(plant.model(), settings_.predicates,
+                        plant.robot().floating() ? plant.robot().root_body : -1);
 }
 
 bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases_completed) {
@@ -62,7 +63,9 @@ bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases
   }
   plant_warnings_ = plant.warnings();
   plant_warning_ = plant.first_warning();
-  if (plant.root_height() < settings_.fall_height || plant.root_upright() < settings_.min_upright)
+  // A base welded to the world cannot fall.
+  if (plant.robot().floating() &&
+      (plant.root_height() < settings_.fall_height || plant.root_upright() < settings_.min_upright))
     s.fell = true;
   if (predicates_) {
     // The task's own rule: time to goal is the first step at which every predicate is met; the

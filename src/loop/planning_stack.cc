@@ -12,7 +12,7 @@ namespace wbmppi {
 std::unique_ptr<TaskProgram> MakeTaskProgram(const mjModel* model, const RunConfig& config,
                                              int max_horizon) {
   return MakeTask(config.task.kind, TaskSetup{model, &config.task, max_horizon, &config.robot,
-                                              config.model.keyframe});
+                                              config.model.keyframe, &config.task.section});
 }
 
 ScoringTargets TaskScoring(const RunConfig& config) {

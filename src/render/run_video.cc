@@ -29,7 +29,9 @@ FrameMaker::FrameMaker(const RunConfig& config, const std::string& mp4, const st
     hashes_.open(hashes);
     if (!hashes_) throw IoError("cannot write '" + hashes + "'");
   }
-  // Waypoints: fixed-target goal positions, and the box target of box tasks.
+  // Waypoints of the walk family: fixed-target goal positions, and the box target of box tasks
+  // (other kinds: the logged goal alone).
+  if (config.task.section) return;
   for (const GoalPhase& g : config.task.goals)
     if (g.target == GoalTarget::kFixed)
       markers_.waypoints.push_back({g.position[0], g.position[1], g.position[2]});

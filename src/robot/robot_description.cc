@@ -24,17 +24,46 @@ bool HasFreeJoint(const mjModel* m, int body) {
   return j >= 0 && m->jnt_type[j] == mjJNT_FREE;
 }
 
+bool Below(const mjModel* m, int body, int root);
+
+// True if any actuator drives a joint of `root`'s subtree.
+bool HoldsActuators(const mjModel* m, int root) {
+  for (int i = 0; i < m->nu; ++i)
+    if (m->actuator_trntype[i] == mjTRN_JOINT &&
+        Below(m, m->jnt_bodyid[m->actuator_trnid[2 * i]], root))
+      return true;
+  return false;
+}
+
+// True if `body` and every body above it have no joints: it is welded to the world.
+bool Welded(const mjModel* m, int body) {
+  for (int b = body; b > 0; b = m->body_parentid[b])
+    if (m->body_jntnum[b] > 0) return false;
+  return body > 0;
+}
+
 int FindRoot(const mjModel* m, const RobotConfig& c, const std::string& who) {
   if (c.root_body.empty()) {
+    // The first free body that carries actuated joints (a free object has none) ...
     for (int j = 0; j < m->njnt; ++j)
-      if (m->jnt_type[j] == mjJNT_FREE) return m->jnt_bodyid[j];
-    throw ConfigError(who + ": field 'robot.root_body': the model has no free joint");
+      if (m->jnt_type[j] == mjJNT_FREE && HoldsActuators(m, m->jnt_bodyid[j]))
+        return m->jnt_bodyid[j];
+    // ... else a fixed base: the world's child whose subtree holds the first actuator's joint.
+    if (m->nu > 0 && m->actuator_trntype[0] == mjTRN_JOINT) {
+      int b = m->jnt_bodyid[m->actuator_trnid[0]];
+      while (b > 0 && m->body_parentid[b] != 0) b = m->body_parentid[b];
+      if (b > 0 && Welded(m, b)) return b;
+    }
+    throw ConfigError(who +
+                      ": field 'robot.root_body': the model has neither a free body with actuated "
+                      "joints nor a body welded to the world that carries them");
   }
   const int b = mj_name2id(m, mjOBJ_BODY, c.root_body.c_str());
-  if (b < 0 || !HasFreeJoint(m, b))
+  if (b < 0 || !(HasFreeJoint(m, b) || Welded(m, b)))
     throw ConfigError(
-        who + ": field 'robot.root_body': no free body '" + c.root_body +
-        "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) + ")");
+        who + ": field 'robot.root_body': no free or world-welded body '" + c.root_body +
+        "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) +
+        "; welded: " + Names(m, mjOBJ_BODY, m->nbody, Welded) + ")");
   return b;
 }
 
@@ -123,9 +152,12 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
                                              const std::string& who, const std::string& object) {
   RobotDescription r;
   r.root_body = FindRoot(m, config, who);
-  r.root_joint = m->body_jntadr[r.root_body];
-  r.root_qpos = m->jnt_qposadr[r.root_joint];
-  r.root_dof = m->jnt_dofadr[r.root_joint];
+  if (const char* n = mj_id2name(m, mjOBJ_BODY, r.root_body)) r.root_name = n;
+  if (HasFreeJoint(m, r.root_body)) {
+    r.root_joint = m->body_jntadr[r.root_body];
+    r.root_qpos = m->jnt_qposadr[r.root_joint];
+    r.root_dof = m->jnt_dofadr[r.root_joint];
+  }
   if (m->nu < 1) throw ConfigError(who + ": the model has no actuators");
   if (m->nu > kMaxJoints)
     throw ConfigError(who + ": the model has " + std::to_string(m->nu) + " actuators; at most " +
@@ -150,7 +182,7 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
   }
   std::vector<int> feet;
   if (config.feet.empty()) {
-    feet = DefaultFeet(m, r.root_body);
+    if (r.floating()) feet = DefaultFeet(m, r.root_body);  // a fixed base has no feet by default
   } else {
     for (const std::string& name : config.feet) {
       const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
@@ -184,6 +216,12 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
     r.object_coords = coords;
   }
   return r;
+}
+
+void RobotDescription::RequireFloating(const std::string& who, const std::string& what) const {
+  if (!floating())
+    throw ConfigError(who + ": " + what + " needs a floating base; the robot's root body '" +
+                      root_name + "' is welded to the world");
 }
 
 int WorldPositionCoords(const mjModel* m, int body) {

@@ -51,6 +51,9 @@ bool UsesBoxTerms(const WalkTaskConfig& c) {
 // The robot description, checked against what the terms need.
 RobotDescription CheckedRobot(const mjModel* m, const RobotConfig& robot_config, int max_horizon) {
   RobotDescription robot = RobotDescription::FromModel(m, robot_config, "walk task");
+  robot.RequireFloating("walk task",
+                        "task.kind 'walk' (its root pose and velocity terms; for a fixed base, "
+                        "task.kind 'manipulation')");
   if (max_horizon < 1) throw ConfigError("walk task: horizon must be positive");
   return robot;
 }

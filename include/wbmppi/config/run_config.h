@@ -49,7 +49,8 @@ void Visit(V& v, RunConfig& c) {
 
 /// The plant's sections of `c`.
 inline PlantSetup PlantSetupOf(const RunConfig& c) {
-  return PlantSetup{c.model, c.scene, c.robot, c.plant, c.run.push, c.planner.dt, c.task.box_body};
+  return PlantSetup{
+      c.model, c.scene, c.robot, c.plant, c.run.push, c.planner.dt, c.task.object_body()};
 }
 
 /// Loads `path`, applies overrides "key.path=value" (list entries as key[i] or key.i; the value is

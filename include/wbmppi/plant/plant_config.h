@@ -110,8 +110,8 @@ struct PlantSetup {
   PlantConfig plant;
   PushConfig push;
   double planner_dt = 0.01;  ///< [s]: plant.control_timing rollout_hold holds controls this long
-  /// The free body the run scores and logs as its object (task.box_body): the scene's box, a
-  /// ball, ...; a model without it has no object.
+  /// The free body the run scores and logs as its object (the task's: task.box_body, or its kind's
+  /// `object`): the scene's box, a ball, a block, ...; a model without it has no object.
   std::string object = "box";
 };
 

@@ -60,8 +60,11 @@ class SimulatedPlant {
   const mjData* data() const { return data_.get(); }
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
-  /// Root position (x, y, z) [m] in the world.
-  const double* root_position() const { return data_->qpos + robot_.root_qpos; }
+  /// Root position (x, y, z) [m] in the world (a fixed base: its body's, from the last position
+  /// pass).
+  const double* root_position() const {
+    return robot_.floating() ? data_->qpos + robot_.root_qpos : data_->xpos + 3 * robot_.root_body;
+  }
   double root_height() const { return data_->xpos[3 * robot_.root_body + 2]; }
   /// MuJoCo warnings raised by plant steps so far (bad accelerations, contact buffer full, ...),
   /// counted from mjData::warning, and the text of the first one ("" if none).

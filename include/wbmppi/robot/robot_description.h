@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Where a legged robot lives in a MuJoCo model: root body and free joint, actuated joints in
-/// actuator order, legs and feet, PD gains. Built once from the model and the config's `robot`
+/// Where a robot lives in a MuJoCo model: root body and its free joint (a legged robot) or none
+/// (a fixed base welded to the world, an arm), actuated joints in actuator order, legs and feet,
+/// PD gains. Built once from the model and the config's `robot`
 /// section; everything that needs a joint count, a foot or the root reads it from here.
 
 #include <mujoco/mujoco.h>
@@ -40,10 +41,12 @@ void Visit(V& v, MotorPdConfig& c) {
 
 /// The `robot` section of a config. Empty fields are derived from the model (rules below).
 struct RobotConfig {
-  /// Body with the robot's free joint. "": the body of the model's first free joint.
+  /// Body with the robot's free joint, or (a fixed base) a body welded to the world. "": the body
+  /// of the model's first free joint whose subtree has actuated joints (a free object has none);
+  /// without one, the world's child that carries the first actuator's joint, if it is welded.
   std::string root_body;
-  /// Foot geoms, one per leg, in leg order. Empty: in every leaf body of the root's subtree (tree
-  /// order), the geom farthest from the body's origin.
+  /// Foot geoms, one per leg, in leg order. Empty: on a floating base, in every leaf body of the
+  /// root's subtree (tree order), the geom farthest from the body's origin; a fixed base, none.
   std::vector<std::string> feet;
   MotorPdConfig motor_pd;
 };
@@ -79,9 +82,12 @@ struct LegDescription {
 /// Addresses and gains read once from a model. Copyable; setup only.
 struct RobotDescription {
   int root_body = -1;
+  std::string root_name;  ///< the root body's name ("" if unnamed)
+  /// The root's free joint and its qpos (position 3, quaternion 4) and qvel (linear 3, angular 3)
+  /// addresses; all -1 on a fixed base (floating() false).
   int root_joint = -1;
-  int root_qpos = 0;  ///< qpos address of the root's free joint (position 3, quaternion 4)
-  int root_dof = 0;   ///< qvel address (linear 3, angular 3)
+  int root_qpos = -1;
+  int root_dof = -1;
   /// Per actuator (actuator order): its joint, qpos and dof addresses, model PD gains.
   std::vector<int> joint, joint_qpos, joint_dof;
   std::vector<double> kp;  ///< position servo gain in joint torque [N m/rad] (gainprm[0] * gear)
@@ -98,6 +104,11 @@ struct RobotDescription {
   /// Position coordinates the object's qpos and qvel start with: x, y, z (free) or x, y (planar).
   int object_coords = 0;
 
+  /// True if the root is a free body (a legged robot); false for a base welded to the world.
+  bool floating() const { return root_joint >= 0; }
+  /// Throws ConfigError "<who>: <what> needs a floating base; the robot's root body '<name>' is
+  /// welded to the world" unless floating().
+  void RequireFloating(const std::string& who, const std::string& what) const;
   int joints() const { return static_cast<int>(joint.size()); }
   int feet() const { return static_cast<int>(legs.size()); }
   /// The legs' foot geoms, in leg order.

@@ -38,10 +38,12 @@ inline const EnumNames<PitchReference>& PitchReferenceNames() {
   return names;
 }
 
-/// The `task` section. Its fields are the walk kind's (the one kind wbmppi ships; other kinds read
-/// the fields they need and state which: docs/TASKS.md).
+/// The `task` section, tagged by `kind`: a kind registered with its own section (task_registry.h)
+/// has only `kind` and that section, `task.<kind>`; `walk` (the default) and the kinds registered
+/// without one have the fields below (docs/TASKS.md).
 struct WalkTaskConfig {
   std::string kind = "walk";  ///< a registered task kind (task_registry.h)
+  TaskSection section;        ///< a kind's own fields (`task.<kind>`); empty for walk's family
   GaitConfig gait;
   std::vector<WalkCostTerm> costs = DefaultCosts();
   std::vector<GoalPhase> goals = {GoalPhase{}};
@@ -62,6 +64,9 @@ struct WalkTaskConfig {
   std::string box_body = "box";                 ///< free body the box terms and phases refer to
   std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
+  /// The free body the task moves: the section's `object` for a kind with one, else box_body.
+  std::string object_body() const { return section ? section.object() : box_body; }
+
   /// The paper code's walk weights (the README's Configuration section lists them).
   static std::vector<WalkCostTerm> DefaultCosts();
 };
@@ -72,6 +77,11 @@ void Visit(V& v, WalkTaskConfig& c) {
   if (!IsTaskKind(c.kind))
     v.Fail("kind",
            "'" + c.kind + "' is not a registered task kind; registered: " + TaskKindNames());
+  c.section.Bind(c.kind);
+  if (c.section) {  // a kind with its own section has only that
+    v.Struct(c.kind.c_str(), c.section);
+    return;
+  }
   v.Struct("gait", c.gait);
   v.List("costs", c.costs, 1);
   v.List("goals", c.goals, 1);

@@ -1,0 +1,246 @@
+// A fixed-base robot (models/arm6/arm6.xml) and the manipulation task kind: the robot description
+// without a free root, the kind's own config section, its residuals against hand-computed values,
+// and the errors for what a fixed base or the model lacks.
+#include "wbmppi/task/manipulation_task.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "wbmppi/config/config_error.h"
+#include "wbmppi/config/run_config.h"
+#include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/sync_runner.h"
+#include "wbmppi/robot/mujoco_handles.h"
+#include "wbmppi/robot/robot_description.h"
+
+namespace wbmppi {
+namespace {
+
+const std::string kArmModel = std::string(WBMPPI_SOURCE_DIR) + "/models/arm6/arm6.xml";
+const std::string kArmPush = std::string(WBMPPI_SOURCE_DIR) + "/configs/arm_push.yaml";
+
+ModelPtr LoadArm() {
+  char error[1000] = "";
+  ModelPtr m(mj_loadXML(kArmModel.c_str(), nullptr, error, sizeof(error)));
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
+// Expects `f` to throw a ConfigError whose message contains every fragment.
+template <class F>
+void ExpectError(F f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const std::string& s : fragments)
+      EXPECT_NE(msg.find(s), std::string::npos) << msg << "\nlacks: " << s;
+  }
+}
+
+void BuildArm(const std::vector<std::string>& sets) {
+  const RunConfig c = LoadRunConfig(kArmPush, sets);
+  BuildPlanningStack(c, c.planner.horizon);
+}
+
+TEST(FixedBaseTest, AnArmWeldedToTheWorldIsARobotWithoutAFreeRoot) {
+  ModelPtr m = LoadArm();
+  // The block is the model's only free body, but it carries no actuated joint: not the root.
+  const RobotDescription r = RobotDescription::FromModel(m.get(), RobotConfig{}, "test", "block");
+  EXPECT_FALSE(r.floating());
+  EXPECT_EQ(r.root_name, "base");
+  EXPECT_EQ(r.root_qpos, -1);
+  EXPECT_EQ(r.root_dof, -1);
+  EXPECT_EQ(r.joints(), 6);
+  EXPECT_EQ(r.feet(), 0) << "a fixed base has no feet unless robot.feet names them";
+  EXPECT_EQ(r.object_coords, 3);
+  EXPECT_EQ(r.object_qpos, 6);  // after the six hinges
+  ExpectError([&] { r.RequireFloating("who", "this term"); },
+              {"who: this term needs a floating base", "'base' is welded to the world"});
+  RobotConfig named;
+  named.root_body = "base";
+  EXPECT_FALSE(RobotDescription::FromModel(m.get(), named, "test").floating());
+  named.root_body = "upper_arm_link";  // hinged: neither free nor welded
+  ExpectError([&] { RobotDescription::FromModel(m.get(), named, "test"); },
+              {"robot.root_body", "upper_arm_link", "free bodies: block", "welded: base"});
+}
+
+TEST(FixedBaseTest, FloatingBaseConsumersSaySoForAnArm) {
+  RunConfig c = LoadRunConfig(kArmPush);
+  c.task.kind = "walk";
+  c.task.section.Bind("walk");
+  ExpectError([&] { BuildPlanningStack(c, c.planner.horizon); },
+              {"task.kind 'walk'", "needs a floating base", "'manipulation'"});
+  ExpectError([] { SyncRunner runner(LoadRunConfig(kArmPush, {"estimator.enabled=true"})); },
+              {"estimator", "needs a floating base", "'base' is welded"});
+  ExpectError(
+      [] {
+        SyncRunner runner(LoadRunConfig(kArmPush, {"run.predicates=[{kind: upright}]"}));
+        runner.Run();
+      },
+      {"run.predicates[0].kind", "upright needs a floating base"});
+}
+
+TEST(ManipulationConfigTest, TheKindHasItsOwnSectionAndOnlyThat) {
+  const RunConfig c = LoadRunConfig(kArmPush);
+  EXPECT_EQ(c.task.kind, "manipulation");
+  const auto* s = c.task.section.get<ManipulationTaskConfig>();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->effector, "tip");
+  EXPECT_EQ(s->object, "block");
+  EXPECT_EQ(c.task.object_body(), "block") << "the plant tracks the kind's object";
+  ASSERT_EQ(s->target.size(), 2u);
+  EXPECT_EQ(s->target[1], 0.125);
+  // Copies are deep: another struct with the same values.
+  const RunConfig copy = c;
+  const auto* t = copy.task.section.get<ManipulationTaskConfig>();
+  ASSERT_NE(t, nullptr);
+  EXPECT_NE(t, s);
+  EXPECT_EQ(t->costs.size(), s->costs.size());
+  // The resolved config holds the section and reads back to the same values.
+  const std::string yaml = ToYaml(c);
+  EXPECT_NE(yaml.find("manipulation:"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("gait:"), std::string::npos) << "walk's fields are not this kind's";
+  const std::string path = "/tmp/wbmppi_manip_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(path) << yaml;
+  const RunConfig again = LoadRunConfig(path);
+  std::remove(path.c_str());
+  const auto* a = again.task.section.get<ManipulationTaskConfig>();
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->effector, s->effector);
+  EXPECT_EQ(a->standoff, s->standoff);
+  ASSERT_EQ(a->costs.size(), s->costs.size());
+  for (std::size_t i = 0; i < a->costs.size(); ++i) {
+    EXPECT_EQ(a->costs[i].residual, s->costs[i].residual);
+    EXPECT_EQ(a->costs[i].weight, s->costs[i].weight);
+    EXPECT_EQ(a->costs[i].norm, s->costs[i].norm);
+  }
+}
+
+TEST(ManipulationConfigTest, BadInputNamesTheFieldAndWhatTheModelHas) {
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.nosuch=1"}); },
+              {"arm_push.yaml", "unknown field 'task.manipulation.nosuch'"});
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.goals=[{gait: stand}]"}); },
+              {"unknown field 'task.goals'"});
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.costs[0].target=[1]"}); },
+              {"task.manipulation.costs[0].target", "allowed 0"});
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.threshold=0"}); },
+              {"task.manipulation.threshold"});
+  ExpectError([] { BuildArm({"task.manipulation.effector=''"}); },
+              {"task.manipulation.effector", "required", "tip"});
+  ExpectError([] { BuildArm({"task.manipulation.effector=hand"}); },
+              {"task.manipulation.effector", "no site 'hand'", "sites: tip"});
+  ExpectError([] { BuildArm({"task.manipulation.object=base"}); },
+              {"task.manipulation.object", "'base' is not a free body"});
+  ExpectError([] { BuildArm({"task.manipulation.object=''"}); },
+              {"task.manipulation.costs[0].residual", "needs the object"});
+  ExpectError([] { BuildArm({"task.manipulation.costs[2].scale=[1, 2]"}); },
+              {"task.manipulation.costs[2].scale", "allowed 0 or 6"});
+}
+
+ManipulationCostTerm Term(ManipulationResidual r, double w, std::vector<double> target = {}) {
+  ManipulationCostTerm t;
+  t.residual = r;
+  t.weight = w;
+  t.target = std::move(target);
+  return t;
+}
+
+TEST(ManipulationTaskTest, ResidualsMatchHandComputedValues) {
+  ModelPtr m = LoadArm();
+  ManipulationTaskConfig c;
+  c.effector = "tip";
+  c.object = "block";
+  c.target = {0.4, 0.3};
+  c.standoff = 0.05;
+  c.costs = {Term(ManipulationResidual::kObjectPosition, 2.0),
+             Term(ManipulationResidual::kPushPoint, 3.0)};
+  ManipulationTask task(m.get(), c, RobotConfig{}, "home");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  // The block at (0.4, 0.1), turned 0.3 rad about z; its target 0.2 m straight along +y.
+  double* o = d->qpos + 6;
+  o[0] = 0.4, o[1] = 0.1, o[2] = 0.025;
+  o[3] = std::cos(0.15), o[4] = 0, o[5] = 0, o[6] = std::sin(0.15);
+  d->qpos[1] += 0.2;  // shoulder_lift 0.2 rad off the keyframe
+  d->qvel[2] = 0.7;   // elbow
+  mj_forward(m.get(), d.get());
+  task.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
+  EXPECT_NEAR(task.push_direction()[0], 0.0, 1e-12);
+  EXPECT_NEAR(task.push_direction()[1], 1.0, 1e-12);
+  double r[kMaxJoints];
+  const double* e = d->site_xpos + 3 * mj_name2id(m.get(), mjOBJ_SITE, "tip");
+  ASSERT_EQ(task.Residual(ManipulationResidual::kObjectPosition, d.get(), nullptr, r), 2);
+  EXPECT_NEAR(r[0], 0.0, 1e-12);
+  EXPECT_NEAR(r[1], -0.2, 1e-12);
+  // Push point: 0.05 m behind the block on the line from the target, at its centre height.
+  ASSERT_EQ(task.Residual(ManipulationResidual::kPushPoint, d.get(), nullptr, r), 3);
+  const double push_point[3] = {0.4, 0.05, 0.025};
+  double expected_cost = 2.0 * (0.2 * 0.2);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r[i], e[i] - push_point[i], 1e-12);
+    expected_cost += 3.0 * r[i] * r[i];
+  }
+  EXPECT_NEAR(task.StageCost(m.get(), d.get(), 1), expected_cost, 1e-9);
+  // Orientation from the identity: 0.3 rad about world z.
+  const double identity[4] = {1, 0, 0, 0};
+  ASSERT_EQ(task.Residual(ManipulationResidual::kObjectOrientation, d.get(), identity, r), 3);
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  EXPECT_NEAR(r[2], 0.3, 1e-9);
+  const double reach[3] = {e[0] + 0.1, e[1], e[2] - 0.05};
+  ASSERT_EQ(task.Residual(ManipulationResidual::kEffectorPosition, d.get(), reach, r), 3);
+  EXPECT_NEAR(r[0], -0.1, 1e-12);
+  EXPECT_NEAR(r[1], 0.0, 1e-12);
+  EXPECT_NEAR(r[2], 0.05, 1e-12);
+  ASSERT_EQ(task.Residual(ManipulationResidual::kPosture, d.get(), nullptr, r), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(r[i], i == 1 ? 0.2 : 0.0, 1e-12) << i;
+  ASSERT_EQ(task.Residual(ManipulationResidual::kJointVelocity, d.get(), nullptr, r), 6);
+  EXPECT_EQ(r[2], 0.7);
+  // Effort: the position servo's joint torque kp (u - q) = 2000 x -0.2 = -400 N m, within its
+  // force range of 150 N m (the joint's damping is not the servo's).
+  ASSERT_EQ(task.Residual(ManipulationResidual::kEffort, d.get(), nullptr, r), 6);
+  EXPECT_NEAR(r[1], std::clamp(2000 * (d->ctrl[1] - d->qpos[1]), -150.0, 150.0), 1e-9);
+  EXPECT_EQ(r[1], -150.0);
+  // The block at its target: the push direction stays the last one.
+  o[1] = 0.3;
+  mj_forward(m.get(), d.get());
+  task.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
+  EXPECT_NEAR(task.push_direction()[1], 1.0, 1e-12);
+  // Scoring and the one phase: reached once the block is within the threshold of its target.
+  EXPECT_EQ(task.scoring().phases, 1);
+  EXPECT_EQ(task.scoring().box_target[1], 0.3);
+  EXPECT_EQ(task.goals().completed(), 0);
+  task.Observe(d->qpos, 0.0);
+  EXPECT_EQ(task.goals().completed(), 1);
+}
+
+TEST(ManipulationTaskTest, NoAllocationInBeginIterationOrStageCost) {
+  ModelPtr m = LoadArm();
+  const RunConfig rc = LoadRunConfig(kArmPush);
+  ManipulationTask task(m.get(), *rc.task.section.get<ManipulationTaskConfig>(), RobotConfig{},
+                        "home");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  double cost = 0;
+  testing::AllocationCounter counter;
+  for (int k = 0; k < 10; ++k) {
+    task.BeginIteration(m.get(), d.get(), 0.0, 50, 0.01);
+    for (int step = 1; step <= 50; ++step) cost += task.StageCost(m.get(), d.get(), step);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(cost, 0);
+}
+
+}  // namespace
+}  // namespace wbmppi
