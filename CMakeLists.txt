@@ -67,7 +67,7 @@ function(wbmppi_module name)
 endfunction()
 
 wbmppi_module(config SOURCES src/config/fields.cc DEPS yaml-cpp)
-wbmppi_module(robot SOURCES src/robot/robot_description.cc DEPS wbmppi_config mujoco::mujoco)
+wbmppi_module(robot SOURCES src/robot/robot_description.cc src/robot/model_names.cc DEPS wbmppi_config mujoco::mujoco)
 wbmppi_module(planner
   SOURCES src/planner/interpolation.cc src/planner/noise.cc src/planner/plan.cc
           src/planner/thread_pool.cc src/planner/rollout_engine.cc src/planner/sampling_planner.cc

@@ -20,7 +20,7 @@ int FindOrThrow(const mjModel* m, mjtObj type, const std::string& name, std::siz
     const int n = type == mjOBJ_SITE ? m->nsite : m->nbody;
     throw ConfigError(Field(i, key) + ": the plant model has no " +
                       (type == mjOBJ_SITE ? "site" : "body") + " '" + name + "'; it has " +
-                      ObjectNames(m, type, n));
+                      ModelNames(m, type, n));
   }
   return id;
 }

@@ -32,7 +32,7 @@ std::vector<int> Select(const mjModel* m, const std::string& selector, const std
     const int root = mj_name2id(m, mjOBJ_BODY, body.c_str());
     if (root < 0)
       throw ConfigError(field + ": " + what + " model has no body '" + body +
-                        "' (bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
+                        "' (bodies: " + ModelNames(m, mjOBJ_BODY, m->nbody) + ")");
     for (int g = 0; g < m->ngeom; ++g)
       if (InSubtree(m, m->geom_bodyid[g], root)) geoms.push_back(g);
     return geoms;
@@ -42,8 +42,8 @@ std::vector<int> Select(const mjModel* m, const std::string& selector, const std
   const int body = mj_name2id(m, mjOBJ_BODY, selector.c_str());
   if (body < 0)
     throw ConfigError(field + ": " + what + " model has no geom or body '" + selector +
-                      "' (geoms: " + ObjectNames(m, mjOBJ_GEOM, m->ngeom) +
-                      "; bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + "; or subtree:BODY)");
+                      "' (geoms: " + ModelNames(m, mjOBJ_GEOM, m->ngeom) +
+                      "; bodies: " + ModelNames(m, mjOBJ_BODY, m->nbody) + "; or subtree:BODY)");
   for (int g = 0; g < m->body_geomnum[body]; ++g) geoms.push_back(m->body_geomadr[body] + g);
   return geoms;
 }

@@ -97,17 +97,8 @@ int KeyframeId(const mjModel* m, const std::string& name, const std::string& wha
   const int id = mj_name2id(m, mjOBJ_KEY, name.c_str());
   if (id < 0)
     throw ConfigError("field 'model.keyframe': " + what + " model has no keyframe '" + name +
-                      "' (keyframes: " + ObjectNames(m, mjOBJ_KEY, m->nkey) + ")");
+                      "' (keyframes: " + ModelNames(m, mjOBJ_KEY, m->nkey) + ")");
   return id;
-}
-
-std::string ObjectNames(const mjModel* m, mjtObj type, int n) {
-  std::string out;
-  for (int i = 0; i < n; ++i) {
-    const char* name = mj_id2name(m, type, i);
-    if (name && *name) out += (out.empty() ? "" : ", ") + std::string(name);
-  }
-  return out.empty() ? "none" : out;
 }
 
 }  // namespace wbmppi

@@ -177,7 +177,7 @@ void ApplyObject(mjModel* m, const SceneObjectConfig& c, std::size_t index) {
   const int body = mj_name2id(m, mjOBJ_BODY, c.name.c_str());
   if (body < 0)
     throw ConfigError(field + "name': the model has no body '" + c.name +
-                      "' (bodies: " + ObjectNames(m, mjOBJ_BODY, m->nbody) + ")");
+                      "' (bodies: " + ModelNames(m, mjOBJ_BODY, m->nbody) + ")");
   if (m->body_jntnum[body] != 1 || m->jnt_type[m->body_jntadr[body]] != mjJNT_FREE ||
       m->body_geomnum[body] < 1)
     throw ConfigError(field + "name': body '" + c.name +

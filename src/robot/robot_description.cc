@@ -4,20 +4,11 @@
 #include <cmath>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/robot/model_names.h"
 
 namespace wbmppi {
 
 namespace {
-
-std::string Names(const mjModel* m, mjtObj type, int count, bool (*keep)(const mjModel*, int)) {
-  std::string s;
-  for (int i = 0; i < count; ++i) {
-    if (keep && !keep(m, i)) continue;
-    const char* n = mj_id2name(m, type, i);
-    if (n && *n) s += (s.empty() ? "" : ", ") + std::string(n);
-  }
-  return s.empty() ? "none" : s;
-}
 
 bool HasFreeJoint(const mjModel* m, int body) {
   const int j = m->body_jntadr[body];
@@ -62,8 +53,8 @@ int FindRoot(const mjModel* m, const RobotConfig& c, const std::string& who) {
   if (b < 0 || !(HasFreeJoint(m, b) || Welded(m, b)))
     throw ConfigError(
         who + ": field 'robot.root_body': no free or world-welded body '" + c.root_body +
-        "' in the model (free bodies: " + Names(m, mjOBJ_BODY, m->nbody, HasFreeJoint) +
-        "; welded: " + Names(m, mjOBJ_BODY, m->nbody, Welded) + ")");
+        "' in the model (free bodies: " + ModelNames(m, mjOBJ_BODY, m->nbody, HasFreeJoint) +
+        "; welded: " + ModelNames(m, mjOBJ_BODY, m->nbody, Welded) + ")");
   return b;
 }
 
@@ -187,9 +178,9 @@ RobotDescription RobotDescription::FromModel(const mjModel* m, const RobotConfig
     for (const std::string& name : config.feet) {
       const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
       if (g < 0 || !Below(m, m->geom_bodyid[g], r.root_body))
-        throw ConfigError(
-            who + ": field 'robot.feet': no geom '" + name +
-            "' on the robot (named geoms: " + Names(m, mjOBJ_GEOM, m->ngeom, nullptr) + ")");
+        throw ConfigError(who + ": field 'robot.feet': no geom '" + name +
+                          "' on the robot (named geoms: " + ModelNames(m, mjOBJ_GEOM, m->ngeom) +
+                          ")");
       feet.push_back(g);
     }
   }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/robot/model_names.h"
 #include "wbmppi/robot/mujoco_handles.h"
 
 namespace wbmppi {
@@ -16,15 +17,6 @@ const bool kManipulationRegistered = RegisterTaskKind<ManipulationTaskConfig>(
     });
 
 const std::string kField = "field 'task.manipulation.";
-
-std::string SiteNames(const mjModel* m) {
-  std::string out;
-  for (int i = 0; i < m->nsite; ++i) {
-    const char* n = mj_id2name(m, mjOBJ_SITE, i);
-    if (n && *n) out += (out.empty() ? "" : ", ") + std::string(n);
-  }
-  return out.empty() ? "none" : out;
-}
 
 GoalPhase OnlyPhase(const ManipulationTaskConfig& c) {
   GoalPhase p;
@@ -77,12 +69,12 @@ ManipulationTask::ManipulationTask(const mjModel* m, const ManipulationTaskConfi
       robot_(RobotDescription::FromModel(m, robot, "manipulation task", config.object)),
       goals_({OnlyPhase(config)}, {config.target[0], config.target[1]}) {
   if (config.effector.empty())
-    throw ConfigError(kField +
-                      "effector': is required (an MJCF site; the model has: " + SiteNames(m) + ")");
+    throw ConfigError(kField + "effector': is required (an MJCF site; the model has: " +
+                      ModelNames(m, mjOBJ_SITE, m->nsite) + ")");
   effector_ = mj_name2id(m, mjOBJ_SITE, config.effector.c_str());
   if (effector_ < 0)
     throw ConfigError(kField + "effector': the model has no site '" + config.effector +
-                      "' (sites: " + SiteNames(m) + ")");
+                      "' (sites: " + ModelNames(m, mjOBJ_SITE, m->nsite) + ")");
   if (!config.object.empty()) {
     if (robot_.object_coords != 3)
       throw ConfigError(kField + "object': '" + config.object +

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/robot/model_names.h"
 
 namespace wbmppi {
 
@@ -31,16 +32,6 @@ namespace {
 const bool kWalkRegistered = RegisterTaskKind("walk", [](const TaskSetup& s) {
   return std::make_unique<WalkTask>(s.model, *s.config, s.max_horizon, *s.robot, s.keyframe);
 });
-
-// The named objects of `type` (the first n), comma separated; "none" if there are none.
-std::string Names(const mjModel* m, mjtObj type, int n) {
-  std::string out;
-  for (int i = 0; i < n; ++i) {
-    const char* name = mj_id2name(m, type, i);
-    if (name && *name) out += (out.empty() ? "" : ", ") + std::string(name);
-  }
-  return out.empty() ? "none" : out;
-}
 
 bool UsesBoxTerms(const WalkTaskConfig& c) {
   for (const auto& t : c.costs)
@@ -103,12 +94,12 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
       site = mj_name2id(m, mjOBJ_BODY, t.body.c_str());
       if (site < 0)
         throw ConfigError(field + ".body': the model has no body '" + t.body +
-                          "' (bodies: " + Names(m, mjOBJ_BODY, m->nbody) + ")");
+                          "' (bodies: " + ModelNames(m, mjOBJ_BODY, m->nbody) + ")");
     } else if (TermSetOf(t.residual) == TermSet::kSite) {
       site = mj_name2id(m, mjOBJ_SITE, t.site.c_str());
       if (site < 0)
         throw ConfigError(field + ".site': the model has no site '" + t.site +
-                          "' (sites: " + Names(m, mjOBJ_SITE, m->nsite) + ")");
+                          "' (sites: " + ModelNames(m, mjOBJ_SITE, m->nsite) + ")");
     }
     term_site_.push_back(site);
     term_set_.push_back(TermSetOf(t.residual));

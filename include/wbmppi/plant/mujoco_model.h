@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wbmppi/config/fields.h"
+#include "wbmppi/robot/model_names.h"
 #include "wbmppi/robot/mujoco_handles.h"
 
 namespace wbmppi {
@@ -113,10 +114,6 @@ std::string KeyframeXml(const std::vector<KeyframeConfig>& keyframes);
 /// Throws ConfigError "<what> model '<path>': <MuJoCo's message>" on failure.
 ModelPtr LoadModel(const std::string& path, const std::string& what,
                    const std::string& extra_xml = "");
-
-/// The names of a model's objects of `type` (the first `n`), comma separated, unnamed ones left
-/// out; "none" if there are none. For error messages that list what a model has.
-std::string ObjectNames(const mjModel* m, mjtObj type, int n);
 
 /// Index of keyframe `name`; throws ConfigError naming the model if there is none.
 int KeyframeId(const mjModel* m, const std::string& name, const std::string& what);
