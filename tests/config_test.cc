@@ -76,6 +76,8 @@ TEST(ConfigTest, ResolvedDoublesAreTheShortestTextThatReadsBack) {
 }
 
 TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {
+  ExpectError(kWalk, {"task.goals[1].settle_hold=true"},
+              {"task.goals[1].settle_hold", "applies only to a phase with done_when: box"});
   ExpectError(kWalk, {"planner.samples=0"}, {"walk.yaml", "planner.samples", "[1, 100000]"});
   ExpectError(kWalk, {"planner.lambda=-1"}, {"planner.lambda", "-1", "allowed range"});
   ExpectError(kWalk, {"planner.knots=1"}, {"planner.knots", "[2, horizon]", "cubic"});

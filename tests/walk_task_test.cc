@@ -725,7 +725,8 @@ TEST(TaskRegistryTest, AKindRegisteredInItsOwnFileIsBuiltByTheLoopFromTheConfig)
     MakeTask("no_such_kind", TaskSetup{});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: manipulation, registry_test, walk"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("registered: manipulation, registry_test, walk"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -781,6 +782,54 @@ TEST(GoalSequenceTest, ALateralOffsetAndRealignWalkBackBehindALostBox) {
   k.Update(past, box, 0.1);
   EXPECT_EQ(k.index(), 1);
   EXPECT_THROW(GoalSequence({push, approach}, {2.5, 0.0}), ConfigError);  // nothing to go back to
+}
+
+TEST(GoalSequenceTest, SettleHoldStopsAtTheRootWhileTheObjectSettles) {
+  // A push phase 0.2 m beyond the object, done once it has stayed within 0.15 m of its target
+  // (2, 0) for 0.5 s, with settle_hold: while it is within and settling, the goal is where the
+  // root stood when it came within.
+  GoalPhase push, after;
+  push.target = GoalTarget::kBox;
+  push.box_offset = -0.2;
+  push.done_when = DoneWhen::kBox;
+  push.threshold = 0.15;
+  push.settle_s = 0.5;
+  push.settle_hold = true;
+  after.target = GoalTarget::kHold;
+  GoalSequence s({push, after}, {2.0, 0.0});
+  double box[3] = {1.0, 0.0, 0.1};
+  const double start[3] = {0.5, 0.0, 0.27};
+  s.Update(start, box, 0.0);
+  EXPECT_FALSE(s.holding_to_settle());
+  EXPECT_NEAR(s.Goal(box)[0], 1.2, 1e-12);
+  box[0] = 1.9;  // within 0.1 m of its target
+  const double near[3] = {1.5, 0.1, 0.27};
+  s.Update(near, box, 1.0);
+  EXPECT_TRUE(s.holding_to_settle());
+  EXPECT_NEAR(s.Goal(box)[0], 1.5, 1e-12);
+  EXPECT_NEAR(s.Goal(box)[1], 0.1, 1e-12);
+  const double moved[3] = {1.6, 0.0, 0.27};  // the root moves; the goal stays
+  s.Update(moved, box, 1.3);
+  EXPECT_NEAR(s.Goal(box)[0], 1.5, 1e-12);
+  box[0] = 2.3;  // rolled through: 0.3 m past, out of the threshold; the push resumes from beyond
+  s.Update(moved, box, 1.4);
+  EXPECT_FALSE(s.holding_to_settle());
+  EXPECT_NEAR(s.Goal(box)[0], 2.1, 1e-12);  // 0.2 m beyond it along the way back, -x
+  box[0] = 2.05;
+  const double back[3] = {1.8, 0.0, 0.27};
+  s.Update(back, box, 1.5);
+  EXPECT_TRUE(s.holding_to_settle());
+  EXPECT_NEAR(s.Goal(box)[0], 1.8, 1e-12);
+  s.Update(back, box, 2.0);  // 0.5 s within: reached; the next phase holds
+  EXPECT_EQ(s.index(), 1);
+  EXPECT_FALSE(s.holding_to_settle());
+  // Without settle_hold the goal runs on beyond the object while it settles.
+  push.settle_hold = false;
+  GoalSequence k({push, after}, {2.0, 0.0});
+  box[0] = 1.9;
+  k.Update(near, box, 0.0);
+  EXPECT_FALSE(k.holding_to_settle());
+  EXPECT_NEAR(k.Goal(box)[0], 2.1, 1e-12);
 }
 
 TEST(GoalSequenceTest, SettleNeedsAnUnbrokenStretchWithinTheThreshold) {

@@ -26,6 +26,7 @@ bool GoalSequence::uses_box() const {
 
 std::array<double, 3> GoalSequence::Goal(const double* box) const {
   const GoalPhase& p = current();
+  if (holding_to_settle()) return {settle_[0], settle_[1], p.position[2]};
   switch (p.target) {
     case GoalTarget::kBox:
       if (box) {
@@ -103,10 +104,12 @@ void GoalSequence::Update(const double* trunk, const double* box, double t) {
   }
   for (;;) {
     if (reached_time_ < 0) {
-      if (DoneDistance(trunk, box) >= current().threshold)
+      if (DoneDistance(trunk, box) >= current().threshold) {
         within_since_ = -1;
-      else if (within_since_ < 0)
+      } else if (within_since_ < 0) {
         within_since_ = t;
+        settle_ = {trunk[0], trunk[1]};
+      }
       if (within_since_ >= 0 && t - within_since_ >= current().settle_s) reached_time_ = t;
     }
     if (index_ + 1 >= size()) return;

@@ -149,7 +149,7 @@ JointTargets WalkTask::Reference(double t, double v) const {
 
 double WalkTask::CommandedSpeed(double distance, double object_distance) const {
   const GoalPhase& p = goals_.current();
-  if (p.gait != GaitKind::kTrot) return 0.0;
+  if (p.gait != GaitKind::kTrot || goals_.holding_to_settle()) return 0.0;
   double speed = p.speed;
   if (config_.slowdown_distance > 0) speed *= std::min(1.0, distance / config_.slowdown_distance);
   if (config_.object_slowdown_distance > 0 && p.done_when == DoneWhen::kBox)

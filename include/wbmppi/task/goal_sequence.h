@@ -82,6 +82,10 @@ struct GoalPhase {
   /// [m]; 0 = never. A dribble's push that lost the ball (it rolled aside, or the robot went past
   /// it) walks around to behind it again.
   double realign_distance = 0.0;
+  /// done_when: box phases: while the object is within `threshold` of its target but not yet
+  /// settled (settle_s), the goal is where the root was when it came within, and the commanded
+  /// speed is 0: the robot stops pushing an object that is arriving instead of kicking it past.
+  bool settle_hold = false;
 };
 
 template <class V>
@@ -101,6 +105,9 @@ void Visit(V& v, GoalPhase& p) {
   v.Double("realign_distance", p.realign_distance, 0.0, 100.0);
   if (p.realign_distance > 0 && p.target != GoalTarget::kBox)
     v.Fail("realign_distance", "applies only to a phase with target: box");
+  v.Bool("settle_hold", p.settle_hold);
+  if (p.settle_hold && p.done_when != DoneWhen::kBox)
+    v.Fail("settle_hold", "applies only to a phase with done_when: box");
 }
 
 /// Tracks which phase is active. Single-threaded; called once per control step with the observed
@@ -138,6 +145,10 @@ class GoalSequence {
 
   /// True if any phase needs the box (box target or box completion).
   bool uses_box() const;
+  /// True while the current phase holds for its object to settle (GoalPhase::settle_hold).
+  bool holding_to_settle() const {
+    return current().settle_hold && within_since_ >= 0 && reached_time_ < 0;
+  }
 
  private:
   double DoneDistance(const double* trunk, const double* box) const;
@@ -146,9 +157,10 @@ class GoalSequence {
   std::vector<GoalPhase> phases_;
   std::array<double, 2> box_target_;
   int index_ = 0;
-  double reached_time_ = -1;          // time the current phase was first reached, -1 if not yet
-  double within_since_ = -1;          // start of the current stretch within threshold (settle_s)
-  std::array<double, 2> hold_{0, 0};  // root xy when the current phase began
+  double reached_time_ = -1;            // time the current phase was first reached, -1 if not yet
+  double within_since_ = -1;            // start of the current stretch within threshold (settle_s)
+  std::array<double, 2> hold_{0, 0};    // root xy when the current phase began
+  std::array<double, 2> settle_{0, 0};  // root xy when the object came within (settle_hold)
   bool started_ = false;
 };
 
