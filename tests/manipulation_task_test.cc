@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -132,7 +133,11 @@ TEST(ManipulationConfigTest, BadInputNamesTheFieldAndWhatTheModelHas) {
   ExpectError([] { LoadRunConfig(kArmPush, {"task.goals=[{gait: stand}]"}); },
               {"unknown field 'task.goals'"});
   ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.costs[0].target=[1]"}); },
-              {"task.manipulation.costs[0].target", "allowed 0"});
+              {"task.manipulation.costs[0].target", "allowed 0 or 2"});
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.costs[2].body=block"}); },
+              {"task.manipulation.costs[2].body", "applies only to the object terms"});
+  ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.costs[0].site=tip"}); },
+              {"task.manipulation.costs[0].site", "applies only to effector_position"});
   ExpectError([] { LoadRunConfig(kArmPush, {"task.manipulation.threshold=0"}); },
               {"task.manipulation.threshold"});
   ExpectError([] { BuildArm({"task.manipulation.effector=''"}); },
@@ -142,28 +147,63 @@ TEST(ManipulationConfigTest, BadInputNamesTheFieldAndWhatTheModelHas) {
   ExpectError([] { BuildArm({"task.manipulation.object=base"}); },
               {"task.manipulation.object", "'base' is not a free body"});
   ExpectError([] { BuildArm({"task.manipulation.object=''"}); },
-              {"task.manipulation.costs[0].residual", "needs the object"});
+              {"task.manipulation.costs[0].residual", "needs an object"});
   ExpectError([] { BuildArm({"task.manipulation.costs[2].scale=[1, 2]"}); },
               {"task.manipulation.costs[2].scale", "allowed 0 or 6"});
 }
 
-ManipulationCostTerm Term(ManipulationResidual r, double w, std::vector<double> target = {}) {
+ManipulationCostTerm Term(ManipulationResidual r, double w, std::vector<double> target = {},
+                          std::string body = "", std::string site = "") {
   ManipulationCostTerm t;
   t.residual = r;
   t.weight = w;
   t.target = std::move(target);
+  t.body = std::move(body);
+  t.site = std::move(site);
   return t;
 }
 
+// The arm model with a second free block, "block2", at (0.3, -0.3).
+ModelPtr LoadArmWithTwoBlocks() {
+  std::ifstream in(kArmModel);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string second =
+      "<body name=\"block2\" pos=\"0.3 -0.3 0.025\"><freejoint/><geom type=\"box\" "
+      "size=\"0.025 0.025 0.025\" mass=\"0.1\" contype=\"1\" conaffinity=\"1\"/></body>"
+      "</worldbody>";
+  xml.replace(xml.find("</worldbody>"), 12, second);
+  // The keyframe lists qpos for one block: the second one's 7 are appended.
+  const std::string key = "0.45 -0.125 0.025 1 0 0 0\"";
+  xml.replace(xml.find(key), key.size(), "0.45 -0.125 0.025 1 0 0 0  0.3 -0.3 0.025 1 0 0 0\"");
+  const std::string path = "/tmp/wbmppi_arm2_" + std::to_string(getpid()) + ".xml";
+  std::ofstream(path) << xml;
+  char error[1000] = "";
+  ModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  std::remove(path.c_str());
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
 TEST(ManipulationTaskTest, ResidualsMatchHandComputedValues) {
-  ModelPtr m = LoadArm();
+  ModelPtr m = LoadArmWithTwoBlocks();
+  ASSERT_TRUE(m);
   ManipulationTaskConfig c;
   c.effector = "tip";
   c.object = "block";
   c.target = {0.4, 0.3};
   c.standoff = 0.05;
-  c.costs = {Term(ManipulationResidual::kObjectPosition, 2.0),
-             Term(ManipulationResidual::kPushPoint, 3.0)};
+  using R = ManipulationResidual;
+  c.costs = {Term(R::kObjectPosition, 2.0),
+             Term(R::kPushPoint, 3.0),
+             Term(R::kObjectOrientation, 1.0, {1, 0, 0, 0}),
+             Term(R::kEffectorPosition, 1.0, {0.5, 0.0, 0.3}),
+             Term(R::kEffectorPosition, 1.0, {0, 0, 0.1}, "", "tip"),  // 0.1 m along its own z
+             Term(R::kPosture, 1.0),
+             Term(R::kJointVelocity, 1.0),
+             Term(R::kEffort, 1.0),
+             Term(R::kObjectPosition, 1.0, {0.5, -0.5}, "block2"),  // a second object, its target
+             Term(R::kPushPoint, 1.0, {0.5, -0.5}, "block2"),
+             Term(R::kObjectVelocity, 1.0, {}, "block2")};
   ManipulationTask task(m.get(), c, RobotConfig{}, "home");
   DataPtr d(mj_makeData(m.get()));
   mj_resetDataKeyframe(m.get(), d.get(), 0);
@@ -171,57 +211,88 @@ TEST(ManipulationTaskTest, ResidualsMatchHandComputedValues) {
   double* o = d->qpos + 6;
   o[0] = 0.4, o[1] = 0.1, o[2] = 0.025;
   o[3] = std::cos(0.15), o[4] = 0, o[5] = 0, o[6] = std::sin(0.15);
-  d->qpos[1] += 0.2;  // shoulder_lift 0.2 rad off the keyframe
-  d->qvel[2] = 0.7;   // elbow
+  d->qpos[1] += 0.2;                            // shoulder_lift 0.2 rad off the keyframe
+  d->qvel[2] = 0.7;                             // elbow
+  d->qvel[6 + 6] = 0.3, d->qvel[6 + 7] = -0.4;  // block2's linear velocity (after block's 6 dofs)
   mj_forward(m.get(), d.get());
   task.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
-  EXPECT_NEAR(task.push_direction()[0], 0.0, 1e-12);
-  EXPECT_NEAR(task.push_direction()[1], 1.0, 1e-12);
+  EXPECT_NEAR(task.push_direction(1)[0], 0.0, 1e-12);
+  EXPECT_NEAR(task.push_direction(1)[1], 1.0, 1e-12);
   double r[kMaxJoints];
   const double* e = d->site_xpos + 3 * mj_name2id(m.get(), mjOBJ_SITE, "tip");
-  ASSERT_EQ(task.Residual(ManipulationResidual::kObjectPosition, d.get(), nullptr, r), 2);
+  ASSERT_EQ(task.Residual(0, d.get(), r), 2);
   EXPECT_NEAR(r[0], 0.0, 1e-12);
   EXPECT_NEAR(r[1], -0.2, 1e-12);
   // Push point: 0.05 m behind the block on the line from the target, at its centre height.
-  ASSERT_EQ(task.Residual(ManipulationResidual::kPushPoint, d.get(), nullptr, r), 3);
+  ASSERT_EQ(task.Residual(1, d.get(), r), 3);
   const double push_point[3] = {0.4, 0.05, 0.025};
-  double expected_cost = 2.0 * (0.2 * 0.2);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(r[i], e[i] - push_point[i], 1e-12);
-    expected_cost += 3.0 * r[i] * r[i];
-  }
-  EXPECT_NEAR(task.StageCost(m.get(), d.get(), 1), expected_cost, 1e-9);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], e[i] - push_point[i], 1e-12);
   // Orientation from the identity: 0.3 rad about world z.
-  const double identity[4] = {1, 0, 0, 0};
-  ASSERT_EQ(task.Residual(ManipulationResidual::kObjectOrientation, d.get(), identity, r), 3);
+  ASSERT_EQ(task.Residual(2, d.get(), r), 3);
   EXPECT_NEAR(r[0], 0.0, 1e-9);
   EXPECT_NEAR(r[1], 0.0, 1e-9);
   EXPECT_NEAR(r[2], 0.3, 1e-9);
-  const double reach[3] = {e[0] + 0.1, e[1], e[2] - 0.05};
-  ASSERT_EQ(task.Residual(ManipulationResidual::kEffectorPosition, d.get(), reach, r), 3);
-  EXPECT_NEAR(r[0], -0.1, 1e-12);
-  EXPECT_NEAR(r[1], 0.0, 1e-12);
-  EXPECT_NEAR(r[2], 0.05, 1e-12);
-  ASSERT_EQ(task.Residual(ManipulationResidual::kPosture, d.get(), nullptr, r), 6);
+  ASSERT_EQ(task.Residual(3, d.get(), r), 3);
+  EXPECT_NEAR(r[0], e[0] - 0.5, 1e-12);
+  EXPECT_NEAR(r[1], e[1], 1e-12);
+  EXPECT_NEAR(r[2], e[2] - 0.3, 1e-12);
+  // A target 0.1 m along the tip site's own z axis: the residual is minus that axis x 0.1.
+  ASSERT_EQ(task.Residual(4, d.get(), r), 3);
+  const double* z = d->site_xmat + 9 * mj_name2id(m.get(), mjOBJ_SITE, "tip");
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], -0.1 * z[3 * i + 2], 1e-12);
+  ASSERT_EQ(task.Residual(5, d.get(), r), 6);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(r[i], i == 1 ? 0.2 : 0.0, 1e-12) << i;
-  ASSERT_EQ(task.Residual(ManipulationResidual::kJointVelocity, d.get(), nullptr, r), 6);
+  ASSERT_EQ(task.Residual(6, d.get(), r), 6);
   EXPECT_EQ(r[2], 0.7);
   // Effort: the position servo's joint torque kp (u - q) = 2000 x -0.2 = -400 N m, within its
   // force range of 150 N m (the joint's damping is not the servo's).
-  ASSERT_EQ(task.Residual(ManipulationResidual::kEffort, d.get(), nullptr, r), 6);
+  ASSERT_EQ(task.Residual(7, d.get(), r), 6);
   EXPECT_NEAR(r[1], std::clamp(2000 * (d->ctrl[1] - d->qpos[1]), -150.0, 150.0), 1e-9);
   EXPECT_EQ(r[1], -150.0);
+  // The second block at (0.3, -0.3), its own target (0.5, -0.5): the line is diagonal.
+  ASSERT_EQ(task.Residual(8, d.get(), r), 2);
+  EXPECT_NEAR(r[0], -0.2, 1e-12);
+  EXPECT_NEAR(r[1], 0.2, 1e-12);
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR(task.push_direction(9)[0], h, 1e-12);
+  EXPECT_NEAR(task.push_direction(9)[1], -h, 1e-12);
+  ASSERT_EQ(task.Residual(9, d.get(), r), 3);
+  EXPECT_NEAR(r[0], e[0] - (0.3 - 0.05 * h), 1e-12);
+  EXPECT_NEAR(r[1], e[1] - (-0.3 + 0.05 * h), 1e-12);
+  EXPECT_NEAR(r[2], e[2] - 0.025, 1e-12);
+  ASSERT_EQ(task.Residual(10, d.get(), r), 2);
+  EXPECT_EQ(r[0], 0.3);
+  EXPECT_EQ(r[1], -0.4);
+  // The stage cost is the weighted sum of the terms' norms (quadratic, unit scales).
+  ManipulationTaskConfig two = c;
+  two.costs = {c.costs[0], c.costs[1]};
+  ManipulationTask sum(m.get(), two, RobotConfig{}, "home");
+  sum.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
+  double expected = 2.0 * 0.2 * 0.2;
+  for (int i = 0; i < 3; ++i) expected += 3.0 * (e[i] - push_point[i]) * (e[i] - push_point[i]);
+  EXPECT_NEAR(sum.StageCost(m.get(), d.get(), 1), expected, 1e-9);
   // The block at its target: the push direction stays the last one.
   o[1] = 0.3;
   mj_forward(m.get(), d.get());
   task.BeginIteration(m.get(), d.get(), 0.0, 10, 0.01);
-  EXPECT_NEAR(task.push_direction()[1], 1.0, 1e-12);
+  EXPECT_NEAR(task.push_direction(1)[1], 1.0, 1e-12);
   // Scoring and the one phase: reached once the block is within the threshold of its target.
   EXPECT_EQ(task.scoring().phases, 1);
   EXPECT_EQ(task.scoring().box_target[1], 0.3);
   EXPECT_EQ(task.goals().completed(), 0);
   task.Observe(d->qpos, 0.0);
   EXPECT_EQ(task.goals().completed(), 1);
+  // A term's own body must be a free body, with its own target.
+  ManipulationTaskConfig bad = c;
+  bad.costs = {Term(R::kObjectPosition, 1.0, {0.5, -0.5}, "base")};
+  ExpectError([&] { ManipulationTask(m.get(), bad, RobotConfig{}, "home"); },
+              {"task.manipulation.costs[0].body", "'base' is not a free body", "block2"});
+  bad.costs = {Term(R::kObjectPosition, 1.0, {}, "block2")};
+  ExpectError([&] { ManipulationTask(m.get(), bad, RobotConfig{}, "home"); },
+              {"task.manipulation.costs[0].target", "required"});
+  bad.costs = {Term(R::kEffectorPosition, 1.0, {0, 0, 0}, "", "elbow_site")};
+  ExpectError([&] { ManipulationTask(m.get(), bad, RobotConfig{}, "home"); },
+              {"task.manipulation.costs[0].site", "no site 'elbow_site'", "tip"});
 }
 
 TEST(ManipulationTaskTest, NoAllocationInBeginIterationOrStageCost) {

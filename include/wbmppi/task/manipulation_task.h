@@ -24,14 +24,15 @@ namespace wbmppi {
 /// Residuals of the manipulation task. Dimensions in brackets. Positions come from MuJoCo's last
 /// position pass (a rollout step's start state).
 enum class ManipulationResidual {
-  kObjectPosition,     ///< [2] object centre - `target`, horizontal (world, m)
+  kObjectPosition,     ///< [2] object centre - its target, horizontal (world, m)
   kObjectVelocity,     ///< [2] the object's horizontal velocity (world, m/s): arrive, not fling
   kObjectOrientation,  ///< [3] the object's rotation from the term's `target` quaternion (w, x,
                        ///< y, z), as a rotation vector (world, rad)
   kPushPoint,  ///< [3] effector - the push point: `standoff` behind the object's centre on the line
-               ///< from `target` through it (fixed for an iteration from its start state), at
+               ///< from its target through it (fixed for an iteration from its start state), at
                ///< the object's centre height (world, m)
-  kEffectorPosition,  ///< [3] effector - the term's `target` (world, m): a reach
+  kEffectorPosition,  ///< [3] effector - the term's `target` (world, or in the frame of the term's
+                      ///< `site`) (m): a reach
   kPosture,           ///< [joints] joint angles - the keyframe's (rad)
   kJointVelocity,     ///< [joints] (rad/s)
   kEffort,            ///< [joints] actuator force x gear: joint torque (N m)
@@ -57,6 +58,14 @@ bool UsesObject(ManipulationResidual r);
 
 using ManipulationCostTerm = CostTermConfig<ManipulationResidual>;
 
+/// Which term fields a residual takes: `body` (an object term's object), `site` (a reach's frame),
+/// and how many `target` values (`target_min`: 0 where a default applies).
+struct ManipulationTermFields {
+  bool body = false, site = false;
+  std::size_t target_min = 0, target_max = 0;
+};
+ManipulationTermFields ManipulationTermFieldsOf(ManipulationResidual r);
+
 template <class V>
 void Visit(V& v, ManipulationCostTerm& c) {
   v.Enum("residual", c.residual, ManipulationResidualNames());
@@ -64,24 +73,31 @@ void Visit(V& v, ManipulationCostTerm& c) {
   v.Double("weight", c.weight, 0.0, 1e12);
   v.Doubles("scale", c.scale, 0, kMaxJoints, 0.0, 1e12);
   v.Double("delta", c.delta, 1e-9, 1e6);
+  v.String("body", c.body);
+  v.String("site", c.site);
   v.Doubles("target", c.target, 0, 4, -1e4, 1e4);
-  const std::size_t targets = c.residual == ManipulationResidual::kEffectorPosition    ? 3
-                              : c.residual == ManipulationResidual::kObjectOrientation ? 4
-                                                                                       : 0;
-  if (c.target.size() != targets)
-    v.Fail("target", "has " + std::to_string(c.target.size()) + " entries; allowed " +
-                         std::to_string(targets) + " for this residual");
-  if (targets == 4 && !(c.target[0] * c.target[0] + c.target[1] * c.target[1] +
-                            c.target[2] * c.target[2] + c.target[3] * c.target[3] >
-                        1e-12))
+  const ManipulationTermFields f = ManipulationTermFieldsOf(c.residual);
+  if (!f.body && !c.body.empty()) v.Fail("body", "applies only to the object terms");
+  if (!f.site && !c.site.empty()) v.Fail("site", "applies only to effector_position");
+  if (c.target.size() != f.target_max && (c.target.size() != f.target_min))
+    v.Fail("target",
+           "has " + std::to_string(c.target.size()) + " entries; allowed " +
+               (f.target_min != f.target_max ? std::to_string(f.target_min) + " or " : "") +
+               std::to_string(f.target_max) + " for this residual");
+  if (c.residual == ManipulationResidual::kObjectOrientation &&
+      !(c.target[0] * c.target[0] + c.target[1] * c.target[1] + c.target[2] * c.target[2] +
+            c.target[3] * c.target[3] >
+        1e-12))
     v.Fail("target", "is a zero quaternion (w, x, y, z)");
 }
 
 /// The `task.manipulation` section.
 struct ManipulationTaskConfig {
   std::string effector;  ///< the effector's MJCF site (required)
-  std::string object;    ///< the free body to move ("" = none; object terms need one)
-  std::vector<double> target = {0.5, 0.0};  ///< where the object should go (x, y, world) [m]
+  /// The free body to move ("" = none): the object terms' default (a term's `body` names another,
+  /// with its own `target`), the one phase's and the plant's object.
+  std::string object;
+  std::vector<double> target = {0.5, 0.0};  ///< where `object` should go (x, y, world) [m]
   double standoff = 0.05;  ///< push point's distance behind the object's centre [m]
   /// The task's one phase counts as reached once the object is within this of `target` [m].
   double threshold = 0.03;
@@ -126,22 +142,30 @@ class ManipulationTask : public Task, public TaskProgram {
                       double dt) override;
   double StageCost(const mjModel* model, const mjData* data, int step) const override;
 
-  /// Residual `kind` of state d into r (size ManipulationResidualSize); returns its size.
-  int Residual(ManipulationResidual kind, const mjData* d, const double* target, double* r) const;
-  /// The push direction (unit, horizontal: from the object toward its target) of the last
-  /// iteration.
-  const std::array<double, 2>& push_direction() const { return push_dir_; }
+  /// Residual of cost term `term` for state d into r (size ManipulationResidualSize); returns its
+  /// size.
+  int Residual(int term, const mjData* d, double* r) const;
+  /// The push direction of cost term `term` (unit, horizontal: from its object toward its target)
+  /// in the last iteration.
+  const std::array<double, 2>& push_direction(int term) const { return terms_.at(term).push_dir; }
 
  private:
   ManipulationTaskConfig config_;
   RobotDescription robot_;
   GoalSequence goals_;
-  int effector_ = -1;                         // site
-  int object_qpos_ = -1, object_dof_ = -1;    // the object's free joint
-  std::vector<double> home_;                  // posture reference, per actuator
-  std::vector<double> gear_;                  // per actuator
-  std::array<double, 3> base_{};              // the root body's world position at the keyframe
-  std::array<double, 2> push_dir_{1.0, 0.0};  // unit, horizontal
+  // What a cost term acts on, resolved at setup.
+  struct TermState {
+    int qpos = -1, dof = -1;               // its object's free joint
+    std::array<double, 2> target{};        // its object's target (x, y)
+    std::array<double, 2> push_dir{1, 0};  // unit, horizontal; updated per iteration
+    int frame = -1;                        // effector_position: the target's frame site
+  };
+  std::vector<TermState> terms_;
+  int effector_ = -1;                       // site
+  int object_qpos_ = -1, object_dof_ = -1;  // the section's object's free joint
+  std::vector<double> home_;                // posture reference, per actuator
+  std::vector<double> gear_;                // per actuator
+  std::array<double, 3> base_{};            // the root body's world position at the keyframe
 };
 
 }  // namespace wbmppi
