@@ -314,8 +314,17 @@ int ViewCommand(const ViewOptions& o) {
   if (!o.status.empty()) {
     nlohmann::json j;
     j["time_s"] = s.time;
-    const int root = RobotDescription::FromModel(gui.model, config.robot, "view").root_qpos;
-    j["trunk"] = {s.qpos[root], s.qpos[root + 1], s.qpos[root + 2]};
+    const RobotDescription robot = RobotDescription::FromModel(gui.model, config.robot, "view");
+    if (robot.floating()) {
+      const int root = robot.root_qpos;
+      j["trunk"] = {s.qpos[root], s.qpos[root + 1], s.qpos[root + 2]};
+    } else {  // a fixed base: its body's place in the world
+      DataPtr d(mj_makeData(gui.model));
+      mju_copy(d->qpos, s.qpos.data(), gui.model->nq);
+      mj_kinematics(gui.model, d.get());
+      const double* p = d->xpos + 3 * robot.root_body;
+      j["trunk"] = {p[0], p[1], p[2]};
+    }
     j["goal"] = s.goal;
     j["phase"] = s.phase;
     j["paused"] = s.paused;
