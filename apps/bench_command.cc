@@ -69,7 +69,8 @@ BenchmarkResult BenchOnStates(const BenchOptions& o, const RunConfig& config, co
 int BenchCommand(const BenchOptions& o) {
   RunConfig config = LoadRunConfig(o.config, o.sets);
   ModelPtr model = LoadPlannerModel(config);
-  const WalkTaskConfig task_config = TrotTask(config.task);
+  RunConfig trot = config;  // the task of the config's kind, a walk reduced to its trot phase
+  trot.task = TrotTask(config.task);
   const std::vector<ModelPtr> robust = MakeRolloutModels(model.get(), config);
   const std::vector<const mjModel*> robust_ptrs = ModelPointers(robust);
 
@@ -101,8 +102,9 @@ int BenchCommand(const BenchOptions& o) {
   }
   if (!o.json) PrintHeader();
   for (const MppiConfig& c : grid) {
-    WalkTask task(model.get(), task_config, c.horizon, config.robot, config.model.keyframe);
-    const BenchmarkResult r = MeasurePlanner(model.get(), task, c, o.iterations, 5, robust_ptrs);
+    const std::unique_ptr<TaskProgram> task = MakeTaskProgram(model.get(), trot, c.horizon);
+    const BenchmarkResult r =
+        MeasurePlanner(model.get(), task->cost(), c, o.iterations, 5, robust_ptrs);
     if (o.json) {
       std::printf("%s\n", ToJson(r).c_str());
       std::fflush(stdout);

@@ -83,6 +83,28 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   EXPECT_NE(RunCli("fly " + kWalk).code, 0);
 }
 
+TEST(CliTest, TheFixedBaseArmRunsBenchesAndRefusesWhatNeedsAFloatingBase) {
+  const std::string arm = std::string(WBMPPI_SOURCE_DIR) + "/configs/arm_push.yaml";
+  // bench builds the config's own task kind (it once built a walk task whatever the kind).
+  const Result bench = RunCli("bench --config " + arm + " --iterations 3 --threads 1");
+  EXPECT_EQ(bench.code, 0) << bench.output;
+  EXPECT_NE(bench.output.find("mppi"), std::string::npos) << bench.output;
+  const std::string out = " --out " + TempDir("arm");
+  const std::pair<std::string, std::string> cases[] = {
+      {" --set estimator.enabled=true", "needs a floating base"},
+      {" --set task.manipulation.effector=hand", "the model has no site 'hand' (sites: tip)"},
+      {" --set task.manipulation.object=table", "'table' is not a free body"},
+      {" --set task.kind=dance", "'dance' is not a registered task kind"},
+  };
+  for (const auto& [sets, fragment] : cases) {
+    const Result r = RunCli("run " + arm + sets + out);
+    EXPECT_EQ(r.code, 2) << sets << "\n" << r.output;
+    EXPECT_NE(r.output.find("arm_push.yaml"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << r.output;
+  }
+  fs::remove_all(TempDir("arm"));
+}
+
 TEST(CliTest, RunWritesConfigLogAndSummary) {
   const std::string dir = TempDir("run");
   fs::remove_all(dir);
