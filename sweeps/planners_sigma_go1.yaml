@@ -1,11 +1,11 @@
 # Each planner at its own noise scale on the Go1's push and climb (sweeps/planners_sigma.yaml did
 # the walk): the planners of sweeps/planners.yaml (an equal budget of 30 rollouts per control step)
 # with the Go1's sigma [hip, thigh, calf] = [0.06, 0.2, 0.2] rad scaled by 0.25, 0.5, 1 and 2
-# (levels). One rollout thread per run, stopping on a fall. docs/PLANNERS.md has the table.
+# (levels); 3 seeds. One rollout thread per run, stopping on a fall. docs/PLANNERS.md has the table.
 configs:
   box_push_forward: ../configs/box_push_forward.yaml
   box_climb: ../configs/box_climb.yaml
-seeds: 5
+seeds: 3
 set: [run.stop_on_fall=true]
 variants:
   mppi: [planner.algorithm=mppi]
