@@ -160,18 +160,11 @@ std::array<double, 3> ManipulationTask::Goal(const double* qpos) const {
 }
 
 std::vector<std::string> ManipulationTask::cost_term_names() const {
-  std::vector<std::string> names;
-  for (const ManipulationCostTerm& t : config_.costs)
-    for (const auto& [name, kind] : ManipulationResidualNames())
-      if (kind == t.residual) names.push_back(name);
-  return names;
+  return CostTermNames(config_.costs, ManipulationResidualNames());
 }
 
 bool ManipulationTask::SetCostWeight(int term, double weight) {
-  if (term < 0 || term >= static_cast<int>(config_.costs.size())) return false;
-  if (!(weight >= 0) || !std::isfinite(weight)) return false;
-  config_.costs[term].weight = weight;
-  return true;
+  return SetCostTermWeight(config_.costs, term, weight);
 }
 
 ScoringTargets ManipulationTask::scoring() const {

@@ -120,18 +120,11 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
 }
 
 std::vector<std::string> WalkTask::cost_term_names() const {
-  std::vector<std::string> names;
-  for (const WalkCostTerm& t : config_.costs)
-    for (const auto& [name, kind] : WalkResidualNames())
-      if (kind == t.residual) names.push_back(name);
-  return names;
+  return CostTermNames(config_.costs, WalkResidualNames());
 }
 
 bool WalkTask::SetCostWeight(int term, double weight) {
-  if (term < 0 || term >= static_cast<int>(config_.costs.size())) return false;
-  if (!(weight >= 0) || !std::isfinite(weight)) return false;
-  config_.costs[term].weight = weight;
-  return true;
+  return SetCostTermWeight(config_.costs, term, weight);
 }
 
 ScoringTargets WalkTask::scoring() const {

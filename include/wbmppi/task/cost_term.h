@@ -2,6 +2,7 @@
 /// @file
 /// A cost term = residual r (a named function of the state) -> norm -> weight (Crocoddyl style).
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,26 @@ struct CostTermConfig {
   std::vector<double> target;  ///< site/body residuals: target height (1) or position (3),
                                ///< world [m]
 };
+
+/// The residual names of `costs`, in order (the live weights' labels).
+template <class Residual>
+std::vector<std::string> CostTermNames(const std::vector<CostTermConfig<Residual>>& costs,
+                                       const EnumNames<Residual>& names) {
+  std::vector<std::string> out;
+  for (const CostTermConfig<Residual>& t : costs)
+    for (const auto& [name, kind] : names)
+      if (kind == t.residual) out.push_back(name);
+  return out;
+}
+
+/// Sets term `term`'s weight; false (and nothing changed) for an unknown term or a weight that is
+/// negative or not finite.
+template <class Residual>
+bool SetCostTermWeight(std::vector<CostTermConfig<Residual>>& costs, int term, double weight) {
+  if (term < 0 || term >= static_cast<int>(costs.size())) return false;
+  if (!(weight >= 0) || !std::isfinite(weight)) return false;
+  costs[term].weight = weight;
+  return true;
+}
 
 }  // namespace wbmppi
