@@ -42,8 +42,8 @@ void Visit(V& v, MotorPdConfig& c) {
 /// The `robot` section of a config. Empty fields are derived from the model (rules below).
 struct RobotConfig {
   /// Body with the robot's free joint, or (a fixed base) a body welded to the world. "": the body
-  /// of the model's first free joint whose subtree has actuated joints (a free object has none);
-  /// without one, the world's child that carries the first actuator's joint, if it is welded.
+  /// of the model's first free joint whose subtree has actuated joints (a free object has none),
+  /// or without one the world's child that carries the first actuator's joint, if it is welded.
   std::string root_body;
   /// Foot geoms, one per leg, in leg order. Empty: on a floating base, in every leaf body of the
   /// root's subtree (tree order), the geom farthest from the body's origin; a fixed base, none.
