@@ -45,7 +45,6 @@ class TaskSection {
   /// its values); empty for a kind without a section.
   void Bind(const std::string& kind);
   explicit operator bool() const { return static_cast<bool>(value_); }
-  const std::string& kind() const { return kind_; }
   /// The section's `object` field ("" if it has none).
   std::string object() const { return value_ && type_.object ? type_.object(value_.get()) : ""; }
   /// The section as its struct; nullptr if it is empty or of another type.
