@@ -70,6 +70,9 @@ struct ViewOptions {
   std::string config;
   std::vector<std::string> sets;
   int width = 1280, height = 720;
+  /// The window's frame rate cap [frames/s]; 0: 30, or 10 where OpenGL draws in software (xvfb),
+  /// which takes the CPU the planner needs and is not held to a display's rate.
+  double fps = 0;
   double duration = 0;     ///< close after this many seconds (0 = until closed)
   std::string script;      ///< key events "TIME KEY [shift]" fed through the GUI's key handler
   std::string screenshot;  ///< PPM of the window at the end

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -225,13 +226,35 @@ bool WritePpm(const std::string& path, const mjrRect& view, mjrContext* context)
   return out.good();
 }
 
+// Whether OpenGL here draws in software: the renderer string of a hidden 1 x 1 window's context.
+bool SoftwareRenderer() {
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  GLFWwindow* probe = glfwCreateWindow(1, 1, "wbmppi probe", nullptr, nullptr);
+  glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+  if (!probe) return false;
+  glfwMakeContextCurrent(probe);
+  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const bool software =
+      r && (std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "Software"));
+  glfwMakeContextCurrent(nullptr);
+  glfwDestroyWindow(probe);
+  return software;
+}
+
 }  // namespace
 
 int ViewCommand(const ViewOptions& o) {
   const RunConfig config = LoadRunConfig(o.config, o.sets);
   const std::vector<ScriptEvent> script = LoadScript(o.script);
   if (!glfwInit()) throw ConfigError("view: cannot initialise GLFW (no display? try xvfb-run)");
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // A software renderer (Mesa's llvmpipe under xvfb, a VM without a GPU) draws on the cores the
+  // planner needs: there the window goes without multisampling, shadows and reflections, and
+  // draws 10 frames a second unless --fps says otherwise.
+  const bool software = SoftwareRenderer();
+  const double fps = o.fps > 0 ? o.fps : software ? 10.0 : 30.0;
+  if (software)
+    std::fprintf(stderr, "view: software renderer: plain drawing at %g frames/s\n", fps);
+  glfwWindowHint(GLFW_SAMPLES, software ? 0 : 4);
   GLFWwindow* window = glfwCreateWindow(o.width, o.height, "wbmppi view", nullptr, nullptr);
   if (!window) {
     glfwTerminate();
@@ -255,6 +278,10 @@ int ViewCommand(const ViewOptions& o) {
   mjr_defaultContext(&gui.context);
   mjv_makeScene(gui.model, &gui.scene, 2000);
   mjr_makeContext(gui.model, &gui.context, mjFONTSCALE_100);
+  if (software) {  // the CPU draws: no shadow map (the humanoid's is 4096 px square), no mirror
+    gui.scene.flags[mjRND_SHADOW] = 0;
+    gui.scene.flags[mjRND_REFLECTION] = 0;
+  }
   gui.camera.type = mjCAMERA_TRACKING;
   gui.camera.trackbodyid = RobotDescription::FromModel(gui.model, config.robot, "view").root_body;
   gui.camera.distance = config.video.distance * 1.3;
@@ -290,6 +317,8 @@ int ViewCommand(const ViewOptions& o) {
   session.Start();
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t next_event = 0;
+  const std::chrono::duration<double> frame(1.0 / fps);
+  auto next_frame = t0;
   while (!glfwWindowShouldClose(window) && !gui.state.quit) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -302,6 +331,13 @@ int ViewCommand(const ViewOptions& o) {
     draw();
     glfwSwapBuffers(window);
     glfwPollEvents();
+    // At most fps frames a second: the next frame is due one frame period after this one's.
+    next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(frame);
+    const auto now = std::chrono::steady_clock::now();
+    if (next_frame > now)
+      std::this_thread::sleep_until(next_frame);
+    else
+      next_frame = now;  // a slow frame does not make the next ones race
   }
   session.WaitApplied();
   const LiveSnapshot s = session.Snapshot();

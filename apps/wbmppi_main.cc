@@ -118,6 +118,10 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--set", view.sets, "override a field: key.path=value (repeatable)");
   view_cmd->add_option("--width", view.width, "window width [px]");
   view_cmd->add_option("--height", view.height, "window height [px]");
+  view_cmd
+      ->add_option("--fps", view.fps,
+                   "frame rate cap [frames/s]; 0: 30, or 10 on a software renderer")
+      ->check(CLI::Range(0.0, 240.0));
   view_cmd->add_option("--duration", view.duration, "close after this many seconds");
   view_cmd->add_option("--script", view.script, "key events: lines 'TIME KEY [shift]'");
   view_cmd->add_option("--screenshot", view.screenshot, "PPM of the window at the end");

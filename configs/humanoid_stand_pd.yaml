@@ -23,16 +23,22 @@ robot:
          0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
-  samples: 30
+  # 16 samples at sigma 0.07 fit the 10 ms period on 2 cores (8.4 ms mean, 100 Hz in real time).
+  # Synchronous, with the shove, they stand as often as the 30 at 0.1 did (seeds 1-20: 20/20), but
+  # drift further from the spot (up to 0.17 m against 0.09; docs/ROBOTS.md)
+  samples: 16
   horizon: 50
   dt: 0.01
   knots: 4
   interpolation: cubic
-  sigma: [0.1]              # every joint target [rad]
+  sigma: [0.07]             # every joint target [rad]
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
   seed: 42
+  # Real time: plan from the state predicted the measured latency ahead (5-9 ms). Lock step has no
+  # latency, so synchronous runs are unchanged.
+  compensation: {enabled: true}
 task:
   stand_holds_yaw: true   # standing, keep the heading rather than turn toward a goal it cannot walk to
   costs:

@@ -70,7 +70,7 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   const Result humanoid = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
                                  "/configs/humanoid_stand_pd.yaml --iterations 2 --json");
   EXPECT_EQ(humanoid.code, 0) << humanoid.output;
-  EXPECT_NE(humanoid.output.find("\"samples\":30"), std::string::npos) << humanoid.output;
+  EXPECT_NE(humanoid.output.find("\"samples\":16"), std::string::npos) << humanoid.output;
   // Bridge gains: none (the model's), one, or one per actuator; anything else names the config.
   const Result gains =
       RunCli("sim-robot " + kWalk + " --set bridge.controller.kp=[1,2] --out " + TempDir("gains"));

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
 
 namespace wbmppi {
@@ -201,6 +203,11 @@ TEST(ViewerTest, WindowUnderXvfbTakesKeysThroughTheGuiHandler) {
                           " --status " + (d / "status.json").string() + " > " +
                           (d / "view.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (d / "view.log");
+  // Xvfb's OpenGL is Mesa's software renderer: the window draws plainly, at 10 frames a second.
+  std::ifstream view_log(d / "view.log");
+  const std::string printed((std::istreambuf_iterator<char>(view_log)), {});
+  EXPECT_NE(printed.find("software renderer: plain drawing at 10 frames/s"), std::string::npos)
+      << printed;
   std::ifstream js(d / "status.json");
   const nlohmann::json s = nlohmann::json::parse(js);
   EXPECT_NEAR(s["goal"][1].get<double>(), 0.3, 1e-9);  // three 0.1 m steps to the left
