@@ -23,16 +23,19 @@ robot:
          0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
-  samples: 30
+  # configs/humanoid_stand_pd.yaml's real-time planner: 16 samples at sigma 0.07 fit the 10 ms
+  # period on 2 cores; synchronous 10/10 as the 30 at 0.1 (docs/TASKS.md)
+  samples: 16
   horizon: 50
   dt: 0.01
   knots: 4
   interpolation: cubic
-  sigma: [0.1]              # every joint target [rad]
+  sigma: [0.07]             # every joint target [rad]
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
   seed: 42
+  compensation: {enabled: true}   # real time: plan from the state the latency ahead
 task:
   stand_holds_yaw: true   # standing, keep the heading rather than turn toward a goal it cannot walk to
   costs:

@@ -9,8 +9,8 @@ configs:
 seeds: 5
 set: [planner.threads=1]
 variants:
-  mppi: [planner.algorithm=mppi]
-  predictive_sampling: [planner.algorithm=predictive_sampling]
+  mppi: [planner.algorithm=mppi, planner.samples=30]   # the reach's config plans with 16
+  predictive_sampling: [planner.algorithm=predictive_sampling, planner.samples=30]
   cem: [planner.algorithm=cem, planner.samples=15, planner.cem.iterations=2]
   annealed_mppi: [planner.algorithm=annealed_mppi, planner.samples=10, planner.annealed.iterations=3]
 levels:

@@ -1,6 +1,6 @@
 // Robots other than the Go1, from an MJCF and a YAML file: XQuad (models/xquad, a heavier
 // quadruped whose hind knees bend forwards) and MuJoCo's humanoid as Debian's libmujoco-samples
-// installs it (torque motors, no trot legs, its pose from the config's model.keyframes).
+// installs it (torque motors, six-joint legs, its pose from the config's model.keyframes).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,9 +66,9 @@ TEST(XQuadTest, KneeDirectionsLengthsAndTheTrotComeFromTheModel) {
 }
 
 // The humanoid: read from Debian's install, its standing keyframe added by the config, 21 torque
-// motors (effort = gear * ctrl), four foot geoms and no trot legs (torso to foot: 9 joints). A trot
-// phase, an unknown foot and a keyframe of the wrong size are rejected naming the field and what
-// the model has.
+// motors (effort = gear * ctrl), four foot geoms (two per foot) on six-joint legs. A trot phase
+// on a "leg" with no knee (the head named as a foot), an unknown foot and a keyframe of the wrong
+// size are rejected naming the field and what the model has.
 TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
   const RunConfig config = LoadRunConfig(kConfigs + "humanoid_stand.yaml");
   ModelPtr m = LoadPlannerModel(config);
@@ -86,9 +86,7 @@ TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
   }
   EXPECT_EQ(robot.torque_per_ctrl[hip], 120.0);
   LegTerms legs(m.get(), robot, config.task.gait, "stand", 10);
-  EXPECT_EQ(legs.gait().legs(), 0);
-  EXPECT_NE(legs.gait().model().no_trot.find("has 9 actuated joints"), std::string::npos)
-      << legs.gait().model().no_trot;
+  EXPECT_EQ(legs.gait().legs(), 4) << legs.gait().model().no_trot;
   DataPtr d(mj_makeData(m.get()));
   mj_resetDataKeyframe(m.get(), d.get(), key);
   d->ctrl[hip] = 0.25;
@@ -99,12 +97,16 @@ TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
   for (int i = 0; i < 21; ++i) EXPECT_EQ(r[i], 0.0) << i;
 
   const std::string trot = ErrorOf([&] {
-    RunConfig c = LoadRunConfig(kConfigs + "humanoid_stand.yaml",
-                                {"task.goals=[{position: [1, 0, 1.28], gait: trot, speed: 0.3}]"});
+    RunConfig c = LoadRunConfig(
+        kConfigs + "humanoid_stand.yaml",
+        {"task.goals=[{position: [1, 0, 1.28], gait: trot, speed: 0.3}]", "robot.feet=[head]"});
     WalkTask t(m.get(), c.task, 40, c.robot, c.model.keyframe);
   });
   EXPECT_NE(trot.find("task.goals[0].gait"), std::string::npos) << trot;
   EXPECT_NE(trot.find("cannot"), std::string::npos) << trot;
+  EXPECT_NE(trot.find("no actuated hinge about the trunk's y axis on its knee body 'head'"),
+            std::string::npos)
+      << trot;
   const std::string foot = ErrorOf([&] {
     RunConfig c = LoadRunConfig(kConfigs + "humanoid_stand.yaml", {"robot.feet=[left_hoof]"});
     RobotDescription::FromModel(m.get(), c.robot, "test");
@@ -117,6 +119,62 @@ TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
   });
   EXPECT_NE(pose.find("humanoid.xml"), std::string::npos) << pose;
   EXPECT_NE(pose.find("qpos"), std::string::npos) << pose;
+}
+
+// The humanoid's six-joint legs read from the model's chain: hip flexion, knee and ankle pitch
+// from the foot body up; the links from the joint anchors (0.383 m hip to knee, 0.33 m knee to
+// ankle, humanoid.xml's offsets); the knee flexes forwards (its range). Applied to the model, the
+// targets of a trot at 0.3 m/s put each ankle where TrotGait::Foot says, below its hip joint in
+// the trunk's frame, and keep each foot at its standing pitch (level): MuJoCo's own kinematics,
+// not the gait's, are the check.
+TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel) {
+  const RunConfig config =
+      LoadRunConfig(kConfigs + "humanoid_stand.yaml",
+                    {"task.gait.stance_height=0.66", "task.gait.phase_offsets=[0, 0, 0.5, 0.5]"});
+  ModelPtr m = LoadPlannerModel(config);
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), config.robot, "test");
+  const GaitModel g = ResolveGait(config.task.gait, m.get(), robot, config.model.keyframe);
+  ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
+  auto actuator = [&](const char* name) { return mj_name2id(m.get(), mjOBJ_ACTUATOR, name); };
+  for (int leg = 0; leg < 4; ++leg) {
+    const TrotLeg& l = g.legs[leg];
+    const std::string side = leg < 2 ? "right_" : "left_";
+    EXPECT_EQ(l.actuator[0], -1);
+    EXPECT_EQ(l.actuator[1], actuator((side + "hip_y").c_str())) << leg;
+    EXPECT_EQ(l.actuator[2], actuator((side + "knee").c_str())) << leg;
+    EXPECT_EQ(l.ankle, actuator((side + "ankle_y").c_str())) << leg;
+    EXPECT_NEAR(l.thigh_length, 0.383, 1e-9);
+    EXPECT_NEAR(l.calf_length, 0.33, 1e-9);
+    EXPECT_EQ(l.knee, 1.0);
+    EXPECT_EQ(l.foot_pitch, 0.0);
+  }
+  const TrotGait gait(config.task.gait, g);
+  DataPtr d(mj_makeData(m.get()));
+  const int key = KeyframeId(m.get(), "stand", "planner");
+  const char* feet[2] = {"right_foot", "left_foot"};
+  const char* hips[2] = {"right_hip_y", "left_hip_y"};
+  const char* ankles[2] = {"right_ankle_y", "left_ankle_y"};
+  for (double t = 0; t < 0.8; t += 0.05) {
+    mj_resetDataKeyframe(m.get(), d.get(), key);
+    const JointTargets q = gait.Targets(t, 0.3);
+    for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
+    mj_kinematics(m.get(), d.get());
+    const double* trunk = d->xmat + 9 * robot.root_body;
+    for (int foot = 0; foot < 2; ++foot) {
+      const int leg = 2 * foot;  // the first of the foot's two geoms
+      const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, hips[foot]);
+      const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, ankles[foot]);
+      double world[3], rel[3];
+      mju_sub3(world, ankle, hip);
+      mju_mulMatTVec(rel, trunk, world, 3, 3);
+      const auto want = gait.Foot(leg, t, 0.3);
+      EXPECT_NEAR(rel[0], want[0], 1e-9) << "t " << t << " foot " << foot;
+      EXPECT_NEAR(-rel[2], want[1], 1e-9) << "t " << t << " foot " << foot;
+      // The foot's x axis (heel to toe) stays in the trunk's horizontal plane.
+      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, feet[foot]);
+      EXPECT_NEAR(f[6], 0.0, 1e-9) << "t " << t << " foot " << foot;
+    }
+  }
 }
 
 // robot.motor_pd: each motor becomes a joint PD servo with the motor's own torque limit. The

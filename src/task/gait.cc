@@ -81,6 +81,7 @@ JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
     const auto angles = LegIk(x, z, l.thigh_length, l.calf_length, l.knee);
     q[l.actuator[1]] = l.axis_sign[0] * angles[0];
     q[l.actuator[2]] = l.axis_sign[1] * angles[1];
+    if (l.ankle >= 0) q[l.ankle] = l.ankle_axis_sign * (l.foot_pitch - angles[0] - angles[1]);
   }
   return q;
 }

@@ -16,6 +16,75 @@ std::string JointName(const mjModel* m, int joint) {
   return n && *n ? n : "joint " + std::to_string(joint);
 }
 
+// The leg's actuator whose joint is a hinge about the root's y axis on `body`; -1 if none.
+int PitchActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+                  const std::vector<double>& axis, int body) {
+  for (int a : leg.actuators) {
+    const int joint = robot.joint[a];
+    if (m->jnt_bodyid[joint] == body && m->jnt_type[joint] == mjJNT_HINGE &&
+        std::abs(axis[3 * joint + 1]) > 0.99)
+      return a;
+  }
+  return -1;
+}
+
+// Length of a segment in the root's sagittal (x, z) plane.
+double SagittalLength(const double* from, const double* to) {
+  return std::hypot(to[0] - from[0], to[2] - from[2]);
+}
+
+// A leg of other than three joints, from the model's chain (TrotLeg): "" and *l filled, or why
+// it cannot trot.
+std::string ChainLeg(const GaitConfig& g, const mjModel* m, const RobotDescription& robot,
+                     const LegDescription& leg, const std::vector<double>& axis,
+                     const std::vector<double>& anchor, const std::vector<double>& foot,
+                     const double* key_qpos, TrotLeg* l) {
+  if (!g.home.empty())
+    throw ConfigError("task.gait.home: sets three angles of a three-joint leg, and leg '" +
+                      leg.name + "' has " + std::to_string(leg.actuators.size()) +
+                      "; leave it empty to stand in the keyframe's pose");
+  const int foot_body = m->geom_bodyid[leg.foot_geom];
+  auto name = [&](int body) {
+    const char* n = mj_id2name(m, mjOBJ_BODY, body);
+    return std::string(n && *n ? n : "body " + std::to_string(body));
+  };
+  l->ankle = PitchActuator(m, robot, leg, axis, foot_body);
+  const int knee_body = l->ankle >= 0 ? m->body_parentid[foot_body] : foot_body;
+  const int thigh_body = m->body_parentid[knee_body];
+  const int knee = PitchActuator(m, robot, leg, axis, knee_body);
+  const int thigh = PitchActuator(m, robot, leg, axis, thigh_body);
+  if (knee < 0)
+    return "no actuated hinge about the trunk's y axis on its knee body '" + name(knee_body) + "'";
+  if (thigh < 0)
+    return "no actuated hinge about the trunk's y axis on its thigh body '" + name(thigh_body) +
+           "'";
+  l->actuator = {-1, thigh, knee};
+  const int jt = robot.joint[thigh], jk = robot.joint[knee];
+  l->axis_sign = {axis[3 * jt + 1] > 0 ? 1.0 : -1.0, axis[3 * jk + 1] > 0 ? 1.0 : -1.0};
+  const double* end = foot.data() + 3 * leg.foot_geom;
+  if (l->ankle >= 0) {
+    const int ja = robot.joint[l->ankle];
+    l->ankle_axis_sign = axis[3 * ja + 1] > 0 ? 1.0 : -1.0;
+    end = anchor.data() + 3 * ja;
+  }
+  l->thigh_length = g.thigh_length > 0
+                        ? g.thigh_length
+                        : SagittalLength(anchor.data() + 3 * jt, anchor.data() + 3 * jk);
+  l->calf_length = g.calf_length > 0 ? g.calf_length : SagittalLength(anchor.data() + 3 * jk, end);
+  // The knee's direction: its standing angle's sign about +y, or, standing straight, the side of
+  // its range (a human knee flexes to one side only).
+  const double standing = key_qpos ? l->axis_sign[1] * key_qpos[robot.joint_qpos[knee]] : 0.0;
+  double side = standing;
+  if (std::abs(side) < 1e-3 && m->jnt_limited[jk])
+    side = l->axis_sign[1] * (m->jnt_range[2 * jk] + m->jnt_range[2 * jk + 1]);
+  l->knee = side > 0 ? 1.0 : -1.0;
+  if (key_qpos) {
+    l->foot_pitch = l->axis_sign[0] * key_qpos[robot.joint_qpos[thigh]] + standing;
+    if (l->ankle >= 0) l->foot_pitch += l->ankle_axis_sign * key_qpos[robot.joint_qpos[l->ankle]];
+  }
+  return "";
+}
+
 // Fills `out->legs` with every leg's trot geometry, or returns why the robot cannot trot.
 std::string TrotLegs(const GaitConfig& g, const mjModel* m, const RobotDescription& robot,
                      const double* key_qpos, GaitModel* out) {
@@ -23,20 +92,36 @@ std::string TrotLegs(const GaitConfig& g, const mjModel* m, const RobotDescripti
   if (!g.phase_offsets.empty() && g.phase_offsets.size() != robot.legs.size())
     throw ConfigError("task.gait.phase_offsets: has " + std::to_string(g.phase_offsets.size()) +
                       " entries; the robot has " + std::to_string(robot.legs.size()) + " legs");
-  // Joint axes in the root body's frame, at the model's reference pose.
+  // Joint axes and anchors, and foot geom centres, in the root body's frame at the model's
+  // reference pose.
   mjData* d = mj_makeData(m);
   mj_kinematics(m, d);
-  std::vector<double> axis(3 * m->njnt);
+  std::vector<double> axis(3 * m->njnt), anchor(3 * m->njnt), foot(3 * m->ngeom);
   const double* root = d->xmat + 9 * robot.root_body;
-  for (int j = 0; j < m->njnt; ++j)
+  const double* origin = d->xpos + 3 * robot.root_body;
+  auto in_root = [&](const double* world, double* out) {
+    double rel[3];
+    mju_sub3(rel, world, origin);
+    mju_mulMatTVec(out, root, rel, 3, 3);
+  };
+  for (int j = 0; j < m->njnt; ++j) {
     mju_mulMatTVec(axis.data() + 3 * j, root, d->xaxis + 3 * j, 3, 3);
+    in_root(d->xanchor + 3 * j, anchor.data() + 3 * j);
+  }
+  for (int g2 = 0; g2 < m->ngeom; ++g2) in_root(d->geom_xpos + 3 * g2, foot.data() + 3 * g2);
   mj_deleteData(d);
   for (int i = 0; i < robot.feet(); ++i) {
     const LegDescription& leg = robot.legs[i];
     const std::string who = "leg '" + leg.name + "'";
-    if (leg.actuators.size() != kJointsPerLeg)
-      return who + " has " + std::to_string(leg.actuators.size()) +
-             " actuated joints; a trot leg has 3 (hip abduction, hip flexion, knee)";
+    if (leg.actuators.size() != kJointsPerLeg) {
+      TrotLeg l;
+      const std::string why = ChainLeg(g, m, robot, leg, axis, anchor, foot, key_qpos, &l);
+      if (!why.empty())
+        return who + " (" + std::to_string(leg.actuators.size()) + " actuated joints): " + why;
+      l.phase_offset = g.phase_offsets.empty() ? DefaultPhaseOffset(i) : g.phase_offsets[i];
+      out->legs.push_back(l);
+      continue;
+    }
     TrotLeg l;
     for (int j = 0; j < kJointsPerLeg; ++j) l.actuator[j] = leg.actuators[j];
     for (int j = 1; j < kJointsPerLeg; ++j) {
@@ -88,7 +173,7 @@ GaitModel ResolveGait(const GaitConfig& g, const mjModel* m, const RobotDescript
           out.no_trot + "); leave it empty to stand in the keyframe's pose");
   }
   for (TrotLeg& l : out.legs) {
-    if (!g.home.empty()) {
+    if (!g.home.empty() && l.actuator[0] >= 0) {
       const double mirror = l.knee < 0 ? 1.0 : -1.0;
       out.home[l.actuator[0]] = g.home[0];
       out.home[l.actuator[1]] = l.axis_sign[0] * mirror * g.home[1];

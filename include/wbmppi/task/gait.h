@@ -78,15 +78,25 @@ std::array<double, 2> LegIk(double x, double z, double thigh_length, double calf
 /// Forward kinematics matching LegIk: (x ahead, z down) of the foot centre for (thigh, calf).
 std::array<double, 2> LegFk(double thigh, double calf, double thigh_length, double calf_length);
 
-/// One trot leg as the model has it (ResolveGait).
+/// One trot leg as the model has it (ResolveGait). A leg of three actuated joints is a hip
+/// abduction, a hip flexion (thigh) and a knee (calf). A leg of any other count (a humanoid's six:
+/// hip x3, knee, ankle x2) is read from the model's chain: the foot body's hinge about the root's y
+/// axis is the ankle, its parent's the knee, and the parent's parent's the hip flexion; its other
+/// joints hold the standing pose, and the ankle keeps the foot at its standing pitch.
 struct TrotLeg {
-  std::array<int, kJointsPerLeg> actuator{};  ///< abduction, thigh, calf actuators
+  /// Abduction (-1 on a leg of other than three joints), thigh and calf actuators.
+  std::array<int, kJointsPerLeg> actuator{};
   /// +1 if the joint's hinge axis is the root's +y axis, -1 if it is -y (thigh, calf).
   std::array<double, 2> axis_sign{1.0, 1.0};
-  double thigh_length = 0, calf_length = 0;  ///< [m]
-  double stance_height = 0;                  ///< foot depth below the thigh joint in stance [m]
-  double knee = -1;                          ///< knee direction, as LegIk's
-  double phase_offset = 0;                   ///< in [0, 1)
+  int ankle = -1;                ///< the ankle's pitch actuator; -1: none (a point foot)
+  double ankle_axis_sign = 1.0;  ///< as axis_sign, for the ankle
+  double foot_pitch = 0;         ///< thigh + calf + ankle about the root's +y, standing [rad]
+  /// Thigh joint to knee joint, knee joint to ankle joint (or to the foot geom) [m].
+  double thigh_length = 0, calf_length = 0;
+  /// Depth of the calf's end (the ankle joint, or the foot) below the thigh joint in stance [m].
+  double stance_height = 0;
+  double knee = -1;         ///< knee direction, as LegIk's
+  double phase_offset = 0;  ///< in [0, 1)
 };
 
 /// The gait resolved against a model: each trot leg's geometry and the standing pose.
