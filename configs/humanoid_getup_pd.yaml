@@ -1,7 +1,9 @@
-# MuJoCo's humanoid gets up from lying on its back and stands: configs/humanoid_stand_pd.yaml's
-# robot, planner and costs, started from a second keyframe. No contact schedule or motion reference:
-# the stand costs are all there is. Falls are not checked (it starts on the floor); success is the
-# torso above 1.1 m at some time and within 0.3 m of the origin at the end. docs/ROBOTS.md.
+# MuJoCo's humanoid gets up from lying on its back (keyframe 'lying') or, with
+# --set model.keyframe=prone, on its front, and stands: configs/humanoid_stand_pd.yaml's robot and
+# costs with 30 samples at twice the noise (sigma 0.2: 14/15 from the back, 10/10 from the front;
+# at 0.1, 5/10 from the back). No contact schedule or motion reference: the stand costs are all
+# there is. Falls are not checked (it starts on the floor); success is the torso above 1.1 m at
+# some time and within 0.3 m of the origin at the end. docs/ROBOTS.md.
 model:
   file: /usr/share/mujoco/model/humanoid/humanoid.xml
   keyframe: lying
@@ -13,6 +15,10 @@ model:
     # on its back: the torso 0.12 m up, turned 90 degrees about y, every joint at 0
     - name: lying
       qpos: [0, 0, 0.12, 0.7071068, 0, -0.7071068, 0,
+             0, 0, 0,   0, 0, 0, 0, 0, 0,   0, 0, 0, 0, 0, 0,   0, 0, 0, 0, 0, 0]
+    # on its front: the torso 0.12 m up, turned 90 degrees about y the other way (face down)
+    - name: prone
+      qpos: [0, 0, 0.12, 0.7071068, 0, 0.7071068, 0,
              0, 0, 0,   0, 0, 0, 0, 0, 0,   0, 0, 0, 0, 0, 0,   0, 0, 0, 0, 0, 0]
   planner_contacts:
     - {a: [subtree:torso], b: [world]}   # the robot against the floor only
@@ -32,7 +38,7 @@ planner:
   dt: 0.01
   knots: 4
   interpolation: cubic
-  sigma: [0.1]              # every joint target [rad]
+  sigma: [0.2]              # every joint target [rad]; the stand's 0.1 gets up 5/10
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
