@@ -135,21 +135,49 @@ TEST(LiveSessionTest, ThePlannerAlgorithmSwitchesLiveAndUnknownNamesAreRejected)
   session.Stop();
 }
 
+// Steps a paused session one planner period at a time, each period only once the planner has
+// finished an iteration that began after the period before had ended: every period runs on a plan
+// made from its own start state, as in lock step, so what the robot does does not depend on how
+// busy the machine is (a slow one only takes longer). Stops when `done` or after `seconds` of
+// plant time; false if the session stopped advancing (30 s of wall time without progress).
+template <class F>
+bool StepLockStepped(LiveSession& session, double seconds, F done) {
+  auto wait = [](auto ready) {
+    for (int i = 0; i < 30000 && !ready(); ++i) Sleep(0.001);
+    return ready();
+  };
+  const double period = 0.01;  // configs/walk.yaml's 100 Hz
+  const double end = session.Snapshot().time + seconds;
+  long iterations = session.Snapshot().iterations;
+  while (session.Snapshot().time < end - 1e-9 && !done()) {
+    if (!wait([&] { return session.Snapshot().iterations >= iterations + 2; })) return false;
+    const double t = session.Snapshot().time;
+    session.StepOnce();
+    if (!wait([&] { return session.Snapshot().time >= t + period - 1e-9; })) return false;
+    iterations = session.Snapshot().iterations;
+  }
+  return true;
+}
+
 TEST(LiveSessionTest, AMovedGoalChangesWhereTheRobotWalks) {
   LiveSession session(LoadRunConfig(kWalk, {"planner.threads=2"}));
   session.Start();
+  session.TogglePause();  // from here on the plant steps one planned period at a time
   // Phase 0 stands for 0.3 s; phase 1 walks to (1, 0). Move that goal to (0, 1).
-  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().phase >= 1; }));
+  ASSERT_TRUE(StepLockStepped(session, 2.0, [&] { return session.Snapshot().phase >= 1; }));
   ASSERT_EQ(session.Snapshot().phase, 1);
   session.SetGoal(0.0, 1.0);
   session.WaitApplied();
   EXPECT_TRUE(WaitFor([&] { return session.Snapshot().goal[1] == 1.0; }));
-  // The robot turns to the new goal: 4 s of plant time later it has gone along +y, not along +x.
-  const double moved = session.Snapshot().time;
-  ASSERT_TRUE(WaitFor([&] { return session.Snapshot().time >= moved + 4.0; }));
+  // The robot turns to the new goal and walks there: 4 s of plant time later (1 m at the phase's
+  // 0.4 m/s takes 2.5 s) it has gone more than half the way along +y and stayed off the config's
+  // own goal's +x. (The planner may run more than one iteration a period, so the path varies a
+  // little from run to run: 0.78-1.07 m along y, within 0.17 m of x = 0, in 7 runs, 6 beside two
+  // busy loops.)
+  ASSERT_TRUE(StepLockStepped(session, 4.0, [] { return false; }));
   const LiveSnapshot s = session.Snapshot();
-  EXPECT_GT(s.qpos[1], 0.15) << "trunk at (" << s.qpos[0] << ", " << s.qpos[1] << ")";
-  EXPECT_GT(s.qpos[1], std::abs(s.qpos[0]));
+  EXPECT_GT(s.qpos[1], 0.5) << "trunk at (" << s.qpos[0] << ", " << s.qpos[1] << ")";
+  EXPECT_LT(std::abs(s.qpos[0]), 0.3) << "trunk at (" << s.qpos[0] << ", " << s.qpos[1] << ")";
   EXPECT_GT(s.qpos[2], 0.15);  // standing
   session.Stop();
 }
