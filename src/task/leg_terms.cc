@@ -173,7 +173,7 @@ GaitModel ResolveGait(const GaitConfig& g, const mjModel* m, const RobotDescript
           out.no_trot + "); leave it empty to stand in the keyframe's pose");
   }
   for (TrotLeg& l : out.legs) {
-    if (!g.home.empty() && l.actuator[0] >= 0) {
+    if (!g.home.empty()) {  // three-joint legs only: ChainLeg refuses a home
       const double mirror = l.knee < 0 ? 1.0 : -1.0;
       out.home[l.actuator[0]] = g.home[0];
       out.home[l.actuator[1]] = l.axis_sign[0] * mirror * g.home[1];
