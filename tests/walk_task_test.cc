@@ -864,6 +864,69 @@ TEST(BoxTermsTest, VelocityResidualIsTheBoxVelocityLessTheCommandedSpeedTowardIt
   EXPECT_NEAR(r[1], 2.0 * (0.1 - 0.3), 1e-12);
 }
 
+TEST(BoxTermsTest, RestPositionIsWhereTheBallStopsWhenLetGo) {
+  // Hand case: at (1, 0) moving (0.6, 0.8) m/s (1 m/s) with a = 2 m/s^2, it stops 0.25 m on.
+  ModelPtr m = LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/ball_plant.xml", "plant");
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  const int ball = mj_name2id(m.get(), mjOBJ_BODY, "ball");
+  const int q = m->jnt_qposadr[m->body_jntadr[ball]], v = m->jnt_dofadr[m->body_jntadr[ball]];
+  d->qpos[q] = 1.0;
+  d->qpos[q + 1] = 0.0;
+  d->qvel[v] = 0.6;
+  d->qvel[v + 1] = 0.8;
+  BoxTerms hand(m.get(), "ball", {2.0, 1.0}, 2.0);
+  hand.Prepare(0.5, 0.0);  // phase box_weight 0.5
+  double r[2];
+  ASSERT_EQ(hand.Residual(WalkResidual::kBoxRestPosition, d.get(), d->qpos, r), 2);
+  EXPECT_NEAR(r[0], 0.5 * (1.0 + 0.25 * 0.6 - 2.0), 1e-12);
+  EXPECT_NEAR(r[1], 0.5 * (0.0 + 0.25 * 0.8 - 1.0), 1e-12);
+
+  // Physics: the 0.1 m ball (rolling friction 0.02 m) rolled away from the robot at 1.2 m/s
+  // without slip decelerates at 5/7 mu_r g / r = 1.40 m/s^2 (a solid sphere), so it stops
+  // v^2 / (2 a) = 0.51 m on. The term's prediction at release is where the plant's ball stops.
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  const double r_ball = m->geom_size[3 * m->body_geomadr[ball]];
+  const double mu_r = m->geom_friction[3 * m->body_geomadr[ball] + 2];
+  const double a = 5.0 / 7.0 * mu_r * 9.81 / r_ball;
+  d->qvel[v] = 1.2;
+  d->qvel[v + 4] = 1.2 / r_ball;                  // angular velocity about y: rolling along +x
+  BoxTerms rest(m.get(), "ball", {0.0, 0.0}, a);  // target at the origin: r = predicted rest
+  rest.Prepare(1.0, 0.0);
+  ASSERT_EQ(rest.Residual(WalkResidual::kBoxRestPosition, d.get(), d->qpos, r), 2);
+  const double predicted = r[0];
+  EXPECT_NEAR(predicted - d->qpos[q], 1.2 * 1.2 / (2 * a), 1e-12);
+  for (int k = 0; k < 3000 && (k < 10 || std::abs(d->qvel[v]) > 1e-4); ++k)
+    mj_step(m.get(), d.get());
+  EXPECT_LT(std::abs(d->qvel[v]), 1e-3) << "the ball has not stopped";
+  EXPECT_NEAR(d->qpos[q], predicted, 0.03) << "rolled " << d->qpos[q] - 0.6 << " m";
+  EXPECT_NEAR(d->qpos[q + 1], 0.0, 1e-3);
+}
+
+TEST(BoxTermsTest, RestPositionNeedsTheObjectsDeceleration) {
+  ModelPtr m =
+      LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/ball_planner.xml", "planner");
+  WalkTaskConfig c;
+  c.box_body = "ball";
+  c.costs = {WalkCostTerm{}};
+  c.costs[0].residual = WalkResidual::kBoxRestPosition;
+  try {
+    WalkTask bad(m.get(), c, 10, RobotConfig{}, "home");
+    ADD_FAILURE() << "box_rest_position without a deceleration was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("task.costs[0].residual': 'box_rest_position' needs the "
+                                         "object's deceleration: field 'task.object_deceleration' "
+                                         "is 0; allowed (0, 1000] m/s^2"),
+              std::string::npos)
+        << e.what();
+  }
+  c.object_deceleration = 1.4;
+  EXPECT_NO_THROW(WalkTask(m.get(), c, 10, RobotConfig{}, "home"));
+  EXPECT_THROW(LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/ball_dribble.yaml",
+                             {"task.object_deceleration=-1"}),
+               ConfigError);
+}
+
 TEST(GenericResidualTest, BodyPositionIsTheBodysOriginLessItsTarget) {
   ModelPtr m =
       LoadModel(std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat_planner.xml", "planner");

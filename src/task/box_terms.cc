@@ -7,8 +7,9 @@
 
 namespace wbmppi {
 
-BoxTerms::BoxTerms(const mjModel* m, const std::string& body, const std::array<double, 2>& target)
-    : target_(target) {
+BoxTerms::BoxTerms(const mjModel* m, const std::string& body, const std::array<double, 2>& target,
+                   double deceleration)
+    : target_(target), rest_factor_(deceleration > 0 ? 0.5 / deceleration : 0.0) {
   const int box = mj_name2id(m, mjOBJ_BODY, body.c_str());
   // A free box, or a planar one whose first two qpos are its world x and y as a free joint's are.
   if (box < 0 || WorldPositionCoords(m, box) < 2)
@@ -31,6 +32,13 @@ int BoxTerms::Residual(WalkResidual kind, const mjData* d, const double* p, doub
       r[0] = weight_ * (b[0] - target_[0]);
       r[1] = weight_ * (b[1] - target_[1]);
       return 2;
+    case WalkResidual::kBoxRestPosition: {
+      const double vx = d->qvel[dof_], vy = d->qvel[dof_ + 1];
+      const double k = rest_factor_ * std::hypot(vx, vy);  // stopping distance / speed
+      r[0] = weight_ * (b[0] + k * vx - target_[0]);
+      r[1] = weight_ * (b[1] + k * vy - target_[1]);
+      return 2;
+    }
     case WalkResidual::kBoxVelocity: {
       const double ux = target_[0] - b[0], uy = target_[1] - b[1];
       const double n = std::hypot(ux, uy);

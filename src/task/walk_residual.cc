@@ -18,6 +18,7 @@ int ResidualSize(WalkResidual r) {
     case WalkResidual::kBoxPosition:
     case WalkResidual::kComOverFeet:
     case WalkResidual::kBoxVelocity:
+    case WalkResidual::kBoxRestPosition:
       return 2;
     case WalkResidual::kPushAlignment:
       return 1;
@@ -57,6 +58,7 @@ TermSet TermSetOf(WalkResidual r) {
     case WalkResidual::kBoxPosition:
     case WalkResidual::kPushAlignment:
     case WalkResidual::kBoxVelocity:
+    case WalkResidual::kBoxRestPosition:
       return TermSet::kBox;
     case WalkResidual::kSiteHeight:
     case WalkResidual::kSitePosition:

@@ -65,7 +65,8 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
       legs_(m, robot, config.gait, keyframe, max_horizon) {
   if (UsesBoxTerms(config) || goals_.uses_box())
     box_.emplace(m, config.box_body,
-                 std::array<double, 2>{config.box_target[0], config.box_target[1]});
+                 std::array<double, 2>{config.box_target[0], config.box_target[1]},
+                 config.object_deceleration);
   for (size_t i = 0; i < config.goals.size(); ++i)
     if (config.goals[i].gait == GaitKind::kTrot && legs_.gait().legs() == 0)
       throw ConfigError("field 'task.goals[" + std::to_string(i) +
@@ -80,6 +81,10 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
       throw ConfigError(field + ".scale': has " + std::to_string(t.scale.size()) +
                         " entries; allowed 0 or " + std::to_string(size) + " (one per " +
                         (n == kPerJoint ? "actuated joint" : "foot") + " of the robot)");
+    if (t.residual == WalkResidual::kBoxRestPosition && config.object_deceleration <= 0)
+      throw ConfigError(field +
+                        ".residual': 'box_rest_position' needs the object's deceleration: "
+                        "field 'task.object_deceleration' is 0; allowed (0, 1000] m/s^2");
     if (t.residual == WalkResidual::kComOverFeet && robot.feet() == 0)
       throw ConfigError(field +
                         ".residual': 'com_over_feet' needs feet, and the robot has none "

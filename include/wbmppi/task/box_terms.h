@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The walk family's box terms: the box's horizontal distance to its target, its horizontal
-/// velocity, and the root's offset from the line along which it pushes the box there.
+/// The walk family's box terms: the box's horizontal distance to its target, that of the point
+/// where it would come to rest, its horizontal velocity, and the root's offset from the line along
+/// which it pushes the box there.
 
 #include <mujoco/mujoco.h>
 
@@ -17,7 +18,9 @@ namespace wbmppi {
 class BoxTerms {
  public:
   /// Throws ConfigError if `body` is neither a free nor a planar body of the planner model.
-  BoxTerms(const mjModel* model, const std::string& body, const std::array<double, 2>& target);
+  /// `deceleration` [m/s^2] is the box's own while free (the rest-position term; 0 = not used).
+  BoxTerms(const mjModel* model, const std::string& body, const std::array<double, 2>& target,
+           double deceleration = 0.0);
 
   /// The box's qpos within a qpos vector of the planner model: its world x and y first (then, for
   /// a free box, z and the quaternion; for a planar box, its yaw).
@@ -41,6 +44,7 @@ class BoxTerms {
   int qpos_ = -1;
   int dof_ = -1;  // its x, y velocity (free: world linear velocity; planar: the slides)
   std::array<double, 2> target_;
+  double rest_factor_ = 0;  // 1 / (2 deceleration), 0 without one
   double weight_ = 1;
   double speed_ = 0;
 };

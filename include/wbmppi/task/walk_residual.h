@@ -41,11 +41,16 @@ enum class WalkResidual {
                    ///< Flat ground: heights are world z. Needs a robot that can trot
   kJointAcceleration,  ///< [joints] joint accelerations of the last step (rad/s^2): smoothness
   kComVelocity,        ///< [3] the robot's centre-of-mass velocity (world, m/s); last velocity pass
-  kBodyPosition,  ///< [3] the term's `body` origin - `target` (world, m); last position pass (a
-                  ///< hand or an object where the model has no site)
-  kBoxVelocity,   ///< [2] the box's horizontal velocity - the commanded speed along the push
-                  ///< direction (world, m/s); scaled by the phase's box_weight: a ball kicked
-                  ///< hard or aside rolls past its goal
+  kBodyPosition,     ///< [3] the term's `body` origin - `target` (world, m); last position pass (a
+                     ///< hand or an object where the model has no site)
+  kBoxVelocity,      ///< [2] the box's horizontal velocity - the commanded speed along the push
+                     ///< direction (world, m/s); scaled by the phase's box_weight: a ball kicked
+                     ///< hard or aside rolls past its goal
+  kBoxRestPosition,  ///< [2] where the box comes to rest if let go now - box target, horizontal
+                     ///< (m): box + v |v| / (2 a), v its horizontal velocity, a =
+                     ///< task.object_deceleration; scaled by the phase's box_weight. A kick that
+                     ///< would roll the object past its target costs as much as one that falls
+                     ///< short
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -69,7 +74,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"joint_acceleration", WalkResidual::kJointAcceleration},
       {"com_velocity", WalkResidual::kComVelocity},
       {"body_position", WalkResidual::kBodyPosition},
-      {"box_velocity", WalkResidual::kBoxVelocity}};
+      {"box_velocity", WalkResidual::kBoxVelocity},
+      {"box_rest_position", WalkResidual::kBoxRestPosition}};
   return names;
 }
 

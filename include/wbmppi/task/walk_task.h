@@ -61,6 +61,10 @@ struct WalkTaskConfig {
   /// comes within this distance of its target [m] (0 = off): the push arrives instead of kicking
   /// the object past its target.
   double object_slowdown_distance = 0.0;
+  /// The object's horizontal deceleration while it rolls or slides free [m/s^2], for the
+  /// box_rest_position term (which needs it > 0). A solid ball of radius r with rolling friction
+  /// mu_r: 5/7 mu_r g / r; a box sliding with friction mu: mu g.
+  double object_deceleration = 0.0;
   std::string box_body = "box";                 ///< free body the box terms and phases refer to
   std::vector<double> box_target = {2.0, 0.0};  ///< where the box should go (x, y) [m]
 
@@ -93,6 +97,7 @@ void Visit(V& v, WalkTaskConfig& c) {
     v.Fail("pitch_reference", "is 'terrain', which needs gait.terrain_aware: true");
   v.Double("slowdown_distance", c.slowdown_distance, 0.0, 100.0);
   v.Double("object_slowdown_distance", c.object_slowdown_distance, 0.0, 100.0);
+  v.Double("object_deceleration", c.object_deceleration, 0.0, 1000.0);
   v.String("box_body", c.box_body);
   v.Doubles("box_target", c.box_target, 2, 2, -1e4, 1e4);
 }
