@@ -1,7 +1,8 @@
 # Ball dribble: a free 0.2 m, 0.4 kg ball 0.6 m ahead of the Go1 (models/go1/ball_world.xml);
 # dribble it to a goal 2.5 m ahead. The walk cost with the object terms on the ball (task.box_body):
-# Q * L1 on the ball's xy against the goal, and its velocity against the commanded speed toward the
-# goal (a hard kick rolls it past). The robot walks to a point behind the ball, 0.13 m left of the
+# Q * L1 on where the ball would come to rest if let go (its xy plus v|v|/2a, a its rolling
+# deceleration: a kick that rolls it past the goal costs as much as one that falls short) against
+# the goal, and its velocity against the commanded speed toward the goal. The robot walks to a point behind the ball, 0.13 m left of the
 # line to the goal, so that the ball is in front of its right front foot (between the feet it would
 # roll under the trunk, whose underside is 0.21 m up), then trots on past the ball, kicking it
 # along; whenever it loses the ball it walks back behind it. Success is the task's own
@@ -43,8 +44,9 @@ task:
     - {residual: forward_velocity, norm: quadratic, weight: 1}
     - {residual: body_velocity, norm: quadratic, weight: 1.0e-4}
     - {residual: effort, norm: quadratic, weight: 1.0e-3}
-    - {residual: box_position, norm: l1, weight: 1, scale: [1000, 1000]}
+    - {residual: box_rest_position, norm: l1, weight: 1, scale: [1000, 1000]}
     - {residual: box_velocity, norm: quadratic, weight: 30}
+  object_deceleration: 1.4  # the ball rolling free: 5/7 mu_r g / r (models/go1/ball_world.xml)
   box_body: ball
   box_target: [2.5, 0.0]
   goals:

@@ -1,11 +1,12 @@
 # Each planner at its own noise scale on the Go1's ball dribble (configs/ball_dribble.yaml, 30 s
 # runs): the planners of sweeps/planners.yaml (30 rollouts per control step) with the Go1's sigma
 # scaled by 0.25, 0.5, 1 and 2 (levels); 3 seeds (a dribble run costs five walks). One rollout
-# thread per run, stopping on a fall. docs/PLANNERS.md has the table.
+# thread per run, stopping on a fall. docs/PLANNERS.md has the table, measured with the ball's
+# position term (box_position) that the config had then; the set below keeps it.
 configs:
   ball_dribble: ../configs/ball_dribble.yaml
 seeds: 3
-set: [run.stop_on_fall=true]
+set: [run.stop_on_fall=true, task.costs[7].residual=box_position]
 variants:
   mppi: [planner.algorithm=mppi]
   predictive_sampling: [planner.algorithm=predictive_sampling]
