@@ -6,7 +6,7 @@
 configs:
   ball_dribble: ../configs/ball_dribble.yaml
 seeds: 3
-set: [run.stop_on_fall=true, task.costs[7].residual=box_position]
+set: [run.stop_on_fall=true, "task.costs[7].residual=box_position"]
 variants:
   mppi: [planner.algorithm=mppi]
   predictive_sampling: [planner.algorithm=predictive_sampling]
