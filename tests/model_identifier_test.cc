@@ -24,6 +24,8 @@ constexpr int kPayload = static_cast<int>(IdentifiedParameter::kPayload);
 constexpr int kKp = static_cast<int>(IdentifiedParameter::kKpScale);
 constexpr int kFriction = static_cast<int>(IdentifiedParameter::kFloorFriction);
 constexpr int kDelay = static_cast<int>(IdentifiedParameter::kDelay);
+constexpr int kPayloadX = static_cast<int>(IdentifiedParameter::kPayloadX);
+constexpr int kPayloadY = static_cast<int>(IdentifiedParameter::kPayloadY);
 
 RunConfig Walk(const std::vector<std::string>& overrides = {}) {
   return LoadRunConfig(std::string(WBMPPI_SOURCE_DIR) + "/configs/walk.yaml", overrides);
@@ -116,7 +118,8 @@ TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
     EXPECT_NEAR(e.mean[kFriction], 0.5, 0.005);
     EXPECT_NEAR(e.mean[kDelay], 0.0, 2e-4);
     for (int p = 0; p < kIdentifiedParameters; ++p)
-      EXPECT_TRUE(e.identified[p]) << IdentifiedParameterName(p);
+      EXPECT_EQ(e.identified[p], e.estimated[p]) << IdentifiedParameterName(p);
+    EXPECT_FALSE(e.estimated[kPayloadX] || e.estimated[kPayloadY]);  // off by default
     // The planner takes the identified payload and gains; friction and delay stay nominal unless
     // identify.plan_floor_friction / plan_actuation_delay (off by default).
     EXPECT_EQ(e.planned[kPayload], e.mean[kPayload]);
@@ -147,6 +150,53 @@ TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
   }
 }
 
+TEST(ModelIdentifierTest, WhereThePayloadSitsIsFoundAndStaysExactWhereItStartsRight) {
+  // A 2 kg payload 0.1 m ahead of and 0.05 m to the right of the trunk's centre.
+  const std::vector<std::string> plant = {
+      "identify.enabled=true", "identify.payload_offset_xy=true", "plant.perturb.payload_kg=2.0",
+      "plant.perturb.payload_offset=[0.1, -0.05, 0.0]"};
+  {
+    // Started at the plant's values, the model predicts every window exactly: the fit stays.
+    std::vector<std::string> o = plant;
+    o.insert(o.end(),
+             {"identify.payload_range_kg=[2.0, 3.0]", "identify.payload_offset=[0.1, -0.05, 0]"});
+    SwingFixture f(o);
+    f.Run(1.0, 0.15);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    EXPECT_NEAR(e.mean[kPayload], 2.0, 1e-9);
+    EXPECT_NEAR(e.mean[kPayloadX], 0.1, 1e-9);
+    EXPECT_NEAR(e.mean[kPayloadY], -0.05, 1e-9);
+  }
+  {
+    // From the nominal values (no payload, centred), 4 s of the swing (0.3 rad). Measured: 2.070
+    // kg at (0.0934, -0.0473) m, std 0.0027 / 0.0016 m. The bounds are about three times those
+    // errors, a few percent of the 0.4 m range.
+    SwingFixture f(plant);
+    f.Run(4.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    EXPECT_NEAR(e.mean[kPayload], 2.0, 0.2);
+    EXPECT_NEAR(e.mean[kPayloadX], 0.1, 0.02);
+    EXPECT_NEAR(e.mean[kPayloadY], -0.05, 0.01);
+    EXPECT_TRUE(e.identified[kPayloadX] && e.identified[kPayloadY]);
+    EXPECT_EQ(e.planned[kPayloadX], e.mean[kPayloadX]);
+  }
+  {
+    // No payload: where it sits changes nothing, so both stay unidentified at their start.
+    SwingFixture f({"identify.enabled=true", "identify.payload_offset_xy=true"});
+    f.Run(2.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    const double unidentified = e.prior_std[kPayloadX] / std::sqrt(f.config.identify.prior_weight);
+    for (int p : {kPayloadX, kPayloadY}) {
+      EXPECT_FALSE(e.identified[p]) << IdentifiedParameterName(p);
+      EXPECT_DOUBLE_EQ(e.std[p], unidentified);  // the prior's information only
+      EXPECT_EQ(e.planned[p], 0.0);
+      EXPECT_FALSE(f.identifier->planned_mask()[p]);
+    }
+  }
+  // payload_offset_xy needs the payload estimated.
+  EXPECT_THROW(Walk({"identify.payload_offset_xy=true", "identify.payload=false"}), ConfigError);
+}
+
 TEST(ModelIdentifierTest, ADelayThatCannotShowIsReportedUnidentifiedNotAsANumber) {
   // The keyframe's targets held: every command is the same, so no delay changes the motion. The
   // delay's sensitivity is exactly zero, its information stays the prior's, and the planner keeps
@@ -162,13 +212,15 @@ TEST(ModelIdentifierTest, ADelayThatCannotShowIsReportedUnidentifiedNotAsANumber
 }
 
 TEST(ModelIdentifierTest, AWindowAllocatesNothingAndTheThreadCountChangesNoResult) {
-  SwingFixture one({"identify.enabled=true", "plant.perturb.payload_kg=1.0"});
-  SwingFixture two({"identify.enabled=true", "plant.perturb.payload_kg=1.0", "identify.threads=2"});
+  SwingFixture one(
+      {"identify.enabled=true", "identify.payload_offset_xy=true", "plant.perturb.payload_kg=1.0"});
+  SwingFixture two({"identify.enabled=true", "identify.payload_offset_xy=true",
+                    "plant.perturb.payload_kg=1.0", "identify.threads=2"});
   one.Run(0.1, 0.1);  // warm up
   const std::vector<double> stream = one.Record(0.2, 0.1);
   {
     testing::AllocationCounter allocations;
-    one.Feed(stream);  // 20 windows, each with 5 parameter writes (mj_setConst) and rollouts
+    one.Feed(stream);  // 20 windows, each with 7 parameter writes (mj_setConst) and rollouts
     EXPECT_EQ(allocations.count(), 0);
   }
   two.Run(0.3, 0.1);

@@ -3,8 +3,9 @@
 namespace wbmppi {
 
 const char* IdentifiedParameterName(int p) {
-  static const char* const kNames[kIdentifiedParameters] = {"payload_kg", "kp_scale",
-                                                            "floor_friction", "actuation_delay_s"};
+  static const char* const kNames[kIdentifiedParameters] = {"payload_kg",     "kp_scale",
+                                                            "floor_friction", "actuation_delay_s",
+                                                            "payload_x_m",    "payload_y_m"};
   return p >= 0 && p < kIdentifiedParameters ? kNames[p] : "?";
 }
 
@@ -18,6 +19,9 @@ bool IdentifyConfig::Estimates(int p) const {
       return floor_friction;
     case IdentifiedParameter::kDelay:
       return actuation_delay;
+    case IdentifiedParameter::kPayloadX:
+    case IdentifiedParameter::kPayloadY:
+      return payload && payload_offset_xy;
   }
   return false;
 }
@@ -26,6 +30,8 @@ bool IdentifyConfig::Plans(int p) const {
   if (!plan_on_estimate || !Estimates(p)) return false;
   switch (static_cast<IdentifiedParameter>(p)) {
     case IdentifiedParameter::kPayload:
+    case IdentifiedParameter::kPayloadX:
+    case IdentifiedParameter::kPayloadY:
       return plan_payload;
     case IdentifiedParameter::kKpScale:
       return plan_kp_scale;
@@ -45,6 +51,9 @@ const std::vector<double>& IdentifyConfig::Range(int p) const {
       return kp_scale_range;
     case IdentifiedParameter::kFloorFriction:
       return floor_friction_range;
+    case IdentifiedParameter::kPayloadX:
+    case IdentifiedParameter::kPayloadY:
+      return payload_offset_range_m;
     case IdentifiedParameter::kDelay:
       break;
   }

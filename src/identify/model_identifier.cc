@@ -17,6 +17,31 @@ constexpr int kFriction = static_cast<int>(IdentifiedParameter::kFloorFriction);
 constexpr int kDelay = static_cast<int>(IdentifiedParameter::kDelay);
 using Matrix = Eigen::Matrix<double, P, P, Eigen::RowMajor>;
 using Vector = Eigen::Matrix<double, P, 1>;
+// The parameters before the payload's position. Without it the fit solves over these only, in
+// fixed-size 4 x 4 arithmetic: the same numbers to the last bit as before it existed.
+constexpr int kLeading = static_cast<int>(IdentifiedParameter::kPayloadX);
+
+// The leading n x n block of the row-major P x P `info` as a plain matrix.
+template <int N>
+Eigen::Matrix<double, N, N, Eigen::RowMajor> Leading(const double* info) {
+  return Eigen::Map<const Eigen::Matrix<double, N, N, Eigen::RowMajor>, 0, Eigen::OuterStride<P>>(
+      info);
+}
+
+// info^-1 vec over the first N parameters, into out (the rest untouched).
+template <int N>
+void SolveLeading(const double* info, const double* vec, double* out) {
+  const Eigen::Matrix<double, N, 1> b = Eigen::Map<const Eigen::Matrix<double, N, 1>>(vec);
+  const Eigen::Matrix<double, N, 1> x = Leading<N>(info).ldlt().solve(b);
+  for (int p = 0; p < N; ++p) out[p] = x[p];
+}
+
+// The diagonal of info^-1 over the first N parameters, into out (the rest untouched).
+template <int N>
+void VarianceLeading(const double* info, double* out) {
+  const Eigen::Matrix<double, N, N, Eigen::RowMajor> covariance = Leading<N>(info).inverse();
+  for (int p = 0; p < N; ++p) out[p] = covariance(p, p);
+}
 
 }  // namespace
 
@@ -46,6 +71,8 @@ ModelIdentifier::ModelIdentifier(const mjModel* model, int root_body, const Iden
       break;
     }
   nominal_[kDelay] = 0;
+  nominal_[static_cast<int>(IdentifiedParameter::kPayloadX)] = config.payload_offset[0];
+  nominal_[static_cast<int>(IdentifiedParameter::kPayloadY)] = config.payload_offset[1];
   writer_ = std::make_unique<ParameterWriter>(model, root_body, config);
   for (int p = 0; p < P; ++p) {
     theta_[p] = active_[p] ? std::clamp(nominal_[p], lo_[p], hi_[p]) : nominal_[p];
@@ -197,7 +224,12 @@ void ModelIdentifier::Fit() {
       a(p, q) = lambda * (a(p, q) - prior) + prior + inv_var * jtj(p, q);
     }
   }
-  const Vector target = a.ldlt().solve(b);
+  double target[P];
+  std::copy(theta_, theta_ + P, target);
+  if (active_[kLeading] || active_[kLeading + 1])
+    SolveLeading<P>(information_, information_vector_, target);
+  else
+    SolveLeading<kLeading>(information_, information_vector_, target);
   for (int p = 0; p < P; ++p) {
     if (!active_[p] || !std::isfinite(target[p])) continue;
     const double limit = config_.max_step * (hi_[p] - lo_[p]);
@@ -216,7 +248,11 @@ PlannedParameters ModelIdentifier::planned() const {
 }
 
 void ModelIdentifier::UpdateEstimate() {
-  const Matrix covariance = Eigen::Map<const Matrix>(information_).inverse();
+  double variance[P] = {};
+  if (active_[kLeading] || active_[kLeading + 1])
+    VarianceLeading<P>(information_, variance);
+  else
+    VarianceLeading<kLeading>(information_, variance);
   for (int p = 0; p < P; ++p) {
     IdentifyEstimate& e = estimate_;
     e.mean[p] = theta_[p];
@@ -224,7 +260,7 @@ void ModelIdentifier::UpdateEstimate() {
       e.planned[p] = nominal_[p];
       continue;
     }
-    e.std[p] = std::sqrt(std::max(0.0, covariance(p, p)));
+    e.std[p] = std::sqrt(std::max(0.0, variance[p]));
     e.identified[p] = e.std[p] < config_.identified_ratio * e.prior_std[p];
     planned_mask_[p] = e.identified[p] && config_.Plans(p);
     e.planned[p] = planned_mask_[p] ? theta_[p] : nominal_[p];

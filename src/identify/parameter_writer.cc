@@ -34,8 +34,15 @@ void ParameterWriter::Write(mjModel* m, mjData* scratch, const double value[kIde
   mju_copy3(m->body_inertia + 3 * r, b->body_inertia + 3 * r);
   mju_copy4(m->body_iquat + 4 * r, b->body_iquat + 4 * r);
   const double payload = value[static_cast<int>(IdentifiedParameter::kPayload)];
-  if (apply[static_cast<int>(IdentifiedParameter::kPayload)] && payload > 0)
-    AddPointMass(m, r, payload, payload_offset_);
+  if (apply[static_cast<int>(IdentifiedParameter::kPayload)] && payload > 0) {
+    double at[3] = {payload_offset_[0], payload_offset_[1], payload_offset_[2]};
+    for (int k = 0; k < 2; ++k) {
+      const int p = static_cast<int>(k == 0 ? IdentifiedParameter::kPayloadX
+                                            : IdentifiedParameter::kPayloadY);
+      if (apply[p]) at[k] = value[p];
+    }
+    AddPointMass(m, r, payload, at);
+  }
   const bool gain = apply[static_cast<int>(IdentifiedParameter::kKpScale)];
   const double kp = gain ? value[static_cast<int>(IdentifiedParameter::kKpScale)] : 1.0;
   for (int i = 0; i < m->nu; ++i) {

@@ -73,11 +73,14 @@ IdentificationStats ClosedLoop::IdentificationSummary(double step_ms_total) cons
   const IdentifyEstimate& e = identifier_->estimate();
   const PerturbConfig& truth = config_.plant.perturb;
   const double plant[kIdentifiedParameters] = {
-      truth.payload_kg, truth.kp_scale,
+      truth.payload_kg,
+      truth.kp_scale,
       truth.floor_friction >= 0 ? truth.floor_friction
                                 : identifier_->nominal(static_cast<int>(
                                       IdentifiedParameter::kFloorFriction)),  // the model's
-      truth.actuation_delay_s};
+      truth.actuation_delay_s,
+      truth.payload_offset[0],
+      truth.payload_offset[1]};
   for (int p = 0; p < kIdentifiedParameters; ++p) {
     if (!e.estimated[p]) continue;
     out.parameters.push_back(IdentifiedValue{IdentifiedParameterName(p), e.identified[p], e.mean[p],

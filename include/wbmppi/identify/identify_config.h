@@ -11,10 +11,17 @@
 namespace wbmppi {
 
 /// The parameters, in this order everywhere (logs, summary, the estimate's arrays).
-enum class IdentifiedParameter { kPayload = 0, kKpScale = 1, kFloorFriction = 2, kDelay = 3 };
-inline constexpr int kIdentifiedParameters = 4;
+enum class IdentifiedParameter {
+  kPayload = 0,
+  kKpScale = 1,
+  kFloorFriction = 2,
+  kDelay = 3,
+  kPayloadX = 4,  ///< the payload's x in the root body's frame
+  kPayloadY = 5,  ///< ... its y
+};
+inline constexpr int kIdentifiedParameters = 6;
 /// Their names in logs, summary.json and errors: payload_kg, kp_scale, floor_friction,
-/// actuation_delay_s.
+/// actuation_delay_s, payload_x_m, payload_y_m.
 const char* IdentifiedParameterName(int p);
 
 struct IdentifyConfig {
@@ -59,8 +66,13 @@ struct IdentifyConfig {
   bool plan_actuation_delay = false;
   bool payload = true;                                ///< estimate a payload on the root body
   std::vector<double> payload_range_kg = {0.0, 5.0};  ///< its prior range [kg], within 0 .. 50
-  /// Where the payload sits in the root body's frame [m] (not estimated), each in [-0.5, 0.5].
+  /// Where the payload sits in the root body's frame [m], each in [-0.5, 0.5]: its height always,
+  /// and x, y unless payload_offset_xy estimates them (then the fit starts from them).
   std::vector<double> payload_offset = {0.0, 0.0, 0.0};
+  /// Also estimate the payload's x and y in the root body's frame (with payload). Off by default:
+  /// a small or centred payload leaves them unidentified, and they cost two rollouts per window.
+  bool payload_offset_xy = false;
+  std::vector<double> payload_offset_range_m = {-0.2, 0.2};  ///< both, [m], within -0.5 .. 0.5
   bool kp_scale = true;                             ///< estimate a scale of every actuator's gain
   std::vector<double> kp_scale_range = {0.5, 1.5};  ///< within 0.1 .. 5
   bool floor_friction = true;  ///< estimate the floor's sliding friction (as plant.perturb sets it)
@@ -94,6 +106,10 @@ void Visit(V& v, IdentifyConfig& c) {
   v.Bool("payload", c.payload);
   v.Doubles("payload_range_kg", c.payload_range_kg, 2, 2, 0.0, 50.0);
   v.Doubles("payload_offset", c.payload_offset, 3, 3, -0.5, 0.5);
+  v.Bool("payload_offset_xy", c.payload_offset_xy);
+  if (c.payload_offset_xy && !c.payload)
+    v.Fail("payload_offset_xy", "estimates where the payload sits, which needs payload: true");
+  v.Doubles("payload_offset_range_m", c.payload_offset_range_m, 2, 2, -0.5, 0.5);
   v.Bool("kp_scale", c.kp_scale);
   v.Doubles("kp_scale_range", c.kp_scale_range, 2, 2, 0.1, 5.0);
   v.Bool("floor_friction", c.floor_friction);
@@ -104,7 +120,8 @@ void Visit(V& v, IdentifyConfig& c) {
        {std::pair<const char*, const std::vector<double>*>{"payload_range_kg", &c.payload_range_kg},
         {"kp_scale_range", &c.kp_scale_range},
         {"floor_friction_range", &c.floor_friction_range},
-        {"actuation_delay_range_s", &c.actuation_delay_range_s}})
+        {"actuation_delay_range_s", &c.actuation_delay_range_s},
+        {"payload_offset_range_m", &c.payload_offset_range_m}})
     if (r->size() == 2 && (*r)[0] >= (*r)[1]) v.Fail(name, "range [low, high] needs low < high");
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Online model identification (identify.*): payload, gain scale, floor friction and actuation
-/// delay fitted to the measured state stream by recursive least squares on the model's own
-/// finite differences (a Gauss-Newton filter). Every window the model predicts
+/// Online model identification (identify.*): payload (and where it sits), gain scale, floor
+/// friction and actuation delay fitted to the measured state stream by recursive least squares on
+/// the model's own finite differences (a Gauss-Newton filter). Every window the model predicts
 /// the velocities at the window's end from the measured state at its start under the commands
 /// that were sent, at the estimate and with each parameter nudged; the prediction error and
 /// those sensitivities update the estimate and its information, which forgets towards the prior

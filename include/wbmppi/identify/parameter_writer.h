@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Writes identified parameter values (payload, gain scale, floor friction) into a model whose
-/// structure equals a base model's, allocation-free, exactly as plant.perturb applies the same
-/// values to the plant: the identifier's candidate models and the planner model take them so.
+/// Writes identified parameter values (payload and its position, gain scale, floor friction) into a
+/// model whose structure equals a base model's, allocation-free, exactly as plant.perturb applies
+/// the same values to the plant: the identifier's candidate models and the planner model take them
+/// so.
 
 #include <mujoco/mujoco.h>
 
