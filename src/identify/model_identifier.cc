@@ -71,6 +71,7 @@ ModelIdentifier::ModelIdentifier(const mjModel* model, int root_body, const Iden
       break;
     }
   nominal_[kDelay] = 0;
+  fits_position_ = active_[kLeading] || active_[kLeading + 1];
   nominal_[static_cast<int>(IdentifiedParameter::kPayloadX)] = config.payload_offset[0];
   nominal_[static_cast<int>(IdentifiedParameter::kPayloadY)] = config.payload_offset[1];
   writer_ = std::make_unique<ParameterWriter>(model, root_body, config);
@@ -226,7 +227,7 @@ void ModelIdentifier::Fit() {
   }
   double target[P];
   std::copy(theta_, theta_ + P, target);
-  if (active_[kLeading] || active_[kLeading + 1])
+  if (fits_position_)
     SolveLeading<P>(information_, information_vector_, target);
   else
     SolveLeading<kLeading>(information_, information_vector_, target);
@@ -249,7 +250,7 @@ PlannedParameters ModelIdentifier::planned() const {
 
 void ModelIdentifier::UpdateEstimate() {
   double variance[P] = {};
-  if (active_[kLeading] || active_[kLeading + 1])
+  if (fits_position_)
     VarianceLeading<P>(information_, variance);
   else
     VarianceLeading<kLeading>(information_, variance);

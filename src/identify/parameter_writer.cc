@@ -35,12 +35,10 @@ void ParameterWriter::Write(mjModel* m, mjData* scratch, const double value[kIde
   mju_copy4(m->body_iquat + 4 * r, b->body_iquat + 4 * r);
   const double payload = value[static_cast<int>(IdentifiedParameter::kPayload)];
   if (apply[static_cast<int>(IdentifiedParameter::kPayload)] && payload > 0) {
-    double at[3] = {payload_offset_[0], payload_offset_[1], payload_offset_[2]};
-    for (int k = 0; k < 2; ++k) {
-      const int p = static_cast<int>(k == 0 ? IdentifiedParameter::kPayloadX
-                                            : IdentifiedParameter::kPayloadY);
-      if (apply[p]) at[k] = value[p];
-    }
+    constexpr int x = static_cast<int>(IdentifiedParameter::kPayloadX);
+    constexpr int y = static_cast<int>(IdentifiedParameter::kPayloadY);
+    const double at[3] = {apply[x] ? value[x] : payload_offset_[0],
+                          apply[y] ? value[y] : payload_offset_[1], payload_offset_[2]};
     AddPointMass(m, r, payload, at);
   }
   const bool gain = apply[static_cast<int>(IdentifiedParameter::kKpScale)];

@@ -101,6 +101,7 @@ class ModelIdentifier {
   long step_count_ = 0;           // plant steps since construction
   long window_start_ = 0;         // the step the window's start state was measured at
   bool active_[kIdentifiedParameters] = {};
+  bool fits_position_ = false;  // the payload's position is estimated: the fit is over all P
   bool planned_mask_[kIdentifiedParameters] = {};
   double lo_[kIdentifiedParameters] = {}, hi_[kIdentifiedParameters] = {};
   double nominal_[kIdentifiedParameters] = {};
