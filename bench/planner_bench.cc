@@ -35,7 +35,8 @@ WalkTaskConfig TrotTo(double x) {
 void BM_PlanningIteration(benchmark::State& state) {
   ModelPtr m = Model();
   WalkTask task(m.get(), TrotTo(1.0), 40);
-  MppiConfig c;  // paper defaults: N 30, T 40, cubic, K 4
+  MppiConfig c;                // paper defaults: N 30, T 40, cubic, K 4
+  c.sigma = {0.06, 0.2, 0.2};  // the Go1's: hip, thigh, calf [rad]
   c.threads = static_cast<int>(state.range(0));
   MppiPlanner planner(m.get(), c, task);
   DataPtr d(mj_makeData(m.get()));

@@ -162,6 +162,18 @@ TEST(ConfigTest, MissingAndMalformedFiles) {
   for (const auto& p : {bad, list, cost}) std::remove(p.c_str());
 }
 
+TEST(ConfigTest, AConfigWithoutModelFilesNamesTheFieldsToGive) {
+  // No robot is the default: a config names its MJCF files.
+  const std::string none = TempFile("no_model.yaml", "run: {duration_s: 1}\n");
+  ExpectError(none, {}, {none, "model.planner", "is required", "model.file"});
+  const std::string half =
+      TempFile("half_model.yaml", "model: {planner: ../models/go1/flat_planner.xml}\n");
+  ExpectError(half, {}, {half, "model.plant", "is required"});
+  EXPECT_NO_THROW(LoadRunConfig(
+      none, {"model.file=" + std::string(WBMPPI_SOURCE_DIR) + "/models/go1/flat.xml"}));
+  for (const auto& p : {none, half}) std::remove(p.c_str());
+}
+
 TEST(ConfigTest, MissingOrMalformedModelsAreReported) {
   RunConfig c = LoadRunConfig(kWalk, {"model.plant=/nonexistent/plant.xml"});
   try {

@@ -12,10 +12,10 @@
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/identify/model_identifier.h"
+#include "wbmppi/loop/epoch_planner.h"
 #include "wbmppi/loop/identified_planner_model.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
-#include "wbmppi/loop/state_predictor.h"
 #include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/plant/state_map.h"
@@ -93,7 +93,7 @@ struct ControllerNode::Impl final : ControllerEvents {
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
         layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
-    layout.RequireFloating("bridge", "the robot state on the wire (a trunk pose and an IMU)");
+    layout.RequireFloating("bridge", "the robot state on the wire (a root pose and an IMU)");
     const mjModel* m = stack.model.get();
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
@@ -201,19 +201,10 @@ struct ControllerNode::Impl final : ControllerEvents {
   // last (at once in a new running epoch, from its q_init), as PlannerThread would plan it.
   void PlanInline(const StateSample& x) {
     if (x.epoch == 0) return;
-    if (x.epoch != inline_epoch) {
-      if (!x.q_init.empty()) stack.planner->ResetPlan(x.q_init.data(), x.time);
-      inline_epoch = x.epoch;
-      next_plan_s = x.time;
-    }
+    if (x.epoch != inline_planner->epoch()) next_plan_s = x.time;  // a new epoch plans at once
     if (x.time < next_plan_s - 1e-9) return;
     while (next_plan_s <= x.time + 1e-9) next_plan_s += 1.0 / config.planner.rate_hz;
-    const auto a = Clock::now();
-    PlanStepAhead(predictor.get(), config.planner.compensation.given_ahead_s(), *stack.task,
-                  *stack.planner, x.qpos.data(), x.qvel.data(), x.time, inline_plan.get());
-    inline_plan->epoch = inline_epoch;
-    inline_plan->state_time = x.time;
-    inline_plan->planning_ms = std::chrono::duration<double, std::milli>(Clock::now() - a).count();
+    inline_planner->Plan(x, 0.0, inline_plan.get());
     ++inline_iterations;
     inline_planning_s += inline_plan->planning_ms * 1e-3;
   }
@@ -420,10 +411,9 @@ struct ControllerNode::Impl final : ControllerEvents {
     if (bc.lock_step) {  // the planner runs inline on this thread (PlanInline)
       inline_state = init;
       inline_plan = std::make_unique<PlanSample>(stack.planner->plan(), PathValues(*stack.planner));
-      const CompensationConfig& comp = config.planner.compensation;
-      if (comp.enabled)
-        predictor =
-            std::make_unique<StatePredictor>(stack.model.get(), comp.step_s(config.planner.dt));
+      inline_planner = std::make_unique<EpochPlanner>(*stack.planner, *stack.task);
+      inline_planner->set_compensation(config.planner.compensation, stack.model.get(),
+                                       config.planner.dt);
     }
     wall0 = Clock::now();
     if (!bc.lock_step) planner->Start();
@@ -519,8 +509,8 @@ struct ControllerNode::Impl final : ControllerEvents {
   // bridge.lock_step: the planner inline.
   StateSample inline_state;
   std::unique_ptr<PlanSample> inline_plan;
-  std::unique_ptr<StatePredictor> predictor;
-  long inline_epoch = 0, inline_iterations = 0;
+  std::unique_ptr<EpochPlanner> inline_planner;
+  long inline_iterations = 0;
   // identify.enabled
   ModelPtr identify_model;
   std::unique_ptr<ModelIdentifier> identifier;  // the running epoch's

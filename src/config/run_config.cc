@@ -105,6 +105,15 @@ RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>&
   reader.Finish();
 
   const fs::path base = fs::path(path).parent_path();
+  if (config.model.file.empty())
+    for (const auto& [key, value] :
+         {std::pair<const char*, const std::string*>{"planner", &config.model.planner},
+          {"plant", &config.model.plant}})
+      if (value->empty())
+        throw ConfigError(source + ": field 'model." + key +
+                          "' is required: give model.file (one MJCF for planner and plant), or "
+                          "model.planner and model.plant (MJCF paths, relative to the config's "
+                          "folder)");
   if (!config.model.file.empty()) {  // one MJCF for both
     config.model.file = Resolve(config.model.file, base);
     config.model.planner = config.model.plant = config.model.file;

@@ -13,8 +13,7 @@ constexpr std::size_t kRecordCapacity = 1 << 16;  // iterations recorded without
 
 PlannerThread::PlannerThread(Planner& planner, TaskProgram& task, double rate_hz,
                              const StateSample& initial, std::function<double()> plant_clock)
-    : planner_(&planner),
-      task_(task),
+    : epochs_(planner, task),
       period_s_(1.0 / rate_hz),
       plant_clock_(std::move(plant_clock)),
       states_(initial),
@@ -26,11 +25,6 @@ PlannerThread::PlannerThread(Planner& planner, TaskProgram& task, double rate_hz
 PlannerThread::~PlannerThread() {
   done_.store(true, std::memory_order_release);
   if (thread_.joinable()) thread_.join();
-}
-
-void PlannerThread::set_compensation(const CompensationConfig& c, const mjModel* model, double dt) {
-  compensation_ = c;
-  predictor_ = c.enabled ? std::make_unique<StatePredictor>(model, c.step_s(dt)) : nullptr;
 }
 
 void PlannerThread::Start() {
@@ -58,7 +52,6 @@ void PlannerThread::Stop() {
 
 void PlannerThread::Loop() {
   Pacer pacer(period_s_);
-  long planned_epoch = 0;
   double running_s = 0;
   while (!done_.load(std::memory_order_acquire)) {
     if (hook_) hook_();
@@ -70,31 +63,16 @@ void PlannerThread::Loop() {
       continue;
     }
     const Clock::time_point a = Clock::now();
-    if (x.epoch != planned_epoch) {
-      if (!x.q_init.empty()) planner_->ResetPlan(x.q_init.data(), x.time);
-      planned_epoch = x.epoch;
-    }
     PlanSample& out = plans_.back();
-    double ahead = 0;  // plan from where the robot will be when this plan acts
-    if (predictor_) {
-      const CompensationConfig& c = compensation_;
-      ahead = c.given_ahead_s();
-      if (c.measure_latency && latency_mean_s_ > 0) ahead += latency_mean_s_;
-      ahead_s_.store(ahead, std::memory_order_relaxed);
-    }
-    PlanStepAhead(predictor_.get(), ahead, task_, *planner_, x.qpos.data(), x.qvel.data(), x.time,
-                  &out);
-    const Clock::time_point b = Clock::now();
-    out.epoch = planned_epoch;
-    out.state_time = x.time;
-    out.planning_ms = std::chrono::duration<double, std::milli>(b - a).count();
+    epochs_.Plan(x, latency_mean_s_, &out);
+    ahead_s_.store(epochs_.ahead_s(), std::memory_order_relaxed);
     plans_.Publish();
     iterations_.fetch_add(1, std::memory_order_relaxed);
     if (iteration_ms_.size() < iteration_ms_.capacity()) iteration_ms_.push_back(out.planning_ms);
     if (plant_clock_) {
       const double latency = plant_clock_() - x.time;
       if (latency_ms_.size() < latency_ms_.capacity()) latency_ms_.push_back(latency * 1e3);
-      const double s = compensation_.latency_smoothing;
+      const double s = epochs_.compensation().latency_smoothing;
       latency_mean_s_ = latency_mean_s_ < 0 ? latency : s * latency_mean_s_ + (1 - s) * latency;
     }
     if (pacer.Wait()) overruns_.fetch_add(1, std::memory_order_relaxed);

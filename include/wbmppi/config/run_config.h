@@ -10,6 +10,7 @@
 #include "wbmppi/estimation/state_estimator.h"
 #include "wbmppi/eval/run_settings.h"
 #include "wbmppi/identify/identify_config.h"
+#include "wbmppi/planner/compensation_config.h"
 #include "wbmppi/planner/mppi_config.h"
 #include "wbmppi/plant/plant_config.h"
 #include "wbmppi/render/video_config.h"
@@ -18,12 +19,24 @@
 
 namespace wbmppi {
 
+/// The `planner` section: the planner's own settings (MppiConfig: all that MakePlanner reads) and
+/// the loops' delay compensation, which the planner never reads.
+struct PlannerSection : MppiConfig {
+  CompensationConfig compensation;  ///< planner.compensation
+};
+
+template <class V>
+void Visit(V& v, PlannerSection& c) {
+  Visit(v, static_cast<MppiConfig&>(c));
+  v.Struct("compensation", c.compensation);
+}
+
 struct RunConfig {
   ModelConfig model;
   RobotConfig robot;  ///< which bodies and geoms of the model are the robot's root and feet
   PlantConfig plant;  ///< plant physics engine: mujoco or ode (sim-to-sim transfer)
   SceneConfig scene;
-  MppiConfig planner;
+  PlannerSection planner;
   WalkTaskConfig task;
   EstimatorConfig estimator;
   IdentifyConfig identify;  ///< online model identification beside the estimator

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "wbmppi/loop/control_step.h"
-#include "wbmppi/loop/state_predictor.h"
+#include "wbmppi/loop/epoch_planner.h"
 #include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/planner/planner.h"
 #include "wbmppi/task/task_program.h"
@@ -44,11 +44,13 @@ class PlannerThread {
   /// predicted ahead over the given latency and actuation delay, plus the running mean of the
   /// measured latency if measure_latency and a plant clock is set. `model` is the planner model
   /// (copied), `dt` the planner's step. Set before Start().
-  void set_compensation(const CompensationConfig& c, const mjModel* model, double dt);
+  void set_compensation(const CompensationConfig& c, const mjModel* model, double dt) {
+    epochs_.set_compensation(c, model, dt);
+  }
   /// The latency the last iteration predicted over [s] (0 without compensation).
   double predicted_ahead_s() const { return ahead_s_.load(std::memory_order_relaxed); }
   /// Replaces the planner (from the hook only: e.g. a rebuilt planner with another horizon).
-  void set_planner(Planner& planner) { planner_ = &planner; }
+  void set_planner(Planner& planner) { epochs_.set_planner(planner); }
 
   void Start();
   /// Stops and joins the thread; rethrows an exception raised on it.
@@ -71,8 +73,7 @@ class PlannerThread {
  private:
   void Loop();
 
-  Planner* planner_;
-  TaskProgram& task_;
+  EpochPlanner epochs_;  // the planner, the task program and the compensation
   double period_s_;
   std::function<double()> plant_clock_;
   std::function<void()> hook_;
@@ -85,8 +86,6 @@ class PlannerThread {
   std::atomic<long> iterations_{0}, overruns_{0};
   std::atomic<double> rate_hz_{0};
   std::vector<double> iteration_ms_, latency_ms_;
-  CompensationConfig compensation_;
-  std::unique_ptr<StatePredictor> predictor_;
   double latency_mean_s_ = -1;  // running mean of the measured latency (-1: none yet)
   std::atomic<double> ahead_s_{0};
 };

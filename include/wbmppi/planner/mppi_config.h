@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Sampling planner parameters (docs/PLANNERS.md): the shared ones (samples, horizon, knots, noise,
-/// rate, seed) and each algorithm's own. Defaults are the paper's MPPI hardware values.
+/// rate, seed) and each algorithm's own. Defaults are the paper's MPPI hardware values, apart from
+/// the noise, which depends on the robot (each robot's config gives its own). The loops' delay
+/// compensation, in the same `planner` section of a config, is compensation_config.h's.
 
 #include <cstdint>
 #include <vector>
@@ -131,42 +133,9 @@ void Visit(V& v, RobustConfig& c) {
     v.Fail("floor_friction", "both ends negative (unchanged) or both in [0, 5]");
 }
 
-/// Delay compensation (planner.compensation, used by the loops, not the planner): each iteration
-/// plans from the state predicted `latency` ahead by rolling the planner model forward under the
-/// plan being executed, latency = latency_s + actuation_delay_s (+ the measured state-to-plan
-/// latency in real time, when measure_latency); and the plant side sends every command
-/// actuation_delay_s early (the plan evaluated that much ahead), so that the control planned for
-/// time s reaches the motors at s.
-struct CompensationConfig {
-  bool enabled = false;
-  bool measure_latency = true;     ///< add the running mean of the measured planning latency
-  double latency_s = 0;            ///< a given latency [s], 0 .. 0.5
-  double actuation_delay_s = 0;    ///< the actuators' known delay [s], 0 .. 0.5
-  double latency_smoothing = 0.9;  ///< measured latency: new = s old + (1 - s) sample, [0, 1)
-  double max_step_s = 0;           ///< the prediction's longest step [s]; 0: the planner's dt
-
-  /// The latency predicted over without measurement [s] (0 when off).
-  double given_ahead_s() const { return enabled ? latency_s + actuation_delay_s : 0.0; }
-  /// How early commands are sent [s] (0 when off).
-  double command_lead_s() const { return enabled ? actuation_delay_s : 0.0; }
-  /// The prediction's step for a planner step of `dt` [s].
-  double step_s(double dt) const { return max_step_s > 0 ? max_step_s : dt; }
-};
-
-template <class V>
-void Visit(V& v, CompensationConfig& c) {
-  v.Bool("enabled", c.enabled);
-  v.Bool("measure_latency", c.measure_latency);
-  v.Double("latency_s", c.latency_s, 0.0, 0.5);
-  v.Double("actuation_delay_s", c.actuation_delay_s, 0.0, 0.5);
-  v.Double("latency_smoothing", c.latency_smoothing, 0.0, 0.999);
-  v.Double("max_step_s", c.max_step_s, 0.0, 0.1);
-}
-
 struct MppiConfig {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kMppi;
   RobustConfig robust;
-  CompensationConfig compensation;
   CemConfig cem;
   AnnealedConfig annealed;
   int samples = 30;  ///< N, rollouts per iteration (sample 0 is the noise-free nominal)
@@ -174,9 +143,10 @@ struct MppiConfig {
   double dt = 0.01;  ///< planning model timestep [s]; overrides the model's own
   int knots = 4;     ///< K, spline knots (ignored for direct; see KnotTimes for their placement)
   Interpolation interpolation = Interpolation::kCubic;
-  /// Noise std per actuator [rad]: either 3 values (hip, thigh, calf; repeated per leg), or one per
-  /// actuator.
-  std::vector<double> sigma = {0.06, 0.2, 0.2};
+  /// Noise std per actuator [control units: rad for position servos, N m for motors]: one per
+  /// actuator, or a pattern that repeats in actuator order (the Go1's configs: hip, thigh, calf
+  /// 0.06, 0.2, 0.2 repeated per leg). The default, one value for every actuator, is no robot's.
+  std::vector<double> sigma = {0.1};
   double lambda = 0.1;  ///< temperature of mppi and annealed_mppi (unit of cost for kExponential;
                         ///< a fraction of the range for kNormalized)
   Weighting weighting = Weighting::kNormalized;
@@ -212,7 +182,6 @@ void Visit(V& v, MppiConfig& c) {
   v.Struct("cem", c.cem);
   v.Struct("annealed", c.annealed);
   v.Struct("robust", c.robust);
-  v.Struct("compensation", c.compensation);
   v.Int("samples", c.samples, 1, 100000);
   v.Int("horizon", c.horizon, 2, 10000);
   v.Double("dt", c.dt, 1e-4, 0.1);

@@ -16,13 +16,15 @@
 
 namespace wbmppi {
 
-/// Planner and plant MJCF files. Relative paths are resolved against the config file's folder.
+/// Planner and plant MJCF files: `file`, or both `planner` and `plant` (a config must give one or
+/// the other; there is no default robot). Relative paths are resolved against the config file's
+/// folder.
 struct ModelConfig {
   /// One MJCF for both models (their physics then set by planner_solver and plant_solver); when
   /// given it replaces `planner` and `plant`.
   std::string file;
-  std::string planner = "../models/go1/flat_planner.xml";
-  std::string plant = "../models/go1/flat_plant.xml";
+  std::string planner;  ///< the planner's MJCF (configs/walk.yaml: models/go1/flat_planner.xml)
+  std::string plant;    ///< the plant's MJCF
   std::string keyframe = "home";  ///< initial state of the plant and initial plan controls
   SolverConfig planner_solver;    ///< overrides for the planner model only
   SolverConfig plant_solver;      ///< overrides for the plant model only
