@@ -104,7 +104,7 @@ TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
   });
   EXPECT_NE(trot.find("task.goals[0].gait"), std::string::npos) << trot;
   EXPECT_NE(trot.find("cannot"), std::string::npos) << trot;
-  EXPECT_NE(trot.find("no actuated hinge about the trunk's y axis on its knee body 'head'"),
+  EXPECT_NE(trot.find("no actuated hinge about the root's y axis on its knee body 'head'"),
             std::string::npos)
       << trot;
   const std::string foot = ErrorOf([&] {

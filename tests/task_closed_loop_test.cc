@@ -85,7 +85,7 @@ TEST(TaskClosedLoopTest, HumanoidStandsThroughALateralShove) {
   // the config's 0.9 m, and a step that does not recover leaves it well past 0.3 m from its spot.
   const RunSummary s = RunFor("humanoid_stand_pd.yaml", {"run.duration_s=2"});
   EXPECT_FALSE(s.fell);
-  EXPECT_GT(s.min_trunk_height_m, 1.2);
+  EXPECT_GT(s.min_root_height_m, 1.2);
   EXPECT_LT(s.final_position_error_m, 0.3);
 }
 

@@ -19,7 +19,7 @@ void ExpectWalksOneMetre(const std::vector<std::string>& sets) {
   ASSERT_TRUE(s.time_to_goal_s.has_value());
   EXPECT_LE(*s.time_to_goal_s, 4.0);
   EXPECT_LE(s.final_position_error_m, 0.1);
-  EXPECT_GT(s.min_trunk_height_m, 0.15);
+  EXPECT_GT(s.min_root_height_m, 0.15);
   EXPECT_TRUE(s.success);
   EXPECT_EQ(s.phases_reached, 3);  // standing phase at the goal
   ASSERT_TRUE(s.closed_loop_cost.has_value());

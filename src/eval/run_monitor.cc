@@ -21,7 +21,7 @@ RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& target
       start_time_(plant.time()) {
   summary_.phases_total = targets.phases;
   summary_.waypoints_total = summary_.phases_total;
-  summary_.min_trunk_height_m = plant.root_height();
+  summary_.min_root_height_m = plant.root_height();
   summary_.max_height_m = plant.root_height();
   summary_.seed = seed;
   if (settings_.require_height > 0) summary_.reached_top = false;
@@ -37,7 +37,7 @@ bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases
   s.sim_time_s = plant.time() - start_time_;
   const double* p = plant.root_position();
   s.final_position_error_m = std::hypot(p[0] - goal_[0], p[1] - goal_[1]);
-  s.min_trunk_height_m = std::min(s.min_trunk_height_m, plant.root_height());
+  s.min_root_height_m = std::min(s.min_root_height_m, plant.root_height());
   s.max_height_m = std::max(s.max_height_m, plant.root_height());
   if (s.reached_top && plant.root_height() >= settings_.require_height) s.reached_top = true;
   if (settings_.success == SuccessMode::kBox) {

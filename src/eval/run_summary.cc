@@ -13,7 +13,7 @@ std::string ToJson(const RunSummary& s) {
   j["sim_time_s"] = s.sim_time_s;
   j["time_to_goal_s"] = s.time_to_goal_s ? nlohmann::ordered_json(*s.time_to_goal_s) : nullptr;
   j["final_position_error_m"] = s.final_position_error_m;
-  j["min_trunk_height_m"] = s.min_trunk_height_m;
+  j["min_trunk_height_m"] = s.min_root_height_m;
   j["planning_ms_mean"] = s.planning_ms_mean;
   j["planning_ms_p99"] = s.planning_ms_p99;
   j["iterations"] = s.iterations;
@@ -87,8 +87,8 @@ std::string ToText(const RunSummary& s) {
   if (s.plant_warnings > 0)
     text += "  plant: " + std::to_string(s.plant_warnings) +
             " MuJoCo warning(s), the first: " + s.plant_warning + "\n";
-  std::snprintf(buf, sizeof(buf), "  waypoints %d/%d   max trunk height %.3f m",
-                s.waypoints_reached, s.waypoints_total, s.max_height_m);
+  std::snprintf(buf, sizeof(buf), "  waypoints %d/%d   max root height %.3f m", s.waypoints_reached,
+                s.waypoints_total, s.max_height_m);
   text += buf;
   if (s.reached_top) text += *s.reached_top ? "   top reached" : "   top NOT reached";
   if (s.box_min_error_m) {

@@ -21,8 +21,8 @@ FrameMaker::FrameMaker(const RunConfig& config, const std::string& mp4, const st
   ApplySolver(model_.get(), config.model.plant_solver);
   ApplyMotorPd(model_.get(), config.robot.motor_pd);
   data_ = DataPtr(mj_makeData(model_.get()));
-  const int trunk = RobotDescription::FromModel(model_.get(), config.robot, "video").root_body;
-  renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), config.video, trunk);
+  const int root = RobotDescription::FromModel(model_.get(), config.robot, "video").root_body;
+  renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), config.video, root);
   writer_ = std::make_unique<VideoWriter>(mp4, config.video.width, config.video.height,
                                           config.video.fps, config.video.crf);
   if (!hashes.empty()) {

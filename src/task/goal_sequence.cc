@@ -45,13 +45,13 @@ std::array<double, 3> GoalSequence::Goal(const double* box) const {
   return {p.position[0], p.position[1], p.position[2]};
 }
 
-double GoalSequence::DoneDistance(const double* trunk, const double* box) const {
+double GoalSequence::DoneDistance(const double* root, const double* box) const {
   if (current().done_when == DoneWhen::kBox) {
     if (!box) return std::numeric_limits<double>::infinity();
     return std::hypot(box[0] - box_target_[0], box[1] - box_target_[1]);
   }
   const auto g = Goal(box);
-  return std::hypot(trunk[0] - g[0], trunk[1] - g[1]);
+  return std::hypot(root[0] - g[0], root[1] - g[1]);
 }
 
 void GoalSequence::Jump(int index) {
@@ -79,36 +79,36 @@ void GoalSequence::Navigate(double x, double y) {
     if (phases_[i].target == GoalTarget::kFixed) SetPosition(i, x, y);
 }
 
-bool GoalSequence::LostTheBox(const double* trunk, const double* box) const {
+bool GoalSequence::LostTheBox(const double* root, const double* box) const {
   const double d = current().realign_distance;
   if (d <= 0 || !box || reached_time_ >= 0) return false;
   const double dx = box_target_[0] - box[0], dy = box_target_[1] - box[1];
   const double n = std::hypot(dx, dy);
   if (n < 1e-9) return false;
   const double ux = dx / n, uy = dy / n;
-  const double rx = trunk[0] - box[0], ry = trunk[1] - box[1];
+  const double rx = root[0] - box[0], ry = root[1] - box[1];
   // along: ahead of the box (> 0) or behind it; left: to the left of the push line.
   const double along = rx * ux + ry * uy, left = ry * ux - rx * uy;
   return along > -d || std::abs(left - current().box_lateral) > d;
 }
 
-void GoalSequence::Update(const double* trunk, const double* box, double t) {
+void GoalSequence::Update(const double* root, const double* box, double t) {
   if (!started_) {
-    hold_ = {trunk[0], trunk[1]};
+    hold_ = {root[0], root[1]};
     started_ = true;
   }
-  if (LostTheBox(trunk, box)) {
+  if (LostTheBox(root, box)) {
     --index_;
     reached_time_ = within_since_ = -1;
-    hold_ = {trunk[0], trunk[1]};
+    hold_ = {root[0], root[1]};
   }
   for (;;) {
     if (reached_time_ < 0) {
-      if (DoneDistance(trunk, box) >= current().threshold) {
+      if (DoneDistance(root, box) >= current().threshold) {
         within_since_ = -1;
       } else if (within_since_ < 0) {
         within_since_ = t;
-        settle_ = {trunk[0], trunk[1]};
+        settle_ = {root[0], root[1]};
       }
       if (within_since_ >= 0 && t - within_since_ >= current().settle_s) reached_time_ = t;
     }
@@ -117,7 +117,7 @@ void GoalSequence::Update(const double* trunk, const double* box, double t) {
     ++index_;
     reached_time_ = -1;
     within_since_ = -1;
-    hold_ = {trunk[0], trunk[1]};
+    hold_ = {root[0], root[1]};
   }
 }
 

@@ -54,10 +54,9 @@ std::string ChainLeg(const GaitConfig& g, const mjModel* m, const RobotDescripti
   const int knee = PitchActuator(m, robot, leg, axis, knee_body);
   const int thigh = PitchActuator(m, robot, leg, axis, thigh_body);
   if (knee < 0)
-    return "no actuated hinge about the trunk's y axis on its knee body '" + name(knee_body) + "'";
+    return "no actuated hinge about the root's y axis on its knee body '" + name(knee_body) + "'";
   if (thigh < 0)
-    return "no actuated hinge about the trunk's y axis on its thigh body '" + name(thigh_body) +
-           "'";
+    return "no actuated hinge about the root's y axis on its thigh body '" + name(thigh_body) + "'";
   l->actuator = {-1, thigh, knee};
   const int jt = robot.joint[thigh], jk = robot.joint[knee];
   l->axis_sign = {axis[3 * jt + 1] > 0 ? 1.0 : -1.0, axis[3 * jk + 1] > 0 ? 1.0 : -1.0};
@@ -129,7 +128,7 @@ std::string TrotLegs(const GaitConfig& g, const mjModel* m, const RobotDescripti
       const double y = axis[3 * joint + 1];
       if (m->jnt_type[joint] != mjJNT_HINGE || std::abs(y) < 0.99)
         return who + ": joint '" + JointName(m, joint) +
-               "' is not a hinge about the trunk's y axis (a trot leg's thigh and knee are)";
+               "' is not a hinge about the root's y axis (a trot leg's thigh and knee are)";
       l.axis_sign[j - 1] = y > 0 ? 1.0 : -1.0;
     }
     if (g.thigh_length == 0 || g.calf_length == 0) {
@@ -216,17 +215,17 @@ LegTerms::LegTerms(const mjModel* m, const RobotDescription& robot, const GaitCo
 }
 
 JointTargets LegTerms::Reference(bool trot, double t, double v, const double* depth_offsets,
-                                 double trunk_pitch) const {
-  return trot ? gait_.Targets(t, v, depth_offsets, trunk_pitch) : gait_.Stand();
+                                 double root_pitch) const {
+  return trot ? gait_.Targets(t, v, depth_offsets, root_pitch) : gait_.Stand();
 }
 
 void LegTerms::Prepare(bool trot, double t0, int horizon, double dt, double speed,
-                       const double* depth_offsets, double trunk_pitch) {
+                       const double* depth_offsets, double root_pitch) {
   const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
   const bool swing = trot && gait_.legs() == feet_;
   for (int k = 0; k <= steps; ++k) {
     const double t = t0 + k * dt;
-    uref_[k] = Reference(trot, t, speed, depth_offsets, trunk_pitch);
+    uref_[k] = Reference(trot, t, speed, depth_offsets, root_pitch);
     for (int f = 0; f < feet_; ++f)
       lift_[k][f] = swing && !gait_.InStance(f, t) ? gait_.SwingLift(f, t) : std::nan("");
   }

@@ -64,7 +64,7 @@ struct RunSummary {
   double sim_time_s = 0;
   std::optional<double> time_to_goal_s;  ///< first time the final goal was within success_radius
   double final_position_error_m = 0;     ///< horizontal distance to the final goal at the end
-  double min_trunk_height_m = 0;
+  double min_root_height_m = 0;  ///< lowest root height [m] (summary.json: min_trunk_height_m)
   double planning_ms_mean = 0;
   double planning_ms_p99 = 0;
   long iterations = 0;

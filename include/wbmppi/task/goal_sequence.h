@@ -120,7 +120,7 @@ class GoalSequence {
 
   /// Advances phases given the observed root position (x, y, z) and box position (x, y, z; nullptr
   /// if the scene has no box) at time t [s].
-  void Update(const double* trunk, const double* box, double t);
+  void Update(const double* root, const double* box, double t);
 
   /// The current phase's goal position for the given observation.
   std::array<double, 3> Goal(const double* box) const;
@@ -151,8 +151,8 @@ class GoalSequence {
   }
 
  private:
-  double DoneDistance(const double* trunk, const double* box) const;
-  bool LostTheBox(const double* trunk, const double* box) const;  // realign_distance
+  double DoneDistance(const double* root, const double* box) const;
+  bool LostTheBox(const double* root, const double* box) const;  // realign_distance
 
   std::vector<GoalPhase> phases_;
   std::array<double, 2> box_target_;

@@ -39,11 +39,11 @@ class LegTerms {
   /// Joint-target reference at time t [s]: the trot at forward speed v [m/s] with per-leg stance
   /// depth offsets [m] and the root's measured pitch [rad], or the standing pose.
   JointTargets Reference(bool trot, double t, double v, const double* depth_offsets,
-                         double trunk_pitch) const;
+                         double root_pitch) const;
 
   /// Fills the reference of steps 0..horizon (step k at t0 + k dt).
   void Prepare(bool trot, double t0, int horizon, double dt, double speed,
-               const double* depth_offsets, double trunk_pitch);
+               const double* depth_offsets, double root_pitch);
 
   /// Writes residual `kind` of state d at rollout step `step` into r; returns its size.
   int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
