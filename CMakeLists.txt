@@ -109,7 +109,7 @@ wbmppi_module(loop
   SOURCES src/loop/control_step.cc src/loop/planner_thread.cc src/loop/planning_stack.cc
           src/loop/estimation_loop.cc src/loop/closed_loop.cc src/loop/closed_loop_cost.cc
           src/loop/live_session.cc src/loop/state_predictor.cc
-          src/loop/identified_planner_model.cc src/loop/epoch_planner.cc
+          src/loop/identified_planner_model.cc src/loop/epoch_planner.cc src/loop/plant_loop.cc
   DEPS wbmppi_eval wbmppi_plant wbmppi_estimation wbmppi_identify wbmppi_task wbmppi_planner
        wbmppi_run_config)
 wbmppi_module(sweep SOURCES src/sweep/sweep_spec.cc DEPS wbmppi_run_config)

@@ -34,6 +34,7 @@ wbmppi_add_test(config_test LABELS unit SOURCES config_test.cc)
 # Real time (wall-clock loops, progress toward a goal): run alone, like the other real-time tests.
 wbmppi_add_test(realtime_runner_test LABELS unit SOURCES realtime_runner_test.cc
                 PROPS RUN_SERIAL TRUE)
+wbmppi_add_test(plant_loop_test LABELS unit SOURCES plant_loop_test.cc)
 wbmppi_add_test(scene_test LABELS unit SOURCES scene_test.cc)
 wbmppi_add_test(state_estimator_test LABELS unit SOURCES state_estimator_test.cc alloc_counter.cc)
 wbmppi_add_test(model_identifier_test LABELS unit SOURCES model_identifier_test.cc alloc_counter.cc)

@@ -12,6 +12,7 @@
 #include "wbmppi/estimation/sensors.h"
 #include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/plant_loop.h"
 #include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/planner/noise.h"
 #include "wbmppi/plant/simulated_plant.h"
@@ -216,7 +217,6 @@ struct SimRobotNode::Impl final : RobotEvents {
     RunMonitor monitor(config.run, scoring, config.planner.seed, plant);
     RunSummary& s = monitor.summary();
     const mjData* d = plant.data();
-    const double dt = plant.timestep();
     clock.Start();
     watch.Start();
 
@@ -245,15 +245,9 @@ struct SimRobotNode::Impl final : RobotEvents {
     watchdog.Feed(0.0);
     bool lock = config.bridge.lock_step;
     long k0 = 0;  // the wall clock's step 0 (restarted when lock step gives up)
-    const double period = 1.0 / config.planner.rate_hz;
-    const double t0 = d->time;
-    double next_log = t0;
-    const long steps = static_cast<long>(rs.duration_s / dt + 0.5);
-    for (long k = 0; k < steps; ++k) {
-      if (stop && stop->load()) {
-        s.interrupted = true;
-        break;
-      }
+    PdCommand c;  // what the next step applies
+    PlantLoopParts parts;
+    parts.before_step = [&](long k) {
       if (lock && !WaitForReply(stop)) {
         lock = false;  // the controller stopped answering: the wall clock and the watchdog decide
         report->lock_step_given_up_s = d->time;
@@ -274,7 +268,7 @@ struct SimRobotNode::Impl final : RobotEvents {
         report->check_before_trip_wall_s = last_check_wall;
       }
       last_check_wall = wall;
-      PdCommand c = tripped ? DampingCommand(config.bridge.safety.damping_kd) : command;
+      c = tripped ? DampingCommand(config.bridge.safety.damping_kd) : command;
       clamp.Apply(&c);
       double q[kMaxJoints], qd[kMaxJoints];
       for (int j = 0; j < layout.joints(); ++j) {
@@ -282,33 +276,33 @@ struct SimRobotNode::Impl final : RobotEvents {
         qd[j] = d->qvel[layout.joint_dof[j]];
       }
       torque.Apply(&c, q, qd);
+      return true;
+    };
+    // The phase and the final goal as the controller's status reports them.
+    parts.status = [&] { return CommandStatus{phase, completed, 0.0, &final_goal}; };
+    parts.tick = [](long) { return true; };  // the controller plans, in its own process
+    parts.row = [&] {
+      LogRow row;
+      row.time = d->time;
+      row.phase = phase;
+      row.goal = goals[std::min<size_t>(phase, goals.size() - 1)].position.data();
+      row.qpos = d->qpos;
+      row.qvel = d->qvel;
+      row.ctrl = c.q_des.data();
+      return row;
+    };
+    parts.step = [&] {
       if (c.IsDamping()) ++report->damping_steps;
       if (tripped && *std::max_element(c.kp.begin(), c.kp.end()) > 0) ++report->steps_kp_after_trip;
-      if (d->time >= next_log - 1e-9) {
-        next_log += period;
-        if (log) {
-          const std::vector<double>& goal =
-              goals[std::min<size_t>(phase, goals.size() - 1)].position;
-          LogRow row;
-          row.time = d->time;
-          row.phase = phase;
-          row.goal = goal.data();
-          row.qpos = d->qpos;
-          row.qvel = d->qvel;
-          row.ctrl = c.q_des.data();
-          log->Write(row);
-        }
-        monitor.set_final_goal(final_goal);
-        const bool fell = monitor.Update(plant, phase, completed);
-        if (progress)
-          progress(Progress{d->time, phase, static_cast<int>(config.task.goals.size()),
-                            s.final_position_error_m, 0.0});
-        if ((fell && rs.stop_on_fall) || monitor.Done()) break;
-      }
       plant.StepPd(c);
       ++report->steps;
       PublishState();
-    }
+    };
+    PlantLoopSettings loop;
+    loop.period_s = 1.0 / config.planner.rate_hz;
+    loop.duration_s = rs.duration_s;
+    loop.stop_on_fall = rs.stop_on_fall;
+    RunPlantLoop(plant, monitor, loop, parts, log, progress, stop);
     return monitor.Finish();
   }
 

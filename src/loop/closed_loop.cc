@@ -164,67 +164,56 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
     thread->Start();
   }
   const double t_end = t_start + duration;
-  long tick = 0;
   bool fresh = false;  // wall clock: a new plan has arrived since the last control step
-  auto stopped = [&] {
-    if (!stop || !stop->load()) return false;
-    s.interrupted = true;
+  PlantLoopParts parts;
+  parts.before_step = [&](long pass) {
+    if (!thread) return true;  // lock step: no clock, the planner plans at the ticks
+    if (thread->failed()) return false;
+    clock_.WaitForStep(pass);
+    if (thread->plans().Fetch()) fresh = true;
+    current = &thread->plans().front();
     return true;
   };
-  for (long pass = 0;; ++pass) {
-    if (thread) {  // a wall-clock loop stops at once (a paused viewer has no ticks)
-      if (stopped() || thread->failed()) break;
-      clock_.WaitForStep(pass);
-      if (thread->plans().Fetch()) fresh = true;
-      current = &thread->plans().front();
+  parts.status = [&] {
+    return CommandStatus{current->phase, current->completed, current->planning_ms, nullptr};
+  };
+  parts.tick = [&](long tick) {
+    if (thread && tick > 0) {
+      ++control_steps_;
+      if (!fresh) ++stale_steps_;  // no new plan since the last step: it runs on that one's
+      fresh = false;
     }
-    if (d->time >= t_start + tick * period - 1e-9) {  // a control tick
-      if (tick > 0) {
-        const bool fell = monitor.Update(plant_, current->phase, current->completed);
-        if (bounded && ((fell && rs.stop_on_fall) || monitor.Done())) break;
-        if (progress)
-          progress(Progress{d->time, current->phase, s.phases_total, s.final_position_error_m,
-                            current->planning_ms});
-      }
-      if (t_start + tick * period >= t_end - 1e-9) break;
-      if (thread && tick > 0) {
-        ++control_steps_;
-        if (!fresh) ++stale_steps_;  // no new plan since the last step: it runs on that one's
-        fresh = false;
-      }
-      // Lock step stops at a tick: every logged row is followed by its period and its score.
-      if (!thread && stopped()) break;
-      if (!thread) {
-        const StateView x = planner_state();
-        const auto t0 = std::chrono::steady_clock::now();
-        PlanStepAhead(predictor.get(), ahead, *stack_.task, *stack_.planner, x.qpos, x.qvel,
-                      d->time, &inline_step);
-        inline_step.state_time = d->time;
-        inline_step.planning_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-        monitor.AddPlanningTime(inline_step.planning_ms);
-      }
-      if (cost) cost->AddIfDue(d, current->state_time);
-      if (log) {
-        if (estimation_) estimation_->RootState(est);
-        LogRow row = MakeLogRow(d, *current, u.data(), estimation_ ? est : nullptr);
-        row.applied = plant_.next_applied_ctrl();
-        if (identifier_) {
-          const IdentifyEstimate& e = identifier_->estimate();
-          int n = 0;
-          for (int p = 0; p < kIdentifiedParameters; ++p) {
-            if (!e.estimated[p]) continue;
-            id_log[n++] = e.mean[p];
-            id_log[n++] = e.std[p];
-          }
-          row.extra = id_log;
-        }
-        log->Write(row);
-      }
-      ++tick;
+    if (!thread) {
+      const StateView x = planner_state();
+      const auto t0 = std::chrono::steady_clock::now();
+      PlanStepAhead(predictor.get(), ahead, *stack_.task, *stack_.planner, x.qpos, x.qvel, d->time,
+                    &inline_step);
+      inline_step.state_time = d->time;
+      inline_step.planning_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      monitor.AddPlanningTime(inline_step.planning_ms);
     }
-    if (hooks.run_step && !hooks.run_step()) continue;
+    if (cost) cost->AddIfDue(d, current->state_time);
+    return true;
+  };
+  parts.row = [&] {
+    if (estimation_) estimation_->RootState(est);
+    LogRow row = MakeLogRow(d, *current, u.data(), estimation_ ? est : nullptr);
+    row.applied = plant_.next_applied_ctrl();
+    if (identifier_) {
+      const IdentifyEstimate& e = identifier_->estimate();
+      int n = 0;
+      for (int p = 0; p < kIdentifiedParameters; ++p) {
+        if (!e.estimated[p]) continue;
+        id_log[n++] = e.mean[p];
+        id_log[n++] = e.std[p];
+      }
+      row.extra = id_log;
+    }
+    return row;
+  };
+  parts.step = [&] {
+    if (hooks.run_step && !hooks.run_step()) return;
     plant_.Step(current->plan, lead);
     if (cost && d->time < t_end - 1e-9) cost->AddIfDue(d, current->state_time);
     if (estimation_) estimation_->AfterStep(plant_.model(), d);
@@ -258,7 +247,14 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
       thread->states().Publish();
     }
     if (hooks.after_step) hooks.after_step(d, *current);
-  }
+  };
+  PlantLoopSettings loop;
+  loop.period_s = period;
+  loop.duration_s = duration;
+  loop.bounded = bounded;
+  loop.stop_on_fall = rs.stop_on_fall;
+  loop.stop_at_ticks = !thread;  // lock step stops at a tick: every row has its period and score
+  RunPlantLoop(plant_, monitor, loop, parts, log, progress, stop);
 
   if (!thread) {
     RunSummary out = monitor.Finish();

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The closed loop, written once: the plant side of every loop that runs the simulated plant in
-/// this process (`wbmppi run`, `run --realtime`, `view`), composed from a clock (lock step or the
-/// wall clock) and where the planner runs (inline, or on its own PlannerThread). Observation
+/// The closed loop with the planner in this process (`wbmppi run`, `run --realtime`, `view`): the
+/// loop core (plant_loop.h) composed with a clock (lock step or the wall clock) and where the
+/// planner runs (inline, or on its own PlannerThread). Observation
 /// delay, delay compensation, the estimator, the closed-loop cost, pushes (in the plant), logging,
 /// monitoring and fall checks live here, so every front end has all of them.
 
@@ -23,21 +23,12 @@
 #include "wbmppi/loop/identified_planner_model.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/plant_loop.h"
 #include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/loop/wall_clock.h"
 #include "wbmppi/plant/simulated_plant.h"
 
 namespace wbmppi {
-
-/// What a progress callback sees after each control step.
-struct Progress {
-  double time = 0;         ///< plant time [s]
-  int phase = 0;           ///< active goal phase index
-  int phases = 0;          ///< number of phases
-  double distance = 0;     ///< horizontal distance to the final goal [m]
-  double planning_ms = 0;  ///< duration of the last planning iteration [ms]
-};
-using ProgressFn = std::function<void(const Progress&)>;
 
 /// How the plant's time relates to the planner's.
 enum class LoopClock {
