@@ -214,6 +214,30 @@ TEST_F(BridgeTest, TwentyPercentOfStateMessagesDroppedStillReachesTheGoal) {
   EXPECT_NEAR(dropped / (2.2 * sent), 0.2, 0.02);
 }
 
+// plant.perturb.state_delay_s on the simulated robot: each of its state messages carries what was
+// measured that long before (with that time's stamp). In lock step the controller then plans on
+// a state 20 ms old: the robot's path leaves the undelayed run's, and the walk still gets there.
+TEST_F(BridgeTest, AStateDelayOnTheRobotDelaysWhatTheControllerSees) {
+  const std::vector<std::string> lock = {"bridge.lock_step=true"};
+  auto log = [&] {
+    std::ifstream f(out_ / "robot" / "log.csv");
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const Result plain = RunPair("walk.yaml", lock, lock);
+  ASSERT_EQ(plain.robot_exit, 0);
+  const std::string plain_log = log();
+  std::vector<std::string> delayed = lock;
+  delayed.push_back("plant.perturb.state_delay_s=0.02");
+  const Result late = RunPair("walk.yaml", delayed, lock);
+  ASSERT_EQ(late.robot_exit, 0);
+  EXPECT_TRUE(late.summary["success"]) << late.summary.dump(2);
+  EXPECT_NE(log(), plain_log);
+  // The same state again gives the same run: the delay is a fixed number of plant steps.
+  const std::string late_log = log();
+  ASSERT_EQ(RunPair("walk.yaml", delayed, lock).robot_exit, 0);
+  EXPECT_EQ(log(), late_log);
+}
+
 TEST_F(BridgeTest, CorruptedMessagesAreRejectedCountedAndNeverApplied) {
   const Result r = RunPair("walk.yaml", {"bridge.lock_step=true", "bridge.robot.corrupt_every=10"},
                            {"bridge.lock_step=true", "bridge.controller.corrupt_every=50"});

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "wbmppi/bridge/transport.h"
 #include "wbmppi/config/config_error.h"
@@ -132,6 +133,7 @@ struct SimRobotNode::Impl final : RobotEvents {
     clean_tau.fill(0);
     for (int j = 0; j < layout.joints(); ++j) clean_tau[j] = plant.JointTorque(j);
     std::copy(d->qpos + layout.root_qpos + 3, d->qpos + layout.root_qpos + 7, clean_quat.begin());
+    if (!delayed.empty()) Delay();
     clean = sample;
     clean_id = report->steps;
     sent_stamp_us = ToMicros(sample.time);  // lock step: the reply must answer this state
@@ -174,6 +176,20 @@ struct SimRobotNode::Impl final : RobotEvents {
     if (!dropped()) transport->SendImu(sent, quat.data(), clean_id);
     if (!dropped()) transport->SendJoints(sent, clean_tau.data(), clean_id);
     ++report->states_sent;
+  }
+
+  // plant.perturb.state_delay_s: this step's measurement goes into the ring and the one measured
+  // that long ago (the first one, until there is one that old) is sent instead, with its stamp.
+  void Delay() {
+    const std::size_t n = delayed.size();  // the delay in plant steps, plus one
+    if (delayed_count == 0)
+      for (DelayedState& e : delayed) e = {sample, clean_tau, clean_quat};
+    delayed[delayed_count % n] = {sample, clean_tau, clean_quat};
+    ++delayed_count;
+    const DelayedState& old = delayed[delayed_count % n];  // pushed n - 1 steps ago
+    sample = old.sample;
+    clean_tau = old.tau;
+    clean_quat = old.quat;
   }
 
   // Lock step: the last state's messages once more, each dropped with the configured probability
@@ -335,6 +351,15 @@ struct SimRobotNode::Impl final : RobotEvents {
   std::vector<GoalPhase> goals = config.task.goals;
   std::array<double, 2> final_goal{};
   long corrupt_count = 0;
+  struct DelayedState {
+    SensorSample sample;
+    std::array<double, kMaxJoints> tau;
+    std::array<double, 4> quat;
+  };
+  // plant.perturb.state_delay_s: the last delay + 1 measurements (empty without a delay).
+  std::vector<DelayedState> delayed =
+      std::vector<DelayedState>(plant.state_delay_steps() > 0 ? plant.state_delay_steps() + 1 : 0);
+  long delayed_count = 0;
   bool mocap_corruption_pending = false;
   RobotReport* report = nullptr;
 };
