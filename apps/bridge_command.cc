@@ -94,8 +94,13 @@ int ControlCommand(const NodeOptions& o) {
   ControllerNode& node = *made;
   std::fprintf(stderr, "wbmppi control %s on %s -> %s\n", o.config.c_str(),
                Where(config.bridge).c_str(), out.c_str());
-  const ControllerReport r = node.Run(&g_stop, (out / "transitions.csv").string());
+  RunLog log((out / "log.csv").string(), node.model(), false);
+  const ControllerReport r = node.Run(&g_stop, (out / "transitions.csv").string(), &log);
   Write(out / "controller.json", ToJson(r));
+  if (r.summary) {
+    Write(out / "summary.json", ToJson(*r.summary));
+    std::printf("estimated: %s\n", ToText(*r.summary).c_str());
+  }
   std::printf(
       "controller: final mode %s, %ld iterations at %.1f Hz (%ld overruns), %ld targets, "
       "%ld messages rejected\n",

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -64,7 +65,31 @@ inline json Read(const fs::path& p) {
   return json::parse(f);
 }
 
-// The root's x, y in the last row of a run's log.csv (columns 6 and 7), or nothing.
+// A log.csv: its column names and its rows (values by column).
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int Column(const std::string& name) const {
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+inline Csv ReadCsv(const fs::path& path) {
+  Csv csv;
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line)) return csv;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) csv.columns.push_back(cell);
+  while (std::getline(f, line)) {
+    std::stringstream row(line);
+    std::vector<double>& values = csv.rows.emplace_back();
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+  }
+  return csv;
+}
+
 // The first `n` cells of a log.csv's last row (empty if it has fewer): time, phase, goal x y z,
 // then the root's qpos x y z ...
 inline std::vector<double> LastLogRow(const fs::path& log_csv, size_t n) {
@@ -94,6 +119,7 @@ inline std::vector<double> FinalGoalXY(const fs::path& log_csv) {
 struct Result {
   int robot_exit = 0, controller_exit = 0;
   json summary, robot, controller;
+  json controller_summary;  ///< the run scored on the controller's estimate (null: none)
 };
 
 // A walk sent to the navigation goal (gx, gy) [m]: the robot's last log row has its root within
@@ -158,6 +184,7 @@ class PairTest : public ::testing::Test {
     res.summary = Read(out_ / "robot" / "summary.json");
     res.robot = Read(out_ / "robot" / "robot.json");
     res.controller = Read(out_ / "control" / "controller.json");
+    res.controller_summary = Read(out_ / "control" / "summary.json");
     return res;
   }
 

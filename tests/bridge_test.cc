@@ -57,6 +57,36 @@ TEST_F(BridgeTest, WalkReachesTheGoalAcrossTwoProcesses) {
   EXPECT_EQ(r.controller["final_mode"], "stopped");
   EXPECT_GT(r.controller["iterations"].get<long>(), 100);
 
+  // The controller scores and logs the run on its own estimate, as `run` scores the plant: the
+  // same verdict, the time to goal within 5 control periods of the truth's and the final error
+  // within 2 cm (the estimate, fed by mocap, stays within 5 mm of the truth here).
+  const json& cs = r.controller_summary;
+  ASSERT_TRUE(cs.is_object()) << "no control/summary.json";
+  EXPECT_TRUE(cs["success"]) << cs.dump(2);
+  EXPECT_FALSE(cs["fell"]);
+  EXPECT_NEAR(cs["time_to_goal_s"].get<double>(), r.summary["time_to_goal_s"].get<double>(), 0.05);
+  EXPECT_NEAR(cs["final_position_error_m"].get<double>(),
+              r.summary["final_position_error_m"].get<double>(), 0.02);
+  EXPECT_GT(cs["closed_loop_cost"].get<double>(), 0);  // lock step: the estimate's cost
+  // One row per control period of the robot's time from its first state, none skipped; at each
+  // time the robot logged, the targets the controller sent are those the robot applied and the
+  // estimated root is within 2 cm of the true one.
+  const Csv control = ReadCsv(out_ / "control" / "log.csv");
+  const Csv robot = ReadCsv(out_ / "robot" / "log.csv");
+  ASSERT_GE(control.rows.size(), 600u);
+  ASSERT_EQ(control.columns, robot.columns);
+  for (size_t i = 0; i < control.rows.size(); ++i)
+    ASSERT_NEAR(control.rows[i][0], 0.01 * i, 1e-6) << "row " << i;
+  const int x = control.Column("root_x"), u = control.Column("u_FR_hip");
+  ASSERT_GE(x, 0);
+  ASSERT_GE(u, 0);
+  for (size_t i = 0; i < std::min(control.rows.size(), robot.rows.size()); ++i) {
+    const std::vector<double>&c = control.rows[i], &t = robot.rows[i];
+    ASSERT_EQ(c[0], t[0]) << "row " << i;
+    EXPECT_LT(std::hypot(c[x] - t[x], c[x + 1] - t[x + 1]), 0.02) << "row " << i;
+    for (int j = u; j < u + 12; ++j) ASSERT_NEAR(c[j], t[j], 1e-9) << "row " << i << " col " << j;
+  }
+
   // The log holds every channel; targets decode and match what the controller published.
   lcm::LogFile log(lcmlog, "r");
   ASSERT_TRUE(log.good());
@@ -120,6 +150,8 @@ TEST_F(BridgeTest, LockStepRunsAreIdenticalWhateverTheResends) {
   ASSERT_EQ(a.robot_exit, 0);
   const fs::path first = out_ / "first.csv";
   fs::copy_file(out_ / "robot" / "log.csv", first, fs::copy_options::overwrite_existing);
+  fs::copy_file(out_ / "control" / "log.csv", out_ / "first_control.csv",
+                fs::copy_options::overwrite_existing);
   std::vector<std::string> resending = lock;
   resending.push_back("bridge.robot.lock_step_resend_s=0.002");
   const Result b = RunPair("walk.yaml", resending, lock);
@@ -136,6 +168,16 @@ TEST_F(BridgeTest, LockStepRunsAreIdenticalWhateverTheResends) {
   }
   EXPECT_FALSE(std::getline(fb, lb)) << "second log is longer";
   EXPECT_EQ(rows, 201);  // header + 2 s at 100 Hz
+  // And so are the controller's logs of its estimate (its planning times aside).
+  Csv ca = ReadCsv(out_ / "first_control.csv"), cb = ReadCsv(out_ / "control" / "log.csv");
+  const int planning = ca.Column("planning_ms");
+  ASSERT_GE(planning, 0);
+  ASSERT_EQ(ca.rows.size(), cb.rows.size());
+  EXPECT_EQ(ca.rows.size(), 201u);  // 0 to 2 s, both ends
+  for (size_t i = 0; i < ca.rows.size(); ++i) {
+    ca.rows[i][planning] = cb.rows[i][planning] = 0;
+    ASSERT_EQ(ca.rows[i], cb.rows[i]) << "row " << i;
+  }
 }
 
 TEST_F(BridgeTest, KilledControllerPutsTheRobotInDampingWithinTheWatchdogTime) {

@@ -32,7 +32,7 @@ struct Recorder {
   explicit Recorder(const std::vector<std::string>& sets)
       : config(LoadRunConfig(kWalk, sets)),
         plant(PlantSetupOf(config)),
-        monitor(config.run, TaskScoring(config), config.planner.seed, plant),
+        monitor(config.run, TaskScoring(config), config.planner.seed, plant.state()),
         hold(SplineBasis(Interpolation::kZero, {0.0}), plant.model()->nu) {
     for (int i = 0; i < plant.model()->nu; ++i) hold.knot_values()[i] = plant.data()->ctrl[i];
   }
@@ -77,7 +77,7 @@ TEST(PlantLoopTest, TicksEveryPeriodAndEndsAtTheFirstTickAtItsDuration) {
   // 0.5 s at 100 Hz on a 2 ms plant: ticks 0..49 at k * 10 ms, five plant steps a period, 250
   // steps in all; the tick at 0.5 s scores the last period and ends the run.
   Recorder r({"run.duration_s=0.5", "run.stop_on_success=false"});
-  RunPlantLoop(r.plant, r.monitor, r.Settings(true), r.Parts(), nullptr, nullptr, nullptr);
+  RunPlantLoop(r.plant.state(), r.monitor, r.Settings(true), r.Parts(), nullptr, nullptr, nullptr);
   ASSERT_EQ(r.ticks.size(), 50u);
   for (std::size_t k = 0; k < r.ticks.size(); ++k) {
     EXPECT_EQ(r.ticks[k], static_cast<long>(k));
@@ -97,7 +97,8 @@ TEST(PlantLoopTest, LockStepHonoursAStopAtTheNextTickWallClockAtTheNextStep) {
   {  // at ticks only: the tick that asked finishes with its row and its period, then it stops
     Recorder r({"run.duration_s=1"});
     r.request_stop_at_tick = 10;
-    RunPlantLoop(r.plant, r.monitor, r.Settings(true), r.Parts(), nullptr, nullptr, &r.stop);
+    RunPlantLoop(r.plant.state(), r.monitor, r.Settings(true), r.Parts(), nullptr, nullptr,
+                 &r.stop);
     EXPECT_EQ(r.ticks.back(), 10);
     EXPECT_NEAR(r.plant.time(), 0.11, 1e-9);  // tick 10's period stepped, tick 11 not planned
     EXPECT_TRUE(r.monitor.summary().interrupted);
@@ -105,7 +106,8 @@ TEST(PlantLoopTest, LockStepHonoursAStopAtTheNextTickWallClockAtTheNextStep) {
   {  // before any step: nothing after the tick that asked
     Recorder r({"run.duration_s=1"});
     r.request_stop_at_tick = 10;
-    RunPlantLoop(r.plant, r.monitor, r.Settings(false), r.Parts(), nullptr, nullptr, &r.stop);
+    RunPlantLoop(r.plant.state(), r.monitor, r.Settings(false), r.Parts(), nullptr, nullptr,
+                 &r.stop);
     EXPECT_EQ(r.ticks.back(), 10);
     EXPECT_NEAR(r.plant.time(), 0.102, 1e-9);  // the step of the tick's own pass only
     EXPECT_TRUE(r.monitor.summary().interrupted);
@@ -113,7 +115,8 @@ TEST(PlantLoopTest, LockStepHonoursAStopAtTheNextTickWallClockAtTheNextStep) {
   {  // a part that ends the loop (a failed planner thread): no step after it, not interrupted
     Recorder r({"run.duration_s=1"});
     r.stop_at_pass = 7;
-    RunPlantLoop(r.plant, r.monitor, r.Settings(false), r.Parts(), nullptr, nullptr, &r.stop);
+    RunPlantLoop(r.plant.state(), r.monitor, r.Settings(false), r.Parts(), nullptr, nullptr,
+                 &r.stop);
     EXPECT_EQ(r.step_times.size(), 7u);
     EXPECT_FALSE(r.monitor.summary().interrupted);
   }
@@ -138,7 +141,7 @@ TEST(PlantLoopTest, TheGoalEndsABoundedLoopAtTheTickThatScoresIt) {
     PlantLoopSettings settings = r.Settings(true);
     settings.bounded = bounded;
     RunLog* no_log = nullptr;
-    RunPlantLoop(r.plant, r.monitor, settings, parts, no_log, nullptr, nullptr);
+    RunPlantLoop(r.plant.state(), r.monitor, settings, parts, no_log, nullptr, nullptr);
     if (bounded) {
       EXPECT_EQ(r.ticks.back(), 20);
       EXPECT_NEAR(r.plant.time(), 0.21, 1e-9);
@@ -148,6 +151,57 @@ TEST(PlantLoopTest, TheGoalEndsABoundedLoopAtTheTickThatScoresIt) {
     }
     EXPECT_TRUE(r.monitor.Finish().success);
   }
+}
+
+TEST(PlantLoopTest, PassByPassOnAStateItDoesNotStepTicksOncePerNewestStateAndSkipsWhatItJumped) {
+  // A controller's loop: the state is an estimate its parts set (here time moves 25 ms a pass, as
+  // when a remote robot's states come 25 ms apart), and each pass is driven from outside. Ticks
+  // are due every 10 ms of the state's time: each pass that reaches a due tick runs one tick and
+  // one row on the newest state, and the ticks it jumped over are skipped, never caught up.
+  Recorder r({"run.duration_s=1"});
+  DataPtr estimate(mj_makeData(r.plant.model()));
+  mj_forward(r.plant.model(), estimate.get());
+  const RobotStateView view(r.plant.model(), estimate.get(), r.plant.robot());
+  RunMonitor monitor(r.config.run, TaskScoring(r.config), 1, view);
+  PlantLoopParts parts = r.Parts();
+  std::vector<double> row_times;
+  const double goal[3] = {0, 0, 0};
+  parts.row = [&] {
+    row_times.push_back(estimate->time);
+    LogRow row;
+    row.time = estimate->time;
+    row.goal = goal;
+    row.qpos = estimate->qpos;
+    row.qvel = estimate->qvel;
+    row.ctrl = estimate->ctrl;
+    return row;
+  };
+  parts.tick = [&](long tick) {
+    r.ticks.push_back(tick);
+    return true;
+  };
+  long steps = 0;
+  parts.step = [&] { ++steps; };  // the robot steps on its own
+  PlantLoopSettings settings = r.Settings(false);
+  settings.bounded = false;
+  settings.duration_s = 0.1;
+  RunLog log(::testing::TempDir() + "/plant_loop_passes.csv", r.plant.model());
+  PlantLoop loop(view, monitor, settings, parts, &log, nullptr, nullptr);
+  int passes = 0;
+  for (; passes < 10; ++passes) {
+    estimate->time = 0.025 * passes;
+    if (!loop.Pass()) break;
+  }
+  // Passes at 0, 25, 50, 75, 100 ms run ticks 0, 1, 3, 6, 8 (due at 0, 10, 30, 60, 80 ms; 2, 4,
+  // 5, 7, 9, 10 jumped over), one row each at the pass's own time. The pass at 125 ms finds tick
+  // 11 due (110 ms), past the duration: the monitor scores that state, then the loop ends.
+  EXPECT_EQ(r.ticks, (std::vector<long>{0, 1, 3, 6, 8}));
+  ASSERT_EQ(row_times.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(row_times[k], 0.025 * k);
+  EXPECT_EQ(passes, 5);
+  EXPECT_EQ(steps, 5);
+  EXPECT_EQ(monitor.summary().iterations, 5);
+  EXPECT_FALSE(loop.Pass());  // ended, and it stays ended
 }
 
 }  // namespace

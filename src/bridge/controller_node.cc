@@ -11,11 +11,15 @@
 #include "wbmppi/config/config_error.h"
 #include "wbmppi/config/io_error.h"
 #include "wbmppi/estimation/state_estimator.h"
+#include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/identify/model_identifier.h"
+#include "wbmppi/loop/closed_loop_cost.h"
+#include "wbmppi/loop/control_step.h"
 #include "wbmppi/loop/epoch_planner.h"
 #include "wbmppi/loop/identified_planner_model.h"
 #include "wbmppi/loop/planner_thread.h"
 #include "wbmppi/loop/planning_stack.h"
+#include "wbmppi/loop/plant_loop.h"
 #include "wbmppi/loop/triple_buffer.h"
 #include "wbmppi/plant/simulated_plant.h"
 #include "wbmppi/plant/state_map.h"
@@ -95,6 +99,8 @@ struct ControllerNode::Impl final : ControllerEvents {
         layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
     layout.RequireFloating("bridge", "the robot state on the wire (a root pose and an IMU)");
     const mjModel* m = stack.model.get();
+    mj_fwdPosition(m, view_data.get());
+    monitor.emplace(config.run, TaskScoring(config), config.planner.seed, view);  // validates
     qpos.assign(m->qpos0, m->qpos0 + m->nq);
     qvel.assign(m->nv, 0.0);
     q_init.assign(m->nu, 0.0);
@@ -163,10 +169,13 @@ struct ControllerNode::Impl final : ControllerEvents {
       const double dt = std::clamp(sample.time - t_prev, 1e-4, 0.02);
       estimator.Update(sample, dt);
     }
+    UpdateView();
+    if (!core) StartCore();  // from the first estimate on
     sample.mocap = false;
     Identify();
     state_watchdog.Feed(Now());
     last_state_wall = Now();
+    robot_clock_offset.store(sample.time - last_state_wall, std::memory_order_relaxed);
     PublishEstimate();
     SendEstimate();
     if (bc.lock_step) {  // answer every state at once; the time spent planning is not staleness
@@ -174,6 +183,17 @@ struct ControllerNode::Impl final : ControllerEvents {
       state_watchdog.Feed(Now());
       last_state_wall = Now();
     }
+    core->Pass();  // after the answer: the row holds the targets that answered this state
+  }
+
+  // The estimate as the loop core's state: its time, the targets in force, positions and contacts.
+  void UpdateView() {
+    const mjModel* m = stack.model.get();
+    mjData* v = view_data.get();
+    estimator.State(v->qpos, v->qvel);
+    v->time = sample.time;
+    for (int j = 0; j < layout.joints(); ++j) v->ctrl[j] = last_command.q_des[j];
+    mj_fwdPosition(m, v);
   }
 
   // identify.enabled: while running, the targets sent at the last state (the position servos'
@@ -207,6 +227,7 @@ struct ControllerNode::Impl final : ControllerEvents {
     inline_planner->Plan(x, 0.0, inline_plan.get());
     ++inline_iterations;
     inline_planning_s += inline_plan->planning_ms * 1e-3;
+    monitor->AddPlanningTime(inline_plan->planning_ms);
   }
 
   void OnImu(const SensorSample& part, std::int64_t stamp_us) override {
@@ -352,12 +373,15 @@ struct ControllerNode::Impl final : ControllerEvents {
       case SafetyMode::kRunning: {
         if (!bc.lock_step) planner->plans().Fetch();
         const PlanSample& p = bc.lock_step ? *inline_plan : planner->plans().front();
-        const bool changed = p.phase != phase || p.completed != completed || !have_goal ||
-                             p.final_goal != final_goal;
+        const bool planned = p.iteration >= 0;  // the initial plan knows no goal yet
+        const bool changed = p.phase != phase || p.completed != completed ||
+                             (planned && (!have_goal || p.final_goal != final_goal));
         phase = p.phase;
         completed = p.completed;
-        final_goal = p.final_goal;
-        have_goal = true;
+        if (planned) {
+          final_goal = p.final_goal;
+          have_goal = true;
+        }
         if (changed) PublishStatus(now);  // the robot logs the phase and goal before these targets
         if (p.epoch == epoch) SendPlan(p);
         PdCommand c;
@@ -387,7 +411,9 @@ struct ControllerNode::Impl final : ControllerEvents {
     }
   }
 
-  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv) {
+  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv,
+                       RunLog* log_to) {
+    run_log = log_to;
     if (!transitions_csv.empty()) {
       log.open(transitions_csv);
       if (!log) throw IoError("cannot write '" + transitions_csv + "'");
@@ -399,10 +425,13 @@ struct ControllerNode::Impl final : ControllerEvents {
     init.qvel = qvel;
     init.epoch = 0;
     init.q_init = q_init;
-    planner =
-        std::make_unique<PlannerThread>(*stack.planner, *stack.task, config.planner.rate_hz, init);
-    // Delay compensation: the node has no plant clock, so only the given latency and actuation
-    // delay are predicted over; commands go out actuation_delay_s early.
+    // The robot's clock for the planner thread's latency (state time -> plan published): the
+    // newest state's time plus the wall time since it came.
+    planner = std::make_unique<PlannerThread>(
+        *stack.planner, *stack.task, config.planner.rate_hz, init,
+        [this] { return robot_clock_offset.load(std::memory_order_relaxed) + Now(); });
+    // Delay compensation: the given latency and actuation delay, plus the measured latency if
+    // measure_latency, are predicted over; commands go out actuation_delay_s early.
     planner->set_compensation(config.planner.compensation, stack.model.get(), config.planner.dt);
     planner->set_between_iterations([this] {
       if (goal_mailbox.Fetch()) ApplyGoal(goal_mailbox.front()[0], goal_mailbox.front()[1]);
@@ -463,7 +492,77 @@ struct ControllerNode::Impl final : ControllerEvents {
                                                       e.mean[p], e.std[p], e.prior_std[p],
                                                       std::nan("")});
     }
+    if (core) {
+      if (!bc.lock_step)
+        for (double ms : planner->iteration_ms()) monitor->AddPlanningTime(ms);
+      RunSummary& out = report.summary.emplace(monitor->Finish());
+      out.iterations = Iterations();
+      out.threads = stack.planner->threads();
+      out.rollouts_per_step = stack.planner->rollouts_per_iteration();
+      if (cost) out.closed_loop_cost = cost->total();
+      if (!bc.lock_step) {
+        const double wall = Now() - core_wall0;
+        RealtimeStats& rt = out.realtime.emplace();
+        rt.achieved_rate_hz = wall > 0 ? planner->iterations() / wall : 0;
+        rt.latency_ms_p50 = Percentile(planner->latency_ms(), 0.5);
+        rt.latency_ms_p99 = Percentile(planner->latency_ms(), 0.99);
+        rt.overruns = planner->overruns();
+        rt.control_steps = control_steps;
+        rt.stale_plan_steps = stale_steps;
+        rt.realtime_factor = wall > 0 ? out.sim_time_s / wall : 0;
+      }
+    }
     return report;
+  }
+
+  // The loop core on the estimate, from the first one on: each new estimate is one pass (after
+  // its answer, in lock step); at each control tick of the robot's time the monitor scores the
+  // estimate and the log gets its row, with the targets sent. The core never ends the run (not
+  // on a fall, not at the goal: the safety layer decides). Lock step: the closed-loop cost of
+  // the estimate too (the task's references are this thread's then).
+  void StartCore() {
+    monitor.emplace(config.run, TaskScoring(config), config.planner.seed, view);
+    core_wall0 = Now();
+    if (bc.lock_step)
+      cost =
+          std::make_unique<ClosedLoopCost>(stack.model.get(), stack.task->cost(), estimate_map,
+                                           config.planner.dt, config.planner.horizon, sample.time);
+    row_u.resize(stack.model->nu);
+    PlantLoopParts parts;
+    parts.before_step = [](long) { return true; };  // the estimate is new
+    parts.status = [this] {
+      // The plans' final goal once there is a plan (a goal from the transport moves it).
+      return CommandStatus{phase, completed, CorePlan().planning_ms,
+                           have_goal ? &final_goal : nullptr};
+    };
+    parts.tick = [this](long tick) {
+      AddCost();
+      if (!bc.lock_step && tick > 0) {
+        ++control_steps;
+        if (CorePlan().iteration == tick_iteration) ++stale_steps;  // a period-old plan
+      }
+      tick_iteration = CorePlan().iteration;
+      return true;
+    };
+    parts.row = [this] {
+      LogRow row = MakeLogRow(view_data.get(), CorePlan(), row_u.data(), nullptr);
+      row.phase = phase;
+      row.ctrl = last_command.q_des.data();  // what was sent, after the safety layer
+      return row;
+    };
+    parts.step = [this] { AddCost(); };  // the robot steps on its own
+    PlantLoopSettings loop;
+    loop.period_s = 1.0 / config.planner.rate_hz;
+    loop.duration_s = std::numeric_limits<double>::infinity();
+    loop.bounded = false;
+    core.emplace(view, *monitor, loop, std::move(parts), run_log, nullptr, nullptr);
+  }
+  // The plan in force (this thread's copy).
+  const PlanSample& CorePlan() const {
+    return bc.lock_step ? *inline_plan : planner->plans().front();
+  }
+  void AddCost() {
+    if (cost) cost->AddIfDue(view_data.get(), CorePlan().state_time);
   }
 
   RunConfig config;
@@ -480,11 +579,23 @@ struct ControllerNode::Impl final : ControllerEvents {
   JointLimitClamp clamp;
   TorqueLimit torque;
   RobotDescription layout;
+  DataPtr view_data{mj_makeData(stack.model.get())};  // the estimate (UpdateView)
+  RobotStateView view{stack.model.get(), view_data.get(), layout};
+  std::optional<RunMonitor> monitor;
+  StateMap estimate_map{stack.model.get()};  // the estimate is in the planner's layout
+  std::unique_ptr<ClosedLoopCost> cost;      // lock step
+  double core_wall0 = 0;                     // Now() at the first estimate
+  long control_steps = 0, stale_steps = 0;   // wall clock: the core's ticks after the first
+  long tick_iteration = -2;                  // the plan in force at the core's last tick
+  std::vector<double> row_u;                 // MakeLogRow's plan values
+  RunLog* run_log = nullptr;
+  std::optional<PlantLoop> core;  // from the first estimate on
   Clock::time_point wall0 = Clock::now();
 
   SensorSample sample, mocap;
   bool have_imu = false, have_mocap = false, have_estimate = false;
   double last_state_wall = 0;
+  std::atomic<double> robot_clock_offset{0};  // robot time - Now() at the newest state
   std::vector<double> qpos, qvel;
   std::vector<double> q_init;  // joint targets at the start of the running epoch (nu)
   PdCommand last_command;
@@ -526,8 +637,10 @@ ControllerNode::ControllerNode(const RunConfig& config) : impl_(std::make_unique
 ControllerNode::~ControllerNode() = default;
 
 ControllerReport ControllerNode::Run(const std::atomic<bool>* stop,
-                                     const std::string& transitions_csv) {
-  return impl_->Run(stop, transitions_csv);
+                                     const std::string& transitions_csv, RunLog* log) {
+  return impl_->Run(stop, transitions_csv, log);
 }
+
+const mjModel* ControllerNode::model() const { return impl_->stack.model.get(); }
 
 }  // namespace wbmppi

@@ -230,7 +230,7 @@ struct SimRobotNode::Impl final : RobotEvents {
     const RunSettings& rs = config.run;
     const ScoringTargets scoring = TaskScoring(config);
     final_goal = scoring.final_goal;
-    RunMonitor monitor(config.run, scoring, config.planner.seed, plant);
+    RunMonitor monitor(config.run, scoring, config.planner.seed, plant.state());
     RunSummary& s = monitor.summary();
     const mjData* d = plant.data();
     clock.Start();
@@ -318,7 +318,7 @@ struct SimRobotNode::Impl final : RobotEvents {
     loop.period_s = 1.0 / config.planner.rate_hz;
     loop.duration_s = rs.duration_s;
     loop.stop_on_fall = rs.stop_on_fall;
-    RunPlantLoop(plant, monitor, loop, parts, log, progress, stop);
+    RunPlantLoop(plant.state(), monitor, loop, parts, log, progress, stop);
     return monitor.Finish();
   }
 

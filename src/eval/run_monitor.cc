@@ -14,35 +14,35 @@ double Percentile(std::vector<double> v, double p) {
 }
 
 RunMonitor::RunMonitor(const RunSettings& settings, const ScoringTargets& targets,
-                       std::uint64_t seed, const SimulatedPlant& plant)
+                       std::uint64_t seed, const RobotStateView& state)
     : settings_(settings),
       goal_(targets.final_goal),
       box_target_(targets.box_target),
-      start_time_(plant.time()) {
+      start_time_(state.time()) {
   summary_.phases_total = targets.phases;
   summary_.waypoints_total = summary_.phases_total;
-  summary_.min_root_height_m = plant.root_height();
-  summary_.max_height_m = plant.root_height();
+  summary_.min_root_height_m = state.root_height();
+  summary_.max_height_m = state.root_height();
   summary_.seed = seed;
   if (settings_.require_height > 0) summary_.reached_top = false;
   planning_ms_.reserve(1 << 16);
   if (settings_.success == SuccessMode::kPredicates)
-    predicates_.emplace(plant.model(), settings_.predicates,
-                        plant.robot().floating() ? plant.robot().root_body : -1);
+    predicates_.emplace(state.model(), settings_.predicates,
+                        state.robot().floating() ? state.robot().root_body : -1);
 }
 
-bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases_completed) {
+bool RunMonitor::Update(const RobotStateView& state, int phase_index, int phases_completed) {
   RunSummary& s = summary_;
   ++s.iterations;
-  s.sim_time_s = plant.time() - start_time_;
-  const double* p = plant.root_position();
+  s.sim_time_s = state.time() - start_time_;
+  const double* p = state.root_position();
   s.final_position_error_m = std::hypot(p[0] - goal_[0], p[1] - goal_[1]);
-  s.min_root_height_m = std::min(s.min_root_height_m, plant.root_height());
-  s.max_height_m = std::max(s.max_height_m, plant.root_height());
-  if (s.reached_top && plant.root_height() >= settings_.require_height) s.reached_top = true;
+  s.min_root_height_m = std::min(s.min_root_height_m, state.root_height());
+  s.max_height_m = std::max(s.max_height_m, state.root_height());
+  if (s.reached_top && state.root_height() >= settings_.require_height) s.reached_top = true;
   if (settings_.success == SuccessMode::kBox) {
     // Box tasks: the goal is the box's target; time and error refer to the box.
-    if (const double* b = plant.box_position()) {
+    if (const double* b = state.box_position()) {
       s.final_position_error_m = std::hypot(b[0] - box_target_[0], b[1] - box_target_[1]);
       if (!s.time_to_goal_s && s.final_position_error_m <= settings_.box_radius)
         s.time_to_goal_s = s.sim_time_s;
@@ -56,21 +56,21 @@ bool RunMonitor::Update(const SimulatedPlant& plant, int phase_index, int phases
   }
   s.phases_reached = phase_index + 1;
   s.waypoints_reached = std::max(s.waypoints_reached, phases_completed);
-  if (const double* b = plant.box_position()) {
+  if (const double* b = state.box_position()) {
     const double e = std::hypot(b[0] - box_target_[0], b[1] - box_target_[1]);
     s.box_final_error_m = e;
     s.box_min_error_m = std::min(s.box_min_error_m.value_or(e), e);
   }
-  plant_warnings_ = plant.warnings();
-  plant_warning_ = plant.first_warning();
+  plant_warnings_ = state.warnings();
+  plant_warning_ = state.first_warning();
   // A base welded to the world cannot fall.
-  if (plant.robot().floating() &&
-      (plant.root_height() < settings_.fall_height || plant.root_upright() < settings_.min_upright))
+  if (state.robot().floating() &&
+      (state.root_height() < settings_.fall_height || state.root_upright() < settings_.min_upright))
     s.fell = true;
   if (predicates_) {
     // The task's own rule: time to goal is the first step at which every predicate is met; the
     // error is the first within predicate's distance.
-    predicates_->Update(plant.model(), plant.data(), s.sim_time_s, phases_completed, s.fell);
+    predicates_->Update(state.model(), state.data(), s.sim_time_s, phases_completed, s.fell);
     if (!s.time_to_goal_s && predicates_->AllMet()) s.time_to_goal_s = s.sim_time_s;
     if (predicates_->within_error() >= 0) s.final_position_error_m = predicates_->within_error();
   }

@@ -104,7 +104,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   const bool bounded = settings_.bounded;
   const double duration = bounded ? rs.duration_s : std::numeric_limits<double>::infinity();
   const double period = 1.0 / config_.planner.rate_hz;
-  RunMonitor monitor(rs, stack_.task->scoring(), config_.planner.seed, plant_);
+  RunMonitor monitor(rs, stack_.task->scoring(), config_.planner.seed, plant_.state());
   RunSummary& s = monitor.summary();
   s.threads = stack_.planner->threads();
   s.rollouts_per_step = stack_.planner->rollouts_per_iteration();
@@ -254,7 +254,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   loop.bounded = bounded;
   loop.stop_on_fall = rs.stop_on_fall;
   loop.stop_at_ticks = !thread;  // lock step stops at a tick: every row has its period and score
-  RunPlantLoop(plant_, monitor, loop, parts, log, progress, stop);
+  RunPlantLoop(plant_.state(), monitor, loop, parts, log, progress, stop);
 
   if (!thread) {
     RunSummary out = monitor.Finish();

@@ -5,10 +5,12 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "wbmppi/config/run_config.h"
+#include "wbmppi/eval/run_log.h"
 #include "wbmppi/eval/run_summary.h"
 #include "wbmppi/safety/safety_supervisor.h"
 
@@ -37,6 +39,10 @@ struct ControllerReport {
   std::string last_error;
   /// identify.enabled: the online identifier's final estimate (truth unknown here: NaN).
   std::vector<IdentifiedValue> identified;
+  /// The run scored on the controller's estimate, from the first one on (as `wbmppi run` scores
+  /// the plant: time to goal, final error, height, falls, planning times; the closed-loop cost
+  /// of the estimate in lock step only); empty if no estimate came.
+  std::optional<RunSummary> summary;
 
   long rejected() const { return rejected_leg + rejected_imu + rejected_mocap + rejected_command; }
 };
@@ -51,7 +57,12 @@ class ControllerNode {
   ~ControllerNode();
 
   /// @param transitions_csv if not empty, each mode change is appended (flushed) to this file.
-  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv = "");
+  /// @param log if given, a row per control period of the robot's time from the first estimate
+  /// on: the estimate (as qpos, qvel), the phase and goal, and the targets sent (as ctrl).
+  ControllerReport Run(const std::atomic<bool>* stop, const std::string& transitions_csv = "",
+                       RunLog* log = nullptr);
+  /// The planner's model: the layout of the estimate the log holds.
+  const mjModel* model() const;
 
  private:
   struct Impl;

@@ -11,7 +11,7 @@
 #include "wbmppi/eval/run_settings.h"
 #include "wbmppi/eval/run_summary.h"
 #include "wbmppi/eval/success_predicates.h"
-#include "wbmppi/plant/simulated_plant.h"
+#include "wbmppi/robot/robot_state_view.h"
 #include "wbmppi/task/task_program.h"
 
 namespace wbmppi {
@@ -21,15 +21,16 @@ namespace wbmppi {
 class RunMonitor {
  public:
   /// @param settings success and fall rules. @param targets the task's goal, box target and phase
-  /// count. @param seed the planner seed (reported). @param plant its initial state.
+  /// count. @param seed the planner seed (reported). @param state the robot's initial state (the
+  /// plant's, or a controller's estimate).
   /// With success: predicates, throws ConfigError for a predicate the plant's model cannot
   /// evaluate (SuccessPredicates).
   RunMonitor(const RunSettings& settings, const ScoringTargets& targets, std::uint64_t seed,
-             const SimulatedPlant& plant);
+             const RobotStateView& state);
 
-  /// Records the plant's state after a control step; returns true if the robot has fallen.
+  /// Records the robot's state after a control step; returns true if the robot has fallen.
   /// @param phases_completed phases whose completion condition has been met so far.
-  bool Update(const SimulatedPlant& plant, int phase_index, int phases_completed);
+  bool Update(const RobotStateView& plant, int phase_index, int phases_completed);
   /// Moves the final goal (x, y) [m] scored from now on (a navigation goal moved the task's).
   void set_final_goal(const std::array<double, 2>& goal) { goal_ = goal; }
   void AddPlanningTime(double ms) { planning_ms_.push_back(ms); }

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// The loop core: the plant side of every closed loop, written once. Each front end composes it
-/// from its parts: the clock and the command (its own planner, inline or on a PlannerThread, in
-/// ClosedLoop; a controller over a transport in SimRobotNode), what a control tick does and what
-/// a plant step does. The core owns the schedule of control ticks, the monitor's turn (fall,
-/// goal), progress, the end of the run, the stop request and the log's rows.
+/// The loop core: every closed loop's schedule, written once. Each front end composes it from its
+/// parts and the state it runs on. On a simulated plant (ClosedLoop: its own planner, inline or on
+/// a PlannerThread; SimRobotNode: a controller over a transport) a pass is one plant step; on a
+/// robot reached through a transport (ControllerNode) the state is the controller's estimate and a
+/// pass is one turn of its event loop, the robot stepping on its own. The core owns the schedule
+/// of control ticks, the monitor's turn (fall, goal), progress, the end of the run, the stop
+/// request and the log's rows.
 
 #include <array>
 #include <atomic>
@@ -12,7 +14,7 @@
 
 #include "wbmppi/eval/run_log.h"
 #include "wbmppi/eval/run_monitor.h"
-#include "wbmppi/plant/simulated_plant.h"
+#include "wbmppi/robot/robot_state_view.h"
 
 namespace wbmppi {
 
@@ -50,7 +52,7 @@ struct PlantLoopParts {
   /// The tick's log row, after `tick` (its arrays must stay valid until the row is written).
   std::function<LogRow()> row;
   /// One plant step with the command in force, and what follows it (the estimator, the
-  /// identifier, states to a planner thread or a transport).
+  /// identifier, states to a planner thread or a transport); nothing where the robot is remote.
   std::function<void()> step;
 };
 
@@ -67,12 +69,38 @@ struct PlantLoopSettings {
   bool stop_at_ticks = false;
 };
 
-/// Runs the loop on `plant` (stepped by parts.step only): before every plant step
-/// parts.before_step; at every control tick (each period_s of plant time from the start) the
-/// monitor scores the state the last period produced (the run may end: a fall, the goal), then
-/// the end of the run, then parts.tick and the log row; then the plant step. A stop request
+/// The loop on `state` (a plant's, stepped by parts.step only; or an estimate the parts
+/// update), one pass at a time: before every pass parts.before_step; at every control tick (each
+/// period_s of the state's time from its time at the start) the monitor scores the state the last
+/// period produced (the run may end: a fall, the goal), then the end of the run, then parts.tick
+/// and the log row; then parts.step. Ticks that a state's time jumped over in one pass (a remote
+/// robot's dropped states) are skipped: one tick, one row for the newest state. A stop request
 /// (*stop true) ends it with summary.interrupted set. The summary is the monitor's, not finished.
-void RunPlantLoop(const SimulatedPlant& plant, RunMonitor& monitor,
+/// Everything given must outlive the loop.
+class PlantLoop {
+ public:
+  PlantLoop(const RobotStateView& state, RunMonitor& monitor, const PlantLoopSettings& settings,
+            PlantLoopParts parts, RunLog* log, ProgressFn progress, const std::atomic<bool>* stop);
+
+  /// One pass; false once the loop has ended (it stays ended).
+  bool Pass();
+
+ private:
+  bool Stopped();
+  RobotStateView state_;
+  RunMonitor& monitor_;
+  PlantLoopSettings settings_;
+  PlantLoopParts parts_;
+  RunLog* log_;
+  ProgressFn progress_;
+  const std::atomic<bool>* stop_;
+  double t_start_, t_end_;
+  long pass_ = 0, tick_ = 0;
+  bool ended_ = false;
+};
+
+/// Runs a PlantLoop's passes until it ends (a front end whose passes are plant steps).
+void RunPlantLoop(const RobotStateView& state, RunMonitor& monitor,
                   const PlantLoopSettings& settings, const PlantLoopParts& parts, RunLog* log,
                   const ProgressFn& progress, const std::atomic<bool>* stop);
 

@@ -11,6 +11,7 @@
 #include "wbmppi/plant/ode_world.h"
 #include "wbmppi/plant/plant_config.h"
 #include "wbmppi/robot/robot_description.h"
+#include "wbmppi/robot/robot_state_view.h"
 #include "wbmppi/safety/pd_command.h"
 
 namespace wbmppi {
@@ -60,12 +61,14 @@ class SimulatedPlant {
   const mjData* data() const { return data_.get(); }
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
+  /// The plant's state as the monitor and the loop core read it (valid while the plant lives).
+  RobotStateView state() const {
+    return RobotStateView(model_.get(), data_.get(), robot_, &warnings_, &first_warning_);
+  }
   /// Root position (x, y, z) [m] in the world (a fixed base: its body's, from the last position
   /// pass).
-  const double* root_position() const {
-    return robot_.floating() ? data_->qpos + robot_.root_qpos : data_->xpos + 3 * robot_.root_body;
-  }
-  double root_height() const { return data_->xpos[3 * robot_.root_body + 2]; }
+  const double* root_position() const { return state().root_position(); }
+  double root_height() const { return state().root_height(); }
   /// MuJoCo warnings raised by plant steps so far (bad accelerations, contact buffer full, ...),
   /// counted from mjData::warning, and the text of the first one ("" if none).
   long warnings() const { return warnings_; }
@@ -73,11 +76,9 @@ class SimulatedPlant {
   /// The robot's description in the plant model.
   const RobotDescription& robot() const { return robot_; }
   /// Box position (x, y, z) [m], or nullptr if the plant's scene has no free box.
-  const double* box_position() const {
-    return robot_.object_qpos >= 0 ? data_->qpos + robot_.object_qpos : nullptr;
-  }
+  const double* box_position() const { return state().box_position(); }
   /// World z component of the root's z axis (1 = upright).
-  double root_upright() const { return data_->xmat[9 * robot_.root_body + 8]; }
+  double root_upright() const { return state().root_upright(); }
 
  private:
   void Delay();    // the command in data_->ctrl goes into the ring; the delayed one comes out
