@@ -500,17 +500,9 @@ struct ControllerNode::Impl final : ControllerEvents {
       out.threads = stack.planner->threads();
       out.rollouts_per_step = stack.planner->rollouts_per_iteration();
       if (cost) out.closed_loop_cost = cost->total();
-      if (!bc.lock_step) {
-        const double wall = Now() - core_wall0;
-        RealtimeStats& rt = out.realtime.emplace();
-        rt.achieved_rate_hz = wall > 0 ? planner->iterations() / wall : 0;
-        rt.latency_ms_p50 = Percentile(planner->latency_ms(), 0.5);
-        rt.latency_ms_p99 = Percentile(planner->latency_ms(), 0.99);
-        rt.overruns = planner->overruns();
-        rt.control_steps = control_steps;
-        rt.stale_plan_steps = stale_steps;
-        rt.realtime_factor = wall > 0 ? out.sim_time_s / wall : 0;
-      }
+      if (!bc.lock_step)
+        out.realtime = RealtimeStatsOf(*planner, Now() - core_wall0, out.sim_time_s, control_steps,
+                                       stale_steps);
     }
     return report;
   }

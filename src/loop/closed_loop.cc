@@ -269,15 +269,7 @@ RunSummary ClosedLoop::Run(RunLog* log, const ProgressFn& progress, const std::a
   for (double ms : thread->iteration_ms()) monitor.AddPlanningTime(ms);
   RunSummary out = monitor.Finish();
   out.iterations = thread->iterations();
-  RealtimeStats rt;
-  rt.achieved_rate_hz = wall > 0 ? thread->iterations() / wall : 0;
-  rt.latency_ms_p50 = Percentile(thread->latency_ms(), 0.5);
-  rt.latency_ms_p99 = Percentile(thread->latency_ms(), 0.99);
-  rt.overruns = thread->overruns();
-  rt.control_steps = control_steps_;
-  rt.stale_plan_steps = stale_steps_;
-  rt.realtime_factor = wall > 0 ? (d->time - t_start) / wall : 0;
-  out.realtime = rt;
+  out.realtime = RealtimeStatsOf(*thread, wall, d->time - t_start, control_steps_, stale_steps_);
   if (estimation_) out.estimation = estimation_->Stats();
   if (identifier_) out.identification = IdentificationSummary(identify_ms);
   return out;

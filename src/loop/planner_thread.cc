@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "wbmppi/eval/run_monitor.h"
 #include "wbmppi/loop/pacer.h"
 
 namespace wbmppi {
@@ -79,6 +80,19 @@ void PlannerThread::Loop() {
     running_s += std::chrono::duration<double>(Clock::now() - a).count();
     rate_hz_.store(running_s > 0 ? iterations_.load() / running_s : 0, std::memory_order_relaxed);
   }
+}
+
+RealtimeStats RealtimeStatsOf(const PlannerThread& thread, double wall_s, double covered_s,
+                              long control_steps, long stale_steps) {
+  RealtimeStats rt;
+  rt.achieved_rate_hz = wall_s > 0 ? thread.iterations() / wall_s : 0;
+  rt.latency_ms_p50 = Percentile(thread.latency_ms(), 0.5);
+  rt.latency_ms_p99 = Percentile(thread.latency_ms(), 0.99);
+  rt.overruns = thread.overruns();
+  rt.control_steps = control_steps;
+  rt.stale_plan_steps = stale_steps;
+  rt.realtime_factor = wall_s > 0 ? covered_s / wall_s : 0;
+  return rt;
 }
 
 }  // namespace wbmppi

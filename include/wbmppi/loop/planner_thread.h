@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "wbmppi/eval/run_summary.h"
 #include "wbmppi/loop/control_step.h"
 #include "wbmppi/loop/epoch_planner.h"
 #include "wbmppi/loop/triple_buffer.h"
@@ -89,5 +90,12 @@ class PlannerThread {
   double latency_mean_s_ = -1;  // running mean of the measured latency (-1: none yet)
   std::atomic<double> ahead_s_{0};
 };
+
+/// A run's real-time statistics from its stopped planner thread: `wall_s` [s] of wall time, in
+/// which `covered_s` [s] of plant (or robot) time passed; `control_steps` control ticks after the
+/// first, `stale_steps` of them with no new plan since the tick before. The latency is known only
+/// where the thread was given a clock.
+RealtimeStats RealtimeStatsOf(const PlannerThread& thread, double wall_s, double covered_s,
+                              long control_steps, long stale_steps);
 
 }  // namespace wbmppi
