@@ -30,7 +30,7 @@ class RunMonitor {
 
   /// Records the robot's state after a control step; returns true if the robot has fallen.
   /// @param phases_completed phases whose completion condition has been met so far.
-  bool Update(const RobotStateView& plant, int phase_index, int phases_completed);
+  bool Update(const RobotStateView& state, int phase_index, int phases_completed);
   /// Moves the final goal (x, y) [m] scored from now on (a navigation goal moved the task's).
   void set_final_goal(const std::array<double, 2>& goal) { goal_ = goal; }
   void AddPlanningTime(double ms) { planning_ms_.push_back(ms); }

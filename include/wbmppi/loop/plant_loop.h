@@ -4,7 +4,7 @@
 /// parts and the state it runs on. On a simulated plant (ClosedLoop: its own planner, inline or on
 /// a PlannerThread; SimRobotNode: a controller over a transport) a pass is one plant step; on a
 /// robot reached through a transport (ControllerNode) the state is the controller's estimate and a
-/// pass is one turn of its event loop, the robot stepping on its own. The core owns the schedule
+/// pass is one new estimate, the robot stepping on its own. The core owns the schedule
 /// of control ticks, the monitor's turn (fall, goal), progress, the end of the run, the stop
 /// request and the log's rows.
 
