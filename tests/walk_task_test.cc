@@ -184,6 +184,29 @@ TEST(WalkTaskTest, JointReferenceFollowsTheGaitAndEffortIsThePdTorque) {
   EXPECT_NEAR(effort.StageCost(f.m.get(), f.d.get(), 1), e, 1e-9);
 }
 
+// task.gait.speed_feedback: the legs step for v_cmd + k (v - v_cmd), v the root's measured
+// forward speed; k = 1 steps for the measured speed alone, whatever was commanded.
+TEST(WalkTaskTest, SpeedFeedbackStepsForTheMeasuredSpeed) {
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.4;
+  g.position = {5.0, 0.0, 0.27};
+  c.goals = {g};
+  f.d->qvel[0] = 0.7;  // the root moves at 0.7 m/s along +x, its heading
+  for (double k : {0.0, 0.5, 1.0}) {
+    c.gait.speed_feedback = k;
+    WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kJointPosition, Norm::kQuadratic, 1.0)),
+                  40);
+    task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
+    const auto ref = task.gait().Targets(0.2 + 0.05, 0.4 + k * (0.7 - 0.4));
+    double expected = 0;
+    for (int i = 0; i < 12; ++i) expected += std::pow(f.d->qpos[7 + i] - ref[i], 2);
+    EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 5), expected, 1e-12) << k;
+  }
+}
+
 TEST(WalkTaskTest, SpeedRampsDownNearTheGoal) {
   Fixture f;
   WalkTaskConfig c;
@@ -645,6 +668,42 @@ TEST(GenericResidualTest, ComVelocityIsTheSubtreeLinearVelocity) {
   BodyTerms massless(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, {});
   massless.Residual(WalkResidual::kComVelocity, d.get(), r);
   EXPECT_EQ(r[0], 0.0);
+}
+
+// capture_point against its definition: com + v_com sqrt(h / |g|) - the feet's centroid, h the
+// centre of mass's height above the feet's mean height, v_com from mj_subtreeVel; standing still
+// it is com_over_feet; a commanded speed moves the reference along the heading by speed * tau.
+TEST(GenericResidualTest, CapturePointIsTheInvertedPendulumsStoppingPoint) {
+  ModelPtr m = Go1();
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms(),
+                 m.get());
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  double still[2], cof[2];
+  body.Prepare(d->qpos, {5, 0, 0.27}, 0.0, nullptr, nullptr);
+  ASSERT_EQ(body.Residual(WalkResidual::kCapturePoint, d.get(), still), 2);
+  body.Residual(WalkResidual::kComOverFeet, d.get(), cof);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(still[i], cof[i], 1e-12) << i;
+
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.3 * std::sin(1.7 * i + 0.4);
+  mj_forward(m.get(), d.get());
+  mj_subtreeVel(m.get(), d.get());
+  const double* com = d->subtree_com + 3 * robot.root_body;
+  const double* v = d->subtree_linvel + 3 * robot.root_body;
+  double feet[3] = {0, 0, 0};
+  for (const LegDescription& leg : robot.legs)
+    for (int i = 0; i < 3; ++i) feet[i] += d->geom_xpos[3 * leg.foot_geom + i] / robot.feet();
+  const double tau = std::sqrt((com[2] - feet[2]) / 9.81);
+  ASSERT_GT(tau, 0.1);  // the Go1 standing: about 0.25 m up, tau about 0.16 s
+  const double speed = 0.4;
+  body.Prepare(d->qpos, {5, 0, 0.27}, speed, nullptr, nullptr);  // heading +x, to the goal
+  double r[2];
+  body.Residual(WalkResidual::kCapturePoint, d.get(), r);
+  EXPECT_NEAR(r[0], com[0] + v[0] * tau - feet[0] - speed * tau, 1e-9);
+  EXPECT_NEAR(r[1], com[1] + v[1] * tau - feet[1], 1e-9);
+  EXPECT_GT(std::abs(v[0]) * tau, 0.01);  // the velocity's share is not trivially 0
 }
 
 // Gait fields left to the model are read from it, per leg: the Go1's 0.213 m links (its MJCF

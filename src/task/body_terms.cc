@@ -14,6 +14,7 @@ BodyTerms::BodyTerms(int root_qpos, int root_dof, double face_goal_distance, dou
       root_body_(root_body),
       feet_(std::move(feet)) {
   if (!m) return;
+  gravity_ = mju_norm3(m->opt.gravity);
   for (int b = root_body; b < m->nbody; ++b) {
     int a = b;
     while (a > root_body) a = m->body_parentid[a];
@@ -53,6 +54,24 @@ void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, d
   const double cy = std::cos(0.5 * yaw_ref_), sy = std::sin(0.5 * yaw_ref_);
   const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
   quat_ref_ = {cy * cp, -sy * sp, cy * sp, sy * cp};
+}
+
+void BodyTerms::ComVelocity(const mjData* d, double* v_com) const {
+  // Each body's linear velocity at its centre of mass from MuJoCo's com-based cvel (angular,
+  // linear, taken at the subtree centre of mass of the body's tree root), mass-weighted.
+  v_com[0] = v_com[1] = v_com[2] = 0;
+  if (total_mass_ <= 0) return;
+  const double* c = d->subtree_com + 3 * root_body_;
+  for (size_t i = 0; i < mass_.size(); ++i) {
+    const int b = root_body_ + static_cast<int>(i);
+    const double* v = d->cvel + 6 * b;
+    const double* x = d->xipos + 3 * b;
+    const double off[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+    double w[3];
+    mju_cross(w, v, off);
+    for (int k = 0; k < 3; ++k) v_com[k] += mass_[i] * (v[3 + k] + w[k]);
+  }
+  for (int k = 0; k < 3; ++k) v_com[k] /= total_mass_;
 }
 
 int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
@@ -99,23 +118,28 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       r[1] = com[1] - cy / n;
       return 2;
     }
-    case WalkResidual::kComVelocity: {
-      // Each body's linear velocity at its centre of mass from MuJoCo's com-based cvel (angular,
-      // linear, taken at the subtree centre of mass of the body's tree root), mass-weighted.
-      r[0] = r[1] = r[2] = 0;
-      if (total_mass_ <= 0) return 3;
-      const double* c = d->subtree_com + 3 * root_body_;
-      for (size_t i = 0; i < mass_.size(); ++i) {
-        const int b = root_body_ + static_cast<int>(i);
-        const double* v = d->cvel + 6 * b;
-        const double* x = d->xipos + 3 * b;
-        const double off[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
-        double w[3];
-        mju_cross(w, v, off);
-        for (int k = 0; k < 3; ++k) r[k] += mass_[i] * (v[3 + k] + w[k]);
-      }
-      for (int k = 0; k < 3; ++k) r[k] /= total_mass_;
+    case WalkResidual::kComVelocity:
+      ComVelocity(d, r);
       return 3;
+    case WalkResidual::kCapturePoint: {
+      const double* com = d->subtree_com + 3 * root_body_;
+      double vc[3];
+      ComVelocity(d, vc);
+      double cx = 0, cy = 0, cz = 0;
+      for (int g : feet_) {
+        cx += d->geom_xpos[3 * g];
+        cy += d->geom_xpos[3 * g + 1];
+        cz += d->geom_xpos[3 * g + 2];
+      }
+      const double n = static_cast<double>(feet_.size());
+      // The pendulum's time constant; a centre of mass at or below its feet stops at once.
+      const double h = std::max(com[2] - cz / n, 0.0);
+      const double tau = gravity_ > 0 ? std::sqrt(h / gravity_) : 0.0;
+      // Walking at the commanded speed the point leads the feet by speed * tau along the heading.
+      const double lead = speed_ * tau;
+      r[0] = com[0] + vc[0] * tau - cx / n - lead * std::cos(yaw_ref_);
+      r[1] = com[1] + vc[1] * tau - cy / n - lead * std::sin(yaw_ref_);
+      return 2;
     }
     default:
       return 0;

@@ -17,6 +17,7 @@ int ResidualSize(WalkResidual r) {
       return 3;
     case WalkResidual::kBoxPosition:
     case WalkResidual::kComOverFeet:
+    case WalkResidual::kCapturePoint:
     case WalkResidual::kBoxVelocity:
     case WalkResidual::kBoxRestPosition:
       return 2;
@@ -46,6 +47,7 @@ TermSet TermSetOf(WalkResidual r) {
     case WalkResidual::kUpright:
     case WalkResidual::kComOverFeet:
     case WalkResidual::kComVelocity:
+    case WalkResidual::kCapturePoint:
       return TermSet::kBody;
     case WalkResidual::kJointPosition:
     case WalkResidual::kControl:

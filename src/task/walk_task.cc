@@ -60,6 +60,7 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
     : config_(config),
       goals_(config.goals, {config.box_target[0], config.box_target[1]}),
       root_qpos_(robot.root_qpos),
+      root_dof_(robot.root_dof),
       body_(robot.root_qpos, robot.root_dof, config.face_goal_distance, config.max_pitch,
             robot.root_body, robot.foot_geoms(), m),
       legs_(m, robot, config.gait, keyframe, max_horizon) {
@@ -85,10 +86,12 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
       throw ConfigError(field +
                         ".residual': 'box_rest_position' needs the object's deceleration: "
                         "field 'task.object_deceleration' is 0; allowed (0, 1000] m/s^2");
-    if (t.residual == WalkResidual::kComOverFeet && robot.feet() == 0)
-      throw ConfigError(field +
-                        ".residual': 'com_over_feet' needs feet, and the robot has none "
-                        "(robot.feet)");
+    if ((t.residual == WalkResidual::kComOverFeet || t.residual == WalkResidual::kCapturePoint) &&
+        robot.feet() == 0)
+      throw ConfigError(
+          field + ".residual': '" +
+          (t.residual == WalkResidual::kComOverFeet ? "com_over_feet" : "capture_point") +
+          "' needs feet, and the robot has none (robot.feet)");
     if (t.residual == WalkResidual::kFootClearance && legs_.gait().legs() == 0)
       throw ConfigError(field +
                         ".residual': 'foot_clearance' follows the trot's swing, and this "
@@ -169,7 +172,15 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
-  legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, speed, depth_offsets().data(),
+  double leg_speed = speed;
+  if (phase.gait == GaitKind::kTrot && config_.gait.speed_feedback > 0) {
+    double quat[4] = {p[3], p[4], p[5], p[6]};
+    double vb[3];
+    mju_negQuat(quat, quat);
+    mju_rotVecQuat(vb, start->qvel + root_dof_, quat);  // world -> body
+    leg_speed += config_.gait.speed_feedback * (vb[0] - speed);
+  }
+  legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, leg_speed, depth_offsets().data(),
                 root_pitch_);
   const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
   const double slope = terrain_pitch();

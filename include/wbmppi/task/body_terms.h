@@ -23,7 +23,8 @@ class BodyTerms {
   /// @param max_pitch |pitch reference| limit [rad].
   /// @param root_body the robot's root body (its subtree's centre of mass).
   /// @param feet foot geoms (com_over_feet).
-  /// @param model if given, the robot's body masses are read for com_velocity (which is 0 without).
+  /// @param model if given, the robot's body masses are read for com_velocity and capture_point
+  /// (the velocity is 0 without), and gravity for capture_point.
   BodyTerms(int root_qpos, int root_dof, double face_goal_distance, double max_pitch, int root_body,
             std::vector<int> feet, const mjModel* model = nullptr);
 
@@ -44,6 +45,9 @@ class BodyTerms {
   static double Pitch(const double* q);
 
  private:
+  /// The robot's centre-of-mass velocity (world) [m/s] from the last velocity pass.
+  void ComVelocity(const mjData* d, double* v_com) const;
+
   int root_qpos_, root_dof_;
   double face_goal_distance_, max_pitch_;
   int root_body_;
@@ -51,6 +55,7 @@ class BodyTerms {
   std::vector<double>
       mass_;  // robot bodies root_body_, root_body_ + 1, ... (a subtree is contiguous)
   double total_mass_ = 0;
+  double gravity_ = 9.81;  ///< |g| of the model [m/s^2]
   std::array<double, 3> goal_{};
   std::array<double, 4> quat_ref_{1, 0, 0, 0};
   double speed_ = 0;

@@ -47,6 +47,11 @@ struct GaitConfig {
   /// root (stairs, a box) still stands on legs under its hips and lifts its swing feet straight
   /// up. Off (the paper's reference) the legs tilt with the root.
   bool level_feet = false;
+  /// Raibert's velocity feedback: the legs step for v_cmd + speed_feedback * (v - v_cmd), v the
+  /// root's measured forward speed at the iteration's start [m/s]. 0 (the paper's reference):
+  /// the commanded speed alone. 1: the measured speed, so a root moving faster than commanded
+  /// lands its feet further ahead and brakes (a biped's balance needs it; a trot stands anyway).
+  double speed_feedback = 0;
 };
 
 template <class V>
@@ -65,6 +70,7 @@ void Visit(V& v, GaitConfig& c) {
   v.Bool("terrain_aware", c.terrain_aware);
   v.Double("terrain_lookahead", c.terrain_lookahead, 0.0, 1.0);
   v.Bool("level_feet", c.level_feet);
+  v.Double("speed_feedback", c.speed_feedback, 0.0, 2.0);
 }
 
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.

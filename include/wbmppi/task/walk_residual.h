@@ -51,6 +51,13 @@ enum class WalkResidual {
                      ///< task.object_deceleration; scaled by the phase's box_weight. A kick that
                      ///< would roll the object past its target costs as much as one that falls
                      ///< short
+  kCapturePoint,     ///< [2] instantaneous capture point - centroid of the feet, horizontal (world,
+                  ///< m): c + v sqrt(h / g), c and v the robot's centre of mass and its velocity,
+                  ///< h its height above the feet's mean height, g gravity (the linear inverted
+                  ///< pendulum's point to step on to stop), less speed * sqrt(h / g) along the
+                  ///< reference heading, where it leads the feet at the commanded speed. Standing
+                  ///< it is 0 where the robot can stop over its feet; a lunge or a fall moves it
+                  ///< out of them long before the root drops
 };
 
 inline const EnumNames<WalkResidual>& WalkResidualNames() {
@@ -75,7 +82,8 @@ inline const EnumNames<WalkResidual>& WalkResidualNames() {
       {"com_velocity", WalkResidual::kComVelocity},
       {"body_position", WalkResidual::kBodyPosition},
       {"box_velocity", WalkResidual::kBoxVelocity},
-      {"box_rest_position", WalkResidual::kBoxRestPosition}};
+      {"box_rest_position", WalkResidual::kBoxRestPosition},
+      {"capture_point", WalkResidual::kCapturePoint}};
   return names;
 }
 

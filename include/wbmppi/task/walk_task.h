@@ -169,6 +169,7 @@ class WalkTask : public Task, public TaskProgram {
   WalkTaskConfig config_;
   GoalSequence goals_;
   int root_qpos_ = 0;
+  int root_dof_ = 0;
   BodyTerms body_;
   LegTerms legs_;
   std::optional<BoxTerms> box_;          // only if a term or a phase uses the box
