@@ -179,10 +179,11 @@ std::vector<ScriptEvent> LoadScript(const std::string& path) {
 
 void Overlay(const LiveSnapshot& s, const ViewerState& v, const mjrRect& view, mjrContext* c) {
   char left[2048], right[2048];
-  std::snprintf(left, sizeof(left),
-                "time\nplanning\nstale "
-                "plans\nphase\nplanner\nlambda\nsigma[0]\nsamples\nrollouts\nhorizon\ncost\n%s",
-                s.paused ? "PAUSED" : "");
+  std::snprintf(
+      left, sizeof(left),
+      "time\nplanning\nstale "
+      "plans\nsamples cut\nphase\nplanner\nlambda\nsigma[0]\nsamples\nrollouts\nhorizon\ncost\n%s",
+      s.paused ? "PAUSED" : "");
   std::string weights;
   for (std::size_t i = 0; i < s.weights.size(); ++i) {
     char buf[128];
@@ -190,10 +191,11 @@ void Overlay(const LiveSnapshot& s, const ViewerState& v, const mjrRect& view, m
                   i < s.terms.size() ? s.terms[i].c_str() : "?", s.weights[i]);
     weights += buf;
   }
-  std::snprintf(
-      right, sizeof(right), "%.2f s\n%.0f Hz\n%.1f %%\n%d / %d\n%s\n%.4g\n%.3g\n%d\n%d\n%d\n%.4g\n",
-      s.time, s.planning_hz, 100.0 * s.stale_plan_fraction, s.phase + 1, s.phases,
-      s.algorithm.c_str(), s.lambda, s.sigma0, s.samples, s.rollouts, s.horizon, s.cost_nominal);
+  std::snprintf(right, sizeof(right),
+                "%.2f s\n%.0f Hz\n%.1f %%\n%.1f %%\n%d / %d\n%s\n%.4g\n%.3g\n%d\n%d\n%d\n%.4g\n",
+                s.time, s.planning_hz, 100.0 * s.stale_plan_fraction,
+                100.0 * s.samples_not_run_fraction, s.phase + 1, s.phases, s.algorithm.c_str(),
+                s.lambda, s.sigma0, s.samples, s.rollouts, s.horizon, s.cost_nominal);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, left, right, c);
   if (s.identifying) {  // the online identifier's estimate under the weights
     weights += "\nidentified\n";
@@ -374,6 +376,7 @@ int ViewCommand(const ViewOptions& o) {
     j["terms"] = s.terms;
     j["planning_hz"] = s.planning_hz;
     j["stale_plan_fraction"] = s.stale_plan_fraction;
+    j["samples_not_run_fraction"] = s.samples_not_run_fraction;
     j["commands_applied"] = s.commands_applied;
     if (s.identifying) {
       nlohmann::json id = nlohmann::json::object();

@@ -19,6 +19,10 @@ planner:
   lambda: 0.1
   weighting: normalized     # the paper code's min-max normalised eq. 1
   rate_hz: 100
+  # Real time: the rollouts get 95 % of the 10 ms period; one that would end later is not started
+  # (an iteration here takes longer than the period on 2 cores: docs/PERFORMANCE.md). Lock step
+  # ignores it.
+  time_budget: 0.95
   seed: 42
 task:
   gait:

@@ -8,7 +8,8 @@
 # seed by seed in turn (config A seed 1, config B seed 1, ...), so a change of the machine's speed
 # spreads over all of them. Columns: successes, median time to goal [s], achieved planning rate [Hz]
 # (median, range), overruns (% of iterations, median), stale plans (% of control steps with no new
-# plan since the step before, median), latency p50 / p99 [ms] (medians), planning mean [ms].
+# plan since the step before, median), latency p50 / p99 [ms] (medians), planning mean [ms],
+# samples not run for planner.time_budget (% of all, median).
 # Pause other jobs first: the numbers are the machine's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,8 +39,9 @@ python3 - "$OUT" "$SEEDS" "${CONFIGS[@]}" <<'PY'
 import json, os, statistics, sys
 out, seeds, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
 print("| config | successes | median time to goal [s] | achieved rate [Hz] (median, range) | "
-      "overruns (median) | stale plans (median) | latency p50 / p99 [ms] | planning mean [ms] |")
-print("|---|---|---|---|---|---|---|---|")
+      "overruns (median) | stale plans (median) | latency p50 / p99 [ms] | planning mean [ms] | "
+      "samples not run (median) |")
+print("|---|---|---|---|---|---|---|---|---|")
 med = statistics.median
 for c in configs:
     name = os.path.splitext(os.path.basename(c))[0]
@@ -49,15 +51,17 @@ for c in configs:
         if os.path.exists(p):
             runs.append(json.load(open(p)))
     if not runs:
-        print("| %s | no summary | | | | | | |" % name)
+        print("| %s | no summary | | | | | | | |" % name)
         continue
     ok = [r for r in runs if r.get("success")]
     ttg = [r["time_to_goal_s"] for r in ok if r.get("time_to_goal_s") is not None]
     rate = [r["achieved_rate_hz"] for r in runs]
     over = [100.0 * r["overruns"] / max(1, r["iterations"]) for r in runs]
     stale = [100.0 * r.get("stale_plan_fraction", 0.0) for r in runs]
-    print("| %s | %d/%d | %s | %.1f (%.1f–%.1f) | %.1f %% | %.1f %% | %.1f / %.1f | %.2f |" % (
+    cut = [100.0 * r.get("samples_not_run_fraction", 0.0) for r in runs]
+    print("| %s | %d/%d | %s | %.1f (%.1f–%.1f) | %.1f %% | %.1f %% | %.1f / %.1f | %.2f | %.1f %% |" % (
         name, len(ok), len(runs), "%.2f" % med(ttg) if ttg else "—", med(rate), min(rate),
         max(rate), med(over), med(stale), med([r["latency_ms_p50"] for r in runs]),
-        med([r["latency_ms_p99"] for r in runs]), med([r["planning_ms_mean"] for r in runs])))
+        med([r["latency_ms_p99"] for r in runs]), med([r["planning_ms_mean"] for r in runs]),
+        med(cut)))
 PY

@@ -24,6 +24,8 @@ wbmppi_add_test(planners_test LABELS unit
                 SOURCES planners_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(rollout_engine_test LABELS unit
                 SOURCES rollout_engine_test.cc test_models.cc)
+wbmppi_add_test(time_budget_test LABELS unit
+                SOURCES time_budget_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(robust_rollouts_test LABELS unit
                 SOURCES robust_rollouts_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(gait_test LABELS unit SOURCES gait_test.cc)

@@ -67,6 +67,10 @@ std::string ToJson(const RunSummary& s) {
     j["stale_plan_steps"] = s.realtime->stale_plan_steps;
     j["stale_plan_fraction"] = s.realtime->stale_plan_fraction();
     j["realtime_factor"] = s.realtime->realtime_factor;
+    j["cut_iterations"] = s.realtime->cut_iterations;
+    j["samples_not_run"] = s.realtime->samples_not_run;
+    j["samples_planned"] = s.realtime->samples_planned;
+    j["samples_not_run_fraction"] = s.realtime->samples_not_run_fraction();
   }
   return j.dump(2) + "\n";
 }
@@ -136,6 +140,13 @@ std::string ToText(const RunSummary& s) {
         100.0 * s.realtime->stale_plan_fraction(), s.realtime->stale_plan_steps,
         s.realtime->control_steps);
     text += buf;
+    if (s.realtime->samples_not_run > 0) {
+      std::snprintf(buf, sizeof(buf),
+                    "  time budget: %ld iterations cut, %.1f %% of samples not run (%ld / %ld)\n",
+                    s.realtime->cut_iterations, 100.0 * s.realtime->samples_not_run_fraction(),
+                    s.realtime->samples_not_run, s.realtime->samples_planned);
+      text += buf;
+    }
   }
   return text;
 }

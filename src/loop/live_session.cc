@@ -267,6 +267,9 @@ void LiveSession::BetweenIterations() {
       snapshot_.weights[i] = stack_.task->cost_weight(static_cast<int>(i));
     snapshot_.planning_hz = static_cast<double>(recent_.size());
     snapshot_.iterations = planner_thread_.iterations();
+    const long planned = planner_thread_.samples_planned();
+    snapshot_.samples_not_run_fraction =
+        planned > 0 ? static_cast<double>(planner_thread_.samples_not_run()) / planned : 0.0;
     snapshot_.cost_nominal = planner.iteration() > 0 ? planner.nominal_cost() : 0;
     applied_ += n;
     snapshot_.commands_applied = applied_;

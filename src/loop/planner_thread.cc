@@ -64,8 +64,17 @@ void PlannerThread::Loop() {
       continue;
     }
     const Clock::time_point a = Clock::now();
+    Planner& planner = epochs_.planner();
+    const double budget = planner.time_budget();
+    planner.set_deadline(budget > 0 ? a + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(budget * period_s_))
+                                    : Clock::time_point::max());
     PlanSample& out = plans_.back();
     epochs_.Plan(x, latency_mean_s_, &out);
+    const int not_run = planner.samples_not_run();
+    if (not_run > 0) cut_iterations_.fetch_add(1, std::memory_order_relaxed);
+    samples_not_run_.fetch_add(not_run, std::memory_order_relaxed);
+    samples_planned_.fetch_add(planner.samples_planned(), std::memory_order_relaxed);
     ahead_s_.store(epochs_.ahead_s(), std::memory_order_relaxed);
     plans_.Publish();
     iterations_.fetch_add(1, std::memory_order_relaxed);
@@ -91,6 +100,9 @@ RealtimeStats RealtimeStatsOf(const PlannerThread& thread, double wall_s, double
   rt.overruns = thread.overruns();
   rt.control_steps = control_steps;
   rt.stale_plan_steps = stale_steps;
+  rt.cut_iterations = thread.cut_iterations();
+  rt.samples_not_run = thread.samples_not_run();
+  rt.samples_planned = thread.samples_planned();
   rt.realtime_factor = wall_s > 0 ? covered_s / wall_s : 0;
   return rt;
 }

@@ -108,6 +108,8 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
   sample_ctrl_.assign(static_cast<std::size_t>(config.samples) * t * nu_, 0.0);
   costs_.assign(config.samples, 0.0);
   diverged_.assign(config.samples, 0);
+  rollout_start_.assign(pool_.size(), Clock::time_point{});
+  rollout_length_.assign(pool_.size(), Clock::duration::zero());
 }
 
 RolloutEngine::~RolloutEngine() {
@@ -165,6 +167,7 @@ void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, c
   // carries over from earlier iterations.
   mju_copy(start_->qacc_warmstart, start_->qacc, model_->nv);
   ++epoch_;  // every primed data is stale now
+  not_run_ = planned_ = 0;
   task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
 }
 
@@ -197,10 +200,13 @@ void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
                              const double* noise_std) {
   if (variants_.empty()) {  // the nominal model alone: one pass per sample
     auto body = [this, nominal, iteration, noise_std](int worker, int n) {
+      if (SkipForDeadline(worker, n, &costs_[n], &diverged_[n])) return;
       MakeSample(n, nominal, iteration, noise_std);
       Simulate(worker, n, -1, &costs_[n], &diverged_[n]);
+      RolloutDone(worker);
     };
     pool_.ParallelFor(config_.samples, body);
+    CountNotRun(diverged_);
     return;
   }
   auto make = [this, nominal, iteration, noise_std](int, int n) {
@@ -210,16 +216,44 @@ void RolloutEngine::Rollouts(const double* nominal, std::uint64_t iteration,
   const int models = static_cast<int>(variants_.size());
   if (config_.robust.mode == RobustMode::kSpread) {
     auto run = [this, models](int worker, int n) {
+      if (SkipForDeadline(worker, n, &costs_[n], &diverged_[n])) return;
       Simulate(worker, n, n % models, &costs_[n], &diverged_[n]);
+      RolloutDone(worker);
     };
     pool_.ParallelFor(config_.samples, run);
+    CountNotRun(diverged_);
     return;
   }
   auto run = [this, models](int worker, int i) {
+    if (SkipForDeadline(worker, i / models, &model_costs_[i], &model_diverged_[i])) return;
     Simulate(worker, i / models, i % models, &model_costs_[i], &model_diverged_[i]);
+    RolloutDone(worker);
   };
   pool_.ParallelFor(config_.samples * models, run);
+  CountNotRun(model_diverged_);
   Aggregate();
+}
+
+bool RolloutEngine::SkipForDeadline(int worker, int n, double* cost, char* flag) {
+  if (deadline_ == Clock::time_point::max()) return false;
+  const Clock::time_point now = Clock::now();
+  if (n > 0 && now + rollout_length_[worker] > deadline_) {
+    *cost = config_.divergence_cost;
+    *flag = kNotRun;
+    return true;
+  }
+  rollout_start_[worker] = now;
+  return false;
+}
+
+void RolloutEngine::RolloutDone(int worker) {
+  if (deadline_ == Clock::time_point::max()) return;
+  rollout_length_[worker] = Clock::now() - rollout_start_[worker];
+}
+
+void RolloutEngine::CountNotRun(const std::vector<char>& flags) {
+  planned_ += static_cast<int>(flags.size());
+  for (char f : flags) not_run_ += f == kNotRun;
 }
 
 void RolloutEngine::Aggregate() {

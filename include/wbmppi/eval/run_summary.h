@@ -25,6 +25,14 @@ struct RealtimeStats {
     return control_steps > 0 ? static_cast<double>(stale_plan_steps) / control_steps : 0.0;
   }
   double realtime_factor = 0;  ///< plant time / wall time (1 = kept up)
+  /// planner.time_budget: iterations that did not run every sample for the deadline, the samples
+  /// not run and all there were (0 without a budget).
+  long cut_iterations = 0;
+  long samples_not_run = 0;
+  long samples_planned = 0;
+  double samples_not_run_fraction() const {
+    return samples_planned > 0 ? static_cast<double>(samples_not_run) / samples_planned : 0.0;
+  }
 };
 
 /// Estimation error against the plant's truth, sampled at every plant step (runs with an

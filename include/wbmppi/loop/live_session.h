@@ -40,6 +40,8 @@ struct LiveSnapshot {
   double planning_hz = 0;          ///< iterations per second over the last second
   /// Control steps so far that ran on a stale plan (ClosedLoop::stale_steps), as a fraction.
   double stale_plan_fraction = 0;
+  /// Samples not run for planner.time_budget so far, as a fraction of all (0 without a budget).
+  double samples_not_run_fraction = 0;
   /// The online identifier's estimate (identify.enabled), per parameter in IdentifiedParameter
   /// order: estimated, identified, value and std.
   bool identifying = false;

@@ -23,7 +23,8 @@ namespace wbmppi {
 /// thread while it runs). Each cycle first runs the between-iterations hook, if one is set (live
 /// commands: the only place planner and task change). It then fetches the newest StateSample; in
 /// epoch 0 it idles for 1 ms and restarts its pacing, and in a new epoch it restarts the plan from
-/// the sample's q_init. It then plans one step (PlanStep: observe, iterate), publishes the
+/// the sample's q_init. It then gives the planner its deadline (planner.time_budget of the period
+/// from the iteration's start, or none), plans one step (PlanStep: observe, iterate), publishes the
 /// PlanSample and sleeps to the next multiple of 1/rate_hz, or goes on at once after an overrun.
 /// States come in through states() (one writer: the plant side), plans go out through plans() (one
 /// reader). An exception on the thread stops it; Stop() then rethrows it on the caller's thread.
@@ -65,6 +66,11 @@ class PlannerThread {
   /// Counters, safe to read while running.
   long iterations() const { return iterations_.load(std::memory_order_relaxed); }
   long overruns() const { return overruns_.load(std::memory_order_relaxed); }
+  /// planner.time_budget: iterations that ran fewer samples than they had for the deadline, the
+  /// samples not run, and all samples there were.
+  long cut_iterations() const { return cut_iterations_.load(std::memory_order_relaxed); }
+  long samples_not_run() const { return samples_not_run_.load(std::memory_order_relaxed); }
+  long samples_planned() const { return samples_planned_.load(std::memory_order_relaxed); }
   /// Iterations per second of running (not idle) time.
   double rate_hz() const { return rate_hz_.load(std::memory_order_relaxed); }
   /// Per-iteration records; read after Stop() only.
@@ -85,6 +91,7 @@ class PlannerThread {
   std::atomic<bool> failed_{false};
   std::exception_ptr error_;
   std::atomic<long> iterations_{0}, overruns_{0};
+  std::atomic<long> cut_iterations_{0}, samples_not_run_{0}, samples_planned_{0};
   std::atomic<double> rate_hz_{0};
   std::vector<double> iteration_ms_, latency_ms_;
   double latency_mean_s_ = -1;  // running mean of the measured latency (-1: none yet)

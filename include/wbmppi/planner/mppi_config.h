@@ -160,6 +160,12 @@ struct MppiConfig {
   /// model and reused: bit-identical results, about 1 % fewer instructions at T 40. false: every
   /// rollout steps from scratch (for checking).
   bool share_first_step = true;
+  /// Real time only: the fraction of the period (1 / rate_hz) an iteration's rollouts may take on
+  /// the wall clock. A rollout that would end later is not started; the iteration plans on the
+  /// samples that ran (the nominal always runs) and the summary reports how many did not. So an
+  /// iteration that cannot fit the period degrades to fewer samples instead of arriving late.
+  /// 0: no limit. Lock step ignores it (its results never depend on the machine's speed).
+  double time_budget = 0;
 };
 
 inline const EnumNames<Interpolation>& InterpolationNames() {
@@ -195,6 +201,7 @@ void Visit(V& v, MppiConfig& c) {
   v.UInt64("seed", c.seed);
   v.Double("divergence_cost", c.divergence_cost, 1.0, 1e300);
   v.Bool("share_first_step", c.share_first_step);
+  v.Double("time_budget", c.time_budget, 0.0, 1.0);
   // Cross-field rules.
   if ((c.interpolation == Interpolation::kCubic || c.interpolation == Interpolation::kLinear) &&
       c.knots < 2)

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -69,6 +70,19 @@ class Planner {
   virtual void RecordRootPaths(int stride) = 0;
   /// The last iteration's root paths (samples 0 unless recorded), `best` its best sample.
   virtual RootPaths root_paths() const = 0;
+
+  /// Real time (planner.time_budget): the fraction of a control period an iteration's rollouts
+  /// may take on the wall clock; 0: no limit.
+  virtual double time_budget() const = 0;
+  /// A wall-clock deadline for the rollouts of the next iterations: a rollout that would end
+  /// after it is not started and the iteration plans on those that ran (the nominal always runs).
+  /// steady_clock::time_point::max() (the default): none. Lock step never sets one, so its
+  /// results do not depend on the machine's speed.
+  virtual void set_deadline(std::chrono::steady_clock::time_point deadline) = 0;
+  /// Samples (rollouts, in robust mode each) the last Iterate() did not run for its deadline, and
+  /// all it had.
+  virtual int samples_not_run() const = 0;
+  virtual int samples_planned() const = 0;
 };
 
 /// The planner a sampling config selects, over `model` (copied) scoring with `task` (must outlive

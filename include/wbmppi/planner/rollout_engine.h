@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -76,6 +77,20 @@ class RolloutEngine {
   /// its own noise std; nullptr uses sigma() at every knot.
   void Rollouts(const double* nominal, std::uint64_t iteration, const double* noise_std = nullptr);
 
+  /// A time budget on the wall clock (real time only; lock step never sets one): from now on a
+  /// rollout that would end after `deadline` is not started (its predicted length is its worker's
+  /// last rollout's). It is excluded, as a diverged one is, with the flag kNotRun and cost
+  /// divergence_cost. Sample 0, the nominal, always runs. Clock::time_point::max() (the initial
+  /// value): no budget, every sample runs.
+  using Clock = std::chrono::steady_clock;
+  void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
+  /// Samples (sample x model cells in mode each) not run for the deadline, and all there were,
+  /// in the Rollouts() calls since the last Begin().
+  int samples_not_run() const { return not_run_; }
+  int samples_planned() const { return planned_; }
+  /// sample_diverged() flags: 0 ran, 1 diverged, kNotRun not started before the deadline.
+  static constexpr char kNotRun = 2;
+
   /// Domain randomisation (planner.robust): rollouts run in these M models instead of the
   /// planner model (each copied, timestep set to dt, same structure), in config.robust.mode: each
   /// sample in every model with its costs aggregated by config.robust.aggregate (a sample that
@@ -91,7 +106,8 @@ class RolloutEngine {
   /// Cost of sample n in model m of the last Rollouts() (mode each with M > 1 only).
   double model_cost(int n, int m) const { return model_costs_[n * rollout_models() + m]; }
 
-  /// Per-sample data of the last Rollouts() (size N): total cost and divergence flag.
+  /// Per-sample data of the last Rollouts() (size N): total cost and the exclusion flag (nonzero:
+  /// diverged or not run; planners weigh only the samples where it is 0).
   const std::vector<double>& sample_costs() const { return costs_; }
   const std::vector<char>& sample_diverged() const { return diverged_; }
   /// Knots of sample n (K x nu, knot-major) and its clamped controls (T x nu, step-major).
@@ -119,6 +135,11 @@ class RolloutEngine {
   // scratch).
   const mjData* SharedFirstStep(int worker, int model, const mjModel* m, const double* ctrl);
   void Aggregate();  // model_costs_ -> costs_ (mode each)
+  // True if worker's next rollout would end past the deadline (sample n > 0 only); then marks it
+  // not run. Else starts timing it (RolloutDone ends that).
+  bool SkipForDeadline(int worker, int n, double* cost, char* flag);
+  void RolloutDone(int worker);
+  void CountNotRun(const std::vector<char>& flags);
   // Root path of sample n: point `index` <- the root position in d's qpos.
   void RecordPoint(int n, int index, const mjData* d);
 
@@ -149,6 +170,10 @@ class RolloutEngine {
   std::vector<double> model_costs_;  // N x M (mode each)
   std::vector<char> model_diverged_;
   std::vector<double> aggregate_scratch_;  // M
+  Clock::time_point deadline_ = Clock::time_point::max();
+  std::vector<Clock::time_point> rollout_start_;  // per worker (with a deadline only)
+  std::vector<Clock::duration> rollout_length_;   // per worker: its last rollout's
+  int not_run_ = 0, planned_ = 0;
   int path_stride_ = 0, path_points_ = 0, root_qpos_ = -1;
   std::vector<double> paths_;  // N x points x 3 (RecordRootPaths)
 };

@@ -45,6 +45,12 @@ class SamplingPlanner : public Planner {
   bool ScaleNoise(double factor) override;
   double temperature() const override { return 0; }
   const std::vector<double>& noise_scale() const override { return engine_.sigma(); }
+  double time_budget() const override { return config_.time_budget; }
+  void set_deadline(std::chrono::steady_clock::time_point deadline) override {
+    engine_.set_deadline(deadline);
+  }
+  int samples_not_run() const override { return engine_.samples_not_run(); }
+  int samples_planned() const override { return engine_.samples_planned(); }
 
   /// Domain-randomised rollouts in these models (RolloutEngine::SetRolloutModels). Setup only.
   void SetRolloutModels(const std::vector<const mjModel*>& models) {
