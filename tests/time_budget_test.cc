@@ -35,13 +35,23 @@ MppiConfig Config(int samples) {
   return c;
 }
 
-TEST(TimeBudgetTest, APassedDeadlineRunsTheNominalAloneWhichIsWhatOneSampleComputes) {
+// Two MPPI planners on the Go1's walk, each with its own task, both reset to the home pose.
+struct TwoPlanners {
   Go1Fixture f;
-  WalkTask task_a(f.model.get(), f.task_config, 40), task_b(f.model.get(), f.task_config, 40);
-  MppiPlanner cut(f.model.get(), Config(16), task_a);
-  MppiPlanner one(f.model.get(), Config(1), task_b);
-  cut.ResetPlan(f.model->key_ctrl, 0.0);
-  one.ResetPlan(f.model->key_ctrl, 0.0);
+  WalkTask task_a{f.model.get(), f.task_config, 40}, task_b{f.model.get(), f.task_config, 40};
+  MppiPlanner a, b;
+  TwoPlanners(int samples_a, int samples_b)
+      : a(f.model.get(), Config(samples_a), task_a), b(f.model.get(), Config(samples_b), task_b) {
+    a.ResetPlan(f.model->key_ctrl, 0.0);
+    b.ResetPlan(f.model->key_ctrl, 0.0);
+  }
+};
+
+TEST(TimeBudgetTest, APassedDeadlineRunsTheNominalAloneWhichIsWhatOneSampleComputes) {
+  TwoPlanners p(16, 1);
+  MppiPlanner& cut = p.a;
+  MppiPlanner& one = p.b;
+  const Go1Fixture& f = p.f;
   for (int i = 0; i < 3; ++i) {
     cut.set_deadline(Clock::now() - std::chrono::seconds(1));
     cut.Iterate(f.qpos.data(), f.qvel.data(), 0.01 * i);
@@ -61,12 +71,10 @@ TEST(TimeBudgetTest, APassedDeadlineRunsTheNominalAloneWhichIsWhatOneSampleCompu
 }
 
 TEST(TimeBudgetTest, NoDeadlineOrAFarOneRunsEverySampleBitForBit) {
-  Go1Fixture f;
-  WalkTask task_a(f.model.get(), f.task_config, 40), task_b(f.model.get(), f.task_config, 40);
-  MppiPlanner far(f.model.get(), Config(16), task_a);
-  MppiPlanner none(f.model.get(), Config(16), task_b);
-  far.ResetPlan(f.model->key_ctrl, 0.0);
-  none.ResetPlan(f.model->key_ctrl, 0.0);
+  TwoPlanners p(16, 16);
+  MppiPlanner& far = p.a;
+  MppiPlanner& none = p.b;
+  const Go1Fixture& f = p.f;
   far.set_deadline(Clock::now() - std::chrono::seconds(1));
   far.Iterate(f.qpos.data(), f.qvel.data(), 0.0);  // cut to the nominal
   none.Iterate(f.qpos.data(), f.qvel.data(), 0.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "alloc_counter.h"
 #include "wbmppi/config/config_error.h"
@@ -156,21 +157,35 @@ TEST(WalkTaskTest, OrientationFacesTheGoal) {
   EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), r * r, 1e-9);
 }
 
-TEST(WalkTaskTest, JointReferenceFollowsTheGaitAndEffortIsThePdTorque) {
-  Fixture f;
+// A walk config with one trot phase toward (5, 0) at 0.4 m/s.
+WalkTaskConfig TrotAlongX() {
   WalkTaskConfig c;
   GoalPhase g;
   g.gait = GaitKind::kTrot;
   g.speed = 0.4;
   g.position = {5.0, 0.0, 0.27};
   c.goals = {g};
+  return c;
+}
+
+// The joint-reference term of `c` at step 5 of an iteration begun at 0.2 s (first), and the same
+// term computed from the gait's targets for legs stepping at `leg_speed` [m/s] (second).
+std::pair<double, double> JointTermAndExpected(const Fixture& f, const WalkTaskConfig& c,
+                                               double leg_speed) {
   WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kJointPosition, Norm::kQuadratic, 1.0)),
                 40);
   task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
-  const auto ref = task.gait().Targets(0.2 + 0.05, 0.4);
+  const auto ref = task.gait().Targets(0.2 + 0.05, leg_speed);
   double expected = 0;
   for (int i = 0; i < 12; ++i) expected += std::pow(f.d->qpos[7 + i] - ref[i], 2);
-  EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 5), expected, 1e-12);
+  return {task.StageCost(f.m.get(), f.d.get(), 5), expected};
+}
+
+TEST(WalkTaskTest, JointReferenceFollowsTheGaitAndEffortIsThePdTorque) {
+  Fixture f;
+  const WalkTaskConfig c = TrotAlongX();
+  const auto [term, expected] = JointTermAndExpected(f, c, 0.4);
+  EXPECT_NEAR(term, expected, 1e-12);
 
   WalkTask effort(f.m.get(), OneTerm(c, Term(WalkResidual::kEffort, Norm::kQuadratic, 1.0)), 40);
   effort.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
@@ -188,22 +203,12 @@ TEST(WalkTaskTest, JointReferenceFollowsTheGaitAndEffortIsThePdTorque) {
 // forward speed; k = 1 steps for the measured speed alone, whatever was commanded.
 TEST(WalkTaskTest, SpeedFeedbackStepsForTheMeasuredSpeed) {
   Fixture f;
-  WalkTaskConfig c;
-  GoalPhase g;
-  g.gait = GaitKind::kTrot;
-  g.speed = 0.4;
-  g.position = {5.0, 0.0, 0.27};
-  c.goals = {g};
-  f.d->qvel[0] = 0.7;  // the root moves at 0.7 m/s along +x, its heading
+  WalkTaskConfig c = TrotAlongX();  // commanded 0.4 m/s
+  f.d->qvel[0] = 0.7;               // the root moves at 0.7 m/s along +x, its heading
   for (double k : {0.0, 0.5, 1.0}) {
     c.gait.speed_feedback = k;
-    WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kJointPosition, Norm::kQuadratic, 1.0)),
-                  40);
-    task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
-    const auto ref = task.gait().Targets(0.2 + 0.05, 0.4 + k * (0.7 - 0.4));
-    double expected = 0;
-    for (int i = 0; i < 12; ++i) expected += std::pow(f.d->qpos[7 + i] - ref[i], 2);
-    EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 5), expected, 1e-12) << k;
+    const auto [term, expected] = JointTermAndExpected(f, c, 0.4 + k * (0.7 - 0.4));
+    EXPECT_NEAR(term, expected, 1e-12) << k;
   }
 }
 
@@ -648,17 +653,30 @@ TEST(GenericResidualTest, FootClearanceFollowsTheSwingAndJointAccelerationIsQacc
   for (int i = 0; i < 12; ++i) EXPECT_EQ(r[i], d->qacc[robot.joint_dof[i]]) << i;
 }
 
+// The Go1 at its keyframe with its body terms, which read the model's masses and gravity.
+struct Go1Body {
+  ModelPtr m = Go1();
+  RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
+  BodyTerms body{robot.root_qpos, robot.root_dof,     0.1,    0.5,
+                 robot.root_body, robot.foot_geoms(), m.get()};
+  DataPtr d{mj_makeData(m.get())};
+  Go1Body() { mj_resetDataKeyframe(m.get(), d.get(), 0); }
+  // Every joint and the root moving (and spinning), then MuJoCo's position and velocity passes.
+  void Move() {
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.3 * std::sin(1.7 * i + 0.4);
+    mj_forward(m.get(), d.get());
+  }
+};
+
 // com_velocity against MuJoCo's own subtree velocity (mj_subtreeVel's subtree_linvel of the
 // root) for a moving, spinning robot with every joint moving; 0 without the model's masses.
 TEST(GenericResidualTest, ComVelocityIsTheSubtreeLinearVelocity) {
-  ModelPtr m = Go1();
-  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
-  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms(),
-                 m.get());
-  DataPtr d(mj_makeData(m.get()));
-  mj_resetDataKeyframe(m.get(), d.get(), 0);
-  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.3 * std::sin(1.7 * i + 0.4);
-  mj_forward(m.get(), d.get());
+  Go1Body g;
+  const ModelPtr& m = g.m;
+  const RobotDescription& robot = g.robot;
+  const BodyTerms& body = g.body;
+  const DataPtr& d = g.d;
+  g.Move();
   double r[3];
   ASSERT_EQ(body.Residual(WalkResidual::kComVelocity, d.get(), r), 3);
   mj_subtreeVel(m.get(), d.get());
@@ -674,22 +692,19 @@ TEST(GenericResidualTest, ComVelocityIsTheSubtreeLinearVelocity) {
 // centre of mass's height above the feet's mean height, v_com from mj_subtreeVel; standing still
 // it is com_over_feet; a commanded speed moves the reference along the heading by speed * tau.
 TEST(GenericResidualTest, CapturePointIsTheInvertedPendulumsStoppingPoint) {
-  ModelPtr m = Go1();
-  const RobotDescription robot = RobotDescription::FromModel(m.get(), RobotConfig{}, "test");
-  BodyTerms body(robot.root_qpos, robot.root_dof, 0.1, 0.5, robot.root_body, robot.foot_geoms(),
-                 m.get());
-  DataPtr d(mj_makeData(m.get()));
-  mj_resetDataKeyframe(m.get(), d.get(), 0);
-  mj_forward(m.get(), d.get());
+  Go1Body g;
+  const RobotDescription& robot = g.robot;
+  BodyTerms& body = g.body;
+  const DataPtr& d = g.d;
+  mj_forward(g.m.get(), d.get());
   double still[2], cof[2];
   body.Prepare(d->qpos, {5, 0, 0.27}, 0.0, nullptr, nullptr);
   ASSERT_EQ(body.Residual(WalkResidual::kCapturePoint, d.get(), still), 2);
   body.Residual(WalkResidual::kComOverFeet, d.get(), cof);
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(still[i], cof[i], 1e-12) << i;
 
-  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.3 * std::sin(1.7 * i + 0.4);
-  mj_forward(m.get(), d.get());
-  mj_subtreeVel(m.get(), d.get());
+  g.Move();
+  mj_subtreeVel(g.m.get(), d.get());
   const double* com = d->subtree_com + 3 * robot.root_body;
   const double* v = d->subtree_linvel + 3 * robot.root_body;
   double feet[3] = {0, 0, 0};

@@ -50,7 +50,7 @@ struct GaitConfig {
   /// Raibert's velocity feedback: the legs step for v_cmd + speed_feedback * (v - v_cmd), v the
   /// root's measured forward speed at the iteration's start [m/s]. 0 (the paper's reference):
   /// the commanded speed alone. 1: the measured speed, so a root moving faster than commanded
-  /// lands its feet further ahead and brakes (a biped's balance needs it; a trot stands anyway).
+  /// lands its feet further ahead.
   double speed_feedback = 0;
 };
 
