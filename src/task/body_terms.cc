@@ -56,6 +56,20 @@ void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, d
   quat_ref_ = {cy * cp, -sy * sp, cy * sp, sy * cp};
 }
 
+void BodyTerms::BodyLinearVelocity(const double* quat, const double* v_world, double* v_body) {
+  double inverse[4] = {quat[0], quat[1], quat[2], quat[3]};
+  mju_negQuat(inverse, inverse);
+  mju_rotVecQuat(v_body, v_world, inverse);
+}
+
+void BodyTerms::FeetCentroid(const mjData* d, double* c) const {
+  c[0] = c[1] = c[2] = 0;
+  for (int g : feet_)
+    for (int k = 0; k < 3; ++k) c[k] += d->geom_xpos[3 * g + k];
+  const double n = static_cast<double>(feet_.size());
+  for (int k = 0; k < 3; ++k) c[k] /= n;
+}
+
 void BodyTerms::ComVelocity(const mjData* d, double* v_com) const {
   // Each body's linear velocity at its centre of mass from MuJoCo's com-based cvel (angular,
   // linear, taken at the subtree centre of mass of the body's tree root), mass-weighted.
@@ -93,10 +107,8 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       return 1;
     case WalkResidual::kForwardVelocity:
     case WalkResidual::kBodyVelocity: {
-      double quat[4] = {q[0], q[1], q[2], q[3]};
       double vb[3];
-      mju_negQuat(quat, quat);
-      mju_rotVecQuat(vb, v, quat);  // world -> body
+      BodyLinearVelocity(q, v, vb);
       if (kind == WalkResidual::kForwardVelocity) {
         r[0] = vb[0] - speed_;
         return 1;
@@ -108,14 +120,10 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
     }
     case WalkResidual::kComOverFeet: {
       const double* com = d->subtree_com + 3 * root_body_;
-      double cx = 0, cy = 0;
-      for (int g : feet_) {
-        cx += d->geom_xpos[3 * g];
-        cy += d->geom_xpos[3 * g + 1];
-      }
-      const double n = static_cast<double>(feet_.size());
-      r[0] = com[0] - cx / n;
-      r[1] = com[1] - cy / n;
+      double feet[3];
+      FeetCentroid(d, feet);
+      r[0] = com[0] - feet[0];
+      r[1] = com[1] - feet[1];
       return 2;
     }
     case WalkResidual::kComVelocity:
@@ -125,20 +133,15 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       const double* com = d->subtree_com + 3 * root_body_;
       double vc[3];
       ComVelocity(d, vc);
-      double cx = 0, cy = 0, cz = 0;
-      for (int g : feet_) {
-        cx += d->geom_xpos[3 * g];
-        cy += d->geom_xpos[3 * g + 1];
-        cz += d->geom_xpos[3 * g + 2];
-      }
-      const double n = static_cast<double>(feet_.size());
+      double feet[3];
+      FeetCentroid(d, feet);
       // The pendulum's time constant; a centre of mass at or below its feet stops at once.
-      const double h = std::max(com[2] - cz / n, 0.0);
+      const double h = std::max(com[2] - feet[2], 0.0);
       const double tau = gravity_ > 0 ? std::sqrt(h / gravity_) : 0.0;
       // Walking at the commanded speed the point leads the feet by speed * tau along the heading.
       const double lead = speed_ * tau;
-      r[0] = com[0] + vc[0] * tau - cx / n - lead * std::cos(yaw_ref_);
-      r[1] = com[1] + vc[1] * tau - cy / n - lead * std::sin(yaw_ref_);
+      r[0] = com[0] + vc[0] * tau - feet[0] - lead * std::cos(yaw_ref_);
+      r[1] = com[1] + vc[1] * tau - feet[1] - lead * std::sin(yaw_ref_);
       return 2;
     }
     default:

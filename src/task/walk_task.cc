@@ -174,10 +174,8 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (terrain_) terrain_->Update(model, start);
   double leg_speed = speed;
   if (phase.gait == GaitKind::kTrot && config_.gait.speed_feedback > 0) {
-    double quat[4] = {p[3], p[4], p[5], p[6]};
     double vb[3];
-    mju_negQuat(quat, quat);
-    mju_rotVecQuat(vb, start->qvel + root_dof_, quat);  // world -> body
+    BodyTerms::BodyLinearVelocity(p + 3, start->qvel + root_dof_, vb);
     leg_speed += config_.gait.speed_feedback * (vb[0] - speed);
   }
   legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, leg_speed, depth_offsets().data(),

@@ -43,10 +43,14 @@ class BodyTerms {
   const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
   /// Measured root pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).
   static double Pitch(const double* q);
+  /// A world-frame velocity `v_world` in the frame of a root with quaternion `quat` (w,x,y,z).
+  static void BodyLinearVelocity(const double* quat, const double* v_world, double* v_body);
 
  private:
   /// The robot's centre-of-mass velocity (world) [m/s] from the last velocity pass.
   void ComVelocity(const mjData* d, double* v_com) const;
+  /// The mean position (world) of the foot geoms [m] from the last position pass.
+  void FeetCentroid(const mjData* d, double* c) const;
 
   int root_qpos_, root_dof_;
   double face_goal_distance_, max_pitch_;
