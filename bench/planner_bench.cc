@@ -93,7 +93,8 @@ void BM_IdentifierWindow(benchmark::State& state) {
   IdentifyConfig config;
   config.enabled = true;
   config.threads = static_cast<int>(state.range(0));
-  ModelIdentifier identifier(m.get(), 1, config, d->ctrl);
+  // reads_estimate 1: the windows marginalised over the start state's errors (6 more rollouts).
+  ModelIdentifier identifier(m.get(), 1, config, d->ctrl, state.range(1) == 1);
   identifier.Reset(d->qpos, d->qvel, d->time);
   std::vector<double> home(d->ctrl, d->ctrl + m->nu), stream;
   const int row = m->nu + m->nq + m->nv + 1;
@@ -115,9 +116,8 @@ void BM_IdentifierWindow(benchmark::State& state) {
       benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_IdentifierWindow)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "reads_estimate"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

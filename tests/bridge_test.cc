@@ -364,18 +364,18 @@ TEST_F(BridgeTest, OverDdsTheGo2ClimbsTheBox) {
 
 TEST_F(BridgeTest, OverDdsTheControllerIdentifiesTheRobotsPayloadAndPlansOnIt) {
   // The simulated Go1 carries 1.5 kg the controller's model lacks; the controller identifies it
-  // from its EKF's estimate and the targets it sent (lock step), plans on it, and walks. The
-  // EKF's errors bias the fit (1.06 kg here with seed 42, from the truth 1.50: docs/
-  // IDENTIFICATION.md), so this checks that the payload is seen and planned with, not its
-  // accuracy: identified, and between a third and 1.67 times the truth.
+  // from its EKF's estimate and the targets it sent (lock step), plans on it, and walks. Reading an
+  // estimate, the fit marginalises its start-state errors (docs/IDENTIFICATION.md): 1.50 kg here
+  // with seed 42 (1.06 kg before it did). In process over ten seeds the end estimate is within
+  // 0.24 kg, so the bound is twice that: the payload is seen, planned with, and about right.
   const Result r =
       RunPair("walk.yaml", Dds({"bridge.lock_step=true", "plant.perturb.payload_kg=1.5"}),
               Dds({"bridge.lock_step=true", "identify.enabled=true"}));
   ExpectCleanGoalOverDds(r);
   const json& payload = r.controller["identification"]["payload_kg"];
+  RecordProperty("payload_estimate_kg", std::to_string(payload["estimate"].get<double>()));
   EXPECT_TRUE(payload["identified"]) << r.controller.dump(2);
-  EXPECT_GT(payload["estimate"].get<double>(), 0.5);
-  EXPECT_LT(payload["estimate"].get<double>(), 2.5);
+  EXPECT_NEAR(payload["estimate"].get<double>(), 1.5, 0.5);
 }
 
 TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {

@@ -41,13 +41,14 @@ struct SwingFixture {
   std::unique_ptr<ModelIdentifier> identifier;
   std::vector<double> home;
 
-  explicit SwingFixture(const std::vector<std::string>& overrides) : config(Walk(overrides)) {
+  explicit SwingFixture(const std::vector<std::string>& overrides, bool reads_estimate = false)
+      : config(Walk(overrides)) {
     plant = std::make_unique<SimulatedPlant>(PlantSetupOf(config));
     ModelPtr model = LoadPlantModel(PlantSetupOf(config));
     const mjData* d = plant->data();
     home.assign(d->ctrl, d->ctrl + plant->model()->nu);
     identifier = std::make_unique<ModelIdentifier>(model.get(), plant->robot().root_body,
-                                                   config.identify, d->ctrl);
+                                                   config.identify, d->ctrl, reads_estimate);
     identifier->Reset(d->qpos, d->qvel, d->time);
   }
   // The plant's stream over `seconds` with the swing (amplitude 0: the keyframe's targets held):
@@ -81,6 +82,21 @@ struct SwingFixture {
     }
   }
   void Run(double seconds, double amplitude) { Feed(Record(seconds, amplitude)); }
+  // What an estimator makes of the stream: each state's root height, roll and pitch off by a
+  // smooth error of about 0.6 mm and 0.06 degrees RMS (an EKF's on the walk, docs), the rest true.
+  std::vector<double> Estimated(std::vector<double> stream) const {
+    const int nu = plant->model()->nu, nq = plant->model()->nq, nv = plant->model()->nv;
+    const std::size_t row = nu + nq + nv + 1;
+    for (std::size_t k = 0; k + row <= stream.size(); k += row) {
+      double* q = stream.data() + k + nu;
+      const double t = stream[k + row - 1];
+      q[2] += 6e-4 * std::sin(2 * M_PI * 1.3 * t) + 5e-4 * std::sin(2 * M_PI * 3.1 * t + 1);
+      const double tilt[3] = {1e-3 * std::sin(2 * M_PI * 0.9 * t + 2),
+                              1e-3 * std::sin(2 * M_PI * 2.3 * t + 3), 0};
+      mju_quatIntegrate(q + 3, tilt, 1.0);
+    }
+    return stream;
+  }
 };
 
 TEST(ModelIdentifierTest, StartedAtAKnownPlantsValuesTheFitStaysThereExactly) {
@@ -148,6 +164,31 @@ TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
     EXPECT_NEAR(e.mean[kFriction], 0.5, 0.02);
     EXPECT_NEAR(e.mean[kPayload], 0.0, 0.05);
   }
+}
+
+TEST(ModelIdentifierTest, AnEstimatesErrorsInTheStartStateAreMarginalisedNotFitted) {
+  // The swing of a plant with a 1.5 kg payload, seen through smooth root height and tilt errors
+  // (SwingFixture::Estimated). Fitted as if the states were true, the contact forces those errors
+  // imply are put into the parameters; read as an estimate, each window is marginalised over
+  // start-state errors of the estimate's size (identify.estimate_*_std) and the fit stays near
+  // the plant's values.
+  const std::vector<std::string> sets = {"identify.enabled=true", "plant.perturb.payload_kg=1.5"};
+  double payload[2], kp[2], friction[2];
+  for (int reads_estimate = 0; reads_estimate < 2; ++reads_estimate) {
+    SwingFixture f(sets, reads_estimate == 1);
+    f.Feed(f.Estimated(f.Record(4.0, 0.3)));
+    const IdentifyEstimate& e = f.identifier->estimate();
+    payload[reads_estimate] = e.mean[kPayload];
+    kp[reads_estimate] = e.mean[kKp];
+    friction[reads_estimate] = e.mean[kFriction];
+  }
+  // Measured: as if true, payload 1.04 kg (gain 1.002, friction 0.776); as an estimate, 1.551 kg
+  // (0.9987, 0.807). The first bound shows the errors matter; the others are about three times
+  // the errors measured.
+  EXPECT_GT(std::abs(payload[0] - 1.5), 0.3);
+  EXPECT_NEAR(payload[1], 1.5, 0.15);
+  EXPECT_NEAR(kp[1], 1.0, 0.005);
+  EXPECT_NEAR(friction[1], 0.8, 0.025);
 }
 
 TEST(ModelIdentifierTest, WhereThePayloadSitsIsFoundAndStaysExactWhereItStartsRight) {
@@ -227,6 +268,24 @@ TEST(ModelIdentifierTest, AWindowAllocatesNothingAndTheThreadCountChangesNoResul
   for (int p = 0; p < kIdentifiedParameters; ++p) {
     EXPECT_EQ(one.identifier->estimate().mean[p], two.identifier->estimate().mean[p]);
     EXPECT_EQ(one.identifier->estimate().std[p], two.identifier->estimate().std[p]);
+  }
+  // The same reading an estimate: six more rollouts per window (the start-state errors).
+  const std::vector<std::string> sets = {"identify.enabled=true", "plant.perturb.payload_kg=1.0"};
+  SwingFixture est_one(sets, /*reads_estimate=*/true);
+  std::vector<std::string> sets_two = sets;
+  sets_two.push_back("identify.threads=2");
+  SwingFixture est_two(sets_two, /*reads_estimate=*/true);
+  est_one.Feed(est_one.Estimated(est_one.Record(0.1, 0.1)));  // warm up
+  const std::vector<double> est_stream = est_one.Estimated(est_one.Record(0.2, 0.1));
+  {
+    testing::AllocationCounter allocations;
+    est_one.Feed(est_stream);
+    EXPECT_EQ(allocations.count(), 0);
+  }
+  est_two.Feed(est_two.Estimated(est_two.Record(0.3, 0.1)));
+  for (int p = 0; p < kIdentifiedParameters; ++p) {
+    EXPECT_EQ(est_one.identifier->estimate().mean[p], est_two.identifier->estimate().mean[p]);
+    EXPECT_EQ(est_one.identifier->estimate().std[p], est_two.identifier->estimate().std[p]);
   }
 }
 

@@ -79,6 +79,65 @@ TEST(StateEstimatorTest, TracksAConstantVelocityTrajectoryFromMocap) {
   EXPECT_NEAR(est.position().x(), v * 1499 * dt, 0.005);
 }
 
+// A ball rolling away from the standing robot, seen by the mocap (its position only): the estimate
+// gives it the spin of rolling without slipping, so its contact point is at rest (exactly, by
+// construction) and its spin follows the plant's, where a zero spin would be off by |v| / r.
+TEST(StateEstimatorTest, ABallsSpinIsThatOfRollingWithoutSlipping) {
+  ModelPtr plant = Go1("ball_plant.xml");
+  ModelPtr model = Go1("ball_planner.xml");
+  const RobotDescription plant_robot = RobotDescription::FromModel(plant.get(), {}, "test", "ball");
+  const RobotDescription robot = RobotDescription::FromModel(model.get(), {}, "test", "ball");
+  const double r = RollingSphereRadius(model.get(), robot);
+  ASSERT_DOUBLE_EQ(r, 0.1);  // models/go1/ball_world.xml's ball
+  EXPECT_EQ(RollingSphereRadius(
+                Go1("box_push_planner.xml").get(),
+                RobotDescription::FromModel(Go1("box_push_planner.xml").get(), {}, "test", "box")),
+            0.0);  // a box is not a rolling sphere
+
+  DataPtr d(mj_makeData(plant.get()));
+  mj_resetDataKeyframe(plant.get(), d.get(), 0);
+  const int bq = plant_robot.object_qpos, bv = plant_robot.object_dof;
+  const double v0[2] = {1.2,
+                        -0.6};  // rolling: spin (-vy, vx, 0) / r (the body frame is the world's)
+  d->qvel[bv] = v0[0];
+  d->qvel[bv + 1] = v0[1];
+  d->qvel[bv + 3] = -v0[1] / r;
+  d->qvel[bv + 4] = v0[0] / r;
+  EstimatorConfig config;
+  SimulatedSensors sensors(plant.get(), config.sensors, plant_robot);
+  StateEstimator est(model.get(), config, robot);
+  est.Reset(d->qpos);
+  std::vector<double> qpos(model->nq), qvel(model->nv);
+  SensorSample s;
+  double spin_error2 = 0, spin2 = 0;
+  int n = 0;
+  // 0.6 s at 500 Hz: the ball's rolling friction (1.4 m/s^2) leaves it ~0.5 m/s.
+  for (int k = 0; k < 300; ++k) {
+    mj_step(plant.get(), d.get());
+    sensors.Sample(plant.get(), d.get(), &s);
+    est.Update(s, plant->opt.timestep);
+    est.State(qpos.data(), qvel.data());
+    const double* q = qpos.data() + robot.object_qpos;
+    const double* v = qvel.data() + robot.object_dof;
+    double w[3], wt[3];
+    mju_rotVecQuat(w, v + 3, q + 3);  // body frame -> world
+    mju_rotVecQuat(wt, d->qvel + bv + 3, d->qpos + bq + 3);
+    // Contact point velocity v + w x (-r z): zero in x and y.
+    EXPECT_NEAR(v[0] - w[1] * r, 0, 1e-12);
+    EXPECT_NEAR(v[1] + w[0] * r, 0, 1e-12);
+    if (k < 100) continue;  // the velocity filter settled
+    for (int i = 0; i < 2; ++i) {
+      spin_error2 += std::pow(w[i] - wt[i], 2);
+      spin2 += wt[i] * wt[i];
+    }
+    ++n;
+  }
+  ASSERT_GT(std::sqrt(spin2 / n), 5.0);  // rolling throughout: |v| / r > 0.5 m/s / 0.1 m
+  // The error is the velocity's (mocap differencing, ~0.07 m/s with its 2 mm noise) over r:
+  // well under a quarter of the spin itself.
+  EXPECT_LT(std::sqrt(spin_error2 / n), 0.25 * std::sqrt(spin2 / n));
+}
+
 TEST(StateEstimatorTest, CovarianceStaysSymmetricPositiveDefinite) {
   StandingFixture f;
   SimulatedSensors sensors(f.plant.get(), f.config.sensors, Robot(f.plant.get()));

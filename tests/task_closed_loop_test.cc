@@ -101,6 +101,21 @@ TEST(TaskClosedLoopTest, BallDribbleMovesTheBallTowardAGoalOffTheShippedLayout) 
   EXPECT_LE(*s.box_min_error_m, std::hypot(1.5, 0.6) - 0.5);
 }
 
+TEST(TaskClosedLoopTest, TheEstimatePlansWithTheScenesObjectWhateverItsName) {
+  // The dribble planned from the EKF's estimate: the ball (task.box_body: ball, not the default
+  // box) is in the estimate from its mocap. In these 3 s the robot kicks it at 2 s to 2.3 m/s, so
+  // a ball left where it started (or no object in the estimate at all) would be off by about 1 m/s
+  // and half a metre RMS. Measured: 4.8 mm (the mocap's 2 mm noise, and the position held between
+  // its 100 Hz samples while the ball rolls at up to 2.3 m/s) and 0.20 m/s (differencing lags the
+  // kick by a few samples); the bounds are about twice those.
+  const RunSummary s = RunFor("ball_dribble.yaml", {"run.duration_s=3", "estimator.enabled=true"});
+  EXPECT_FALSE(s.fell);
+  ASSERT_TRUE(s.estimation.has_value());
+  ASSERT_TRUE(s.estimation->has_object);
+  EXPECT_LT(s.estimation->object_position_rms_m, 0.01);
+  EXPECT_LT(s.estimation->object_velocity_rms_mps, 0.4);
+}
+
 TEST(TaskClosedLoopTest, HumanoidHoldsItsHandAtATargetItWasNotTunedFor) {
   // configs/humanoid_reach.yaml with another target, low and to the right (0.3, -0.35, 1.05):
   // 0.35 m from where the hand starts. The task's own predicates decide: the hand within 0.05 m

@@ -87,7 +87,8 @@ struct ControllerNode::Impl final : ControllerEvents {
         stack(BuildPlanningStack(c)),
         transport(MakeControllerTransport(c.bridge, stack.model.get())),
         estimator(stack.model.get(), c.estimator,
-                  RobotDescription::FromModel(stack.model.get(), c.robot, "estimator")),
+                  RobotDescription::FromModel(stack.model.get(), c.robot, "estimator",
+                                              c.task.object_body())),
         supervisor(c.bridge.safety),
         // Lock step: the robot does not step while it waits for an answer (resending its state),
         // so a state is stale only when the robot has given up waiting.
@@ -96,7 +97,8 @@ struct ControllerNode::Impl final : ControllerEvents {
         clamp(JointLimitClamp::FromModel(stack.model.get(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(stack.model.get(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
-        layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller")) {
+        layout(RobotDescription::FromModel(stack.model.get(), c.robot, "controller",
+                                           c.task.object_body())) {
     layout.RequireFloating("bridge", "the robot state on the wire (a root pose and an IMU)");
     const mjModel* m = stack.model.get();
     mj_fwdPosition(m, view_data.get());
@@ -203,7 +205,8 @@ struct ControllerNode::Impl final : ControllerEvents {
     estimator.State(identify_qpos.data(), identify_qvel.data());
     if (identify_epoch != epoch) {  // a new running epoch: its targets started at q_init
       identifier = std::make_unique<ModelIdentifier>(identify_model.get(), layout.root_body,
-                                                     config.identify, q_init.data());
+                                                     config.identify, q_init.data(),
+                                                     /*reads_estimate=*/true);
       identifier->Reset(identify_qpos.data(), identify_qvel.data(), sample.time);
       identify_epoch = epoch;
       return;

@@ -63,15 +63,14 @@ struct SimRobotNode::Impl final : RobotEvents {
       : config(c),
         rc(c.bridge.robot),
         plant(PlantSetupOf(c)),
-        sensors(plant.model(), c.estimator.sensors,
-                RobotDescription::FromModel(plant.model(), c.robot, "sensors")),
+        sensors(plant.model(), c.estimator.sensors, plant.robot()),
         transport(MakeRobotTransport(c.bridge, plant.model())),
         watchdog(c.bridge.robot.command_timeout_s),
         clamp(JointLimitClamp::FromModel(plant.model(), c.bridge.safety.joint_margin_rad)),
         torque(TorqueLimit::FromModel(plant.model(), c.bridge.safety.torque_fraction,
                                       c.bridge.safety.power_max_w)),
         faults(c.bridge.robot.seed, 0, 0),
-        layout(RobotDescription::FromModel(plant.model(), c.robot, "plant")) {
+        layout(plant.robot()) {
     // Until the first targets: hold the keyframe pose with the controller's gains.
     const mjData* d = plant.data();
     BridgeGains(c.bridge.controller, layout, &command.kp, &command.kd);

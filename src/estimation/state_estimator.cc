@@ -35,6 +35,20 @@ Vec3 Log(Eigen::Quaterniond q) {
 
 }  // namespace
 
+double RollingSphereRadius(const mjModel* m, const RobotDescription& robot) {
+  if (robot.object_coords != 3) return 0;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_FREE || m->jnt_qposadr[j] != robot.object_qpos) continue;
+    const int b = m->jnt_bodyid[j];
+    if (m->body_geomnum[b] != 1) return 0;
+    const int g = m->body_geomadr[b];
+    const double* c = m->geom_pos + 3 * g;
+    if (m->geom_type[g] != mjGEOM_SPHERE || c[0] != 0 || c[1] != 0 || c[2] != 0) return 0;
+    return m->geom_size[3 * g];
+  }
+  return 0;
+}
+
 StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config,
                                const RobotDescription& robot)
     : config_(config), layout_(robot) {
@@ -43,6 +57,7 @@ StateEstimator::StateEstimator(const mjModel* m, const EstimatorConfig& config,
   scratch_ = DataPtr(mj_makeData(model_.get()));
   jac_.assign(3 * m->nv, 0.0);
   mj_resetData(model_.get(), scratch_.get());
+  object_radius_ = RollingSphereRadius(m, layout_);
 }
 
 void StateEstimator::Reset(const double* qpos) {
@@ -230,6 +245,15 @@ void StateEstimator::State(double* qpos, double* qvel) const {
   if (layout_.object_qpos >= 0) {
     for (int i = 0; i < layout_.object_coords; ++i) qpos[layout_.object_qpos + i] = box_p_[i];
     for (int i = 0; i < layout_.object_coords; ++i) qvel[layout_.object_dof + i] = box_v_[i];
+    if (object_radius_ > 0) {
+      // Spin that rolls without slipping on a level floor: v = w x (r z), so w = (-vy, vx, 0) / r
+      // in the world; a free joint's angular velocity is in the body's frame (its orientation
+      // here: qpos's, as written above).
+      const double w_world[3] = {-box_v_[1] / object_radius_, box_v_[0] / object_radius_, 0};
+      const double* q = qpos + layout_.object_qpos + 3;
+      const double q_inverse[4] = {q[0], -q[1], -q[2], -q[3]};
+      mju_rotVecQuat(qvel + layout_.object_dof + 3, w_world, q_inverse);
+    }
   }
 }
 

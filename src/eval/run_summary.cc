@@ -47,6 +47,11 @@ std::string ToJson(const RunSummary& s) {
                        {"joint_velocity_rms_radps", e.joint_velocity_rms_radps},
                        {"position_max_m", e.position_max_m},
                        {"rejected_measurements", e.rejected_measurements}};
+    if (e.has_object)
+      j["estimation"]["object"] = {
+          {"position_rms_m", e.object_position_rms_m},
+          {"velocity_rms_mps", e.object_velocity_rms_mps},
+          {"angular_velocity_rms_radps", e.object_angular_velocity_rms_radps}};
   }
   if (s.identification) {
     const IdentificationStats& id = *s.identification;
@@ -115,6 +120,14 @@ std::string ToText(const RunSummary& s) {
         s.estimation->linear_velocity_rms_mps, s.estimation->angular_velocity_rms_radps,
         s.estimation->joint_velocity_rms_radps, s.estimation->rejected_measurements);
     text += buf;
+    if (s.estimation->has_object) {
+      std::snprintf(buf, sizeof(buf),
+                    "  object estimation RMS: position %.4f m, velocity %.3f m/s, angular %.3f "
+                    "rad/s\n",
+                    s.estimation->object_position_rms_m, s.estimation->object_velocity_rms_mps,
+                    s.estimation->object_angular_velocity_rms_radps);
+      text += buf;
+    }
   }
   if (s.identification) {
     text += "  identified:";

@@ -46,7 +46,7 @@ void VarianceLeading(const double* info, double* out) {
 }  // namespace
 
 ModelIdentifier::ModelIdentifier(const mjModel* model, int root_body, const IdentifyConfig& config,
-                                 const double* initial_ctrl)
+                                 const double* initial_ctrl, bool reads_estimate)
     : config_(config), nq_(model->nq), nv_(model->nv), nu_(model->nu), dt_(model->opt.timestep) {
   bool any = false;
   for (int p = 0; p < P; ++p) {
@@ -86,9 +86,28 @@ ModelIdentifier::ModelIdentifier(const mjModel* model, int root_body, const Iden
     information_[P * p + p] = prior_information_[p];
     information_vector_[p] = prior_information_[p] * prior_mean_[p];
   }
-  for (int i = 0; i < 1 + P; ++i) {
+  const int root_joint = root_body >= 0 ? model->body_jntadr[root_body] : -1;
+  if (reads_estimate && root_joint >= 0 && model->jnt_type[root_joint] == mjJNT_FREE) {
+    root_qpos_ = model->jnt_qposadr[root_joint];
+    root_dof_ = model->jnt_dofadr[root_joint];
+    const double stds[kNuisance] = {
+        config.estimate_height_std_m,     config.estimate_tilt_std_rad,
+        config.estimate_tilt_std_rad,     config.estimate_velocity_std_mps,
+        config.estimate_velocity_std_mps, config.estimate_velocity_std_mps};
+    for (int i = 0; i < kNuisance; ++i) {
+      nuisance_std_[i] = stds[i];
+      nuisance_ = nuisance_ || stds[i] > 0;
+    }
+  }
+  const int slots = 1 + P + (nuisance_ ? kNuisance : 0);
+  for (int i = 0; i < slots; ++i) {
     models_.emplace_back(mj_copyModel(nullptr, model));
     data_.emplace_back(mj_makeData(models_.back().get()));
+  }
+  if (nuisance_) {
+    nuisance_predicted_.resize(static_cast<std::size_t>(kNuisance) * nv_);
+    nuisance_qpos_.resize(static_cast<std::size_t>(kNuisance) * nq_);
+    nuisance_qvel_.resize(static_cast<std::size_t>(kNuisance) * nv_);
   }
   predicted_.resize(static_cast<std::size_t>(1 + P) * nv_);
   start_qpos_.resize(nq_);
@@ -124,11 +143,31 @@ bool ModelIdentifier::Step(const double* sent_ctrl, const double* qpos, const do
   return estimate_.windows % config_.update_windows == 0;
 }
 
-void ModelIdentifier::Predict(int slot, double delay, double* qvel_out) {
+void ModelIdentifier::PerturbStart(int i) {
+  double* q = &nuisance_qpos_[static_cast<std::size_t>(i) * nq_];
+  double* v = &nuisance_qvel_[static_cast<std::size_t>(i) * nv_];
+  std::copy(start_qpos_.begin(), start_qpos_.end(), q);
+  std::copy(start_qvel_.begin(), start_qvel_.end(), v);
+  const double h = nuisance_std_[i];
+  if (i == 0) {
+    q[root_qpos_ + 2] += h;
+  } else if (i <= 2) {  // a rotation about the world's x (roll) or y (pitch) axis
+    const double axis[3] = {i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, 0.0};
+    double turn[4], turned[4];
+    mju_axisAngle2Quat(turn, axis, h);
+    mju_mulQuat(turned, turn, q + root_qpos_ + 3);
+    mju_copy4(q + root_qpos_ + 3, turned);
+  } else {  // a free joint's linear velocity is in the world frame
+    v[root_dof_ + i - 3] += h;
+  }
+}
+
+void ModelIdentifier::Predict(int slot, double delay, const double* qpos, const double* qvel,
+                              double* qvel_out) {
   const mjModel* m = models_[slot].get();
   mjData* d = data_[slot].get();
-  std::copy(start_qpos_.begin(), start_qpos_.end(), d->qpos);
-  std::copy(start_qvel_.begin(), start_qvel_.end(), d->qvel);
+  std::copy(qpos, qpos + nq_, d->qpos);
+  std::copy(qvel, qvel + nv_, d->qvel);
   mju_zero(d->act, m->na);
   d->time = start_time_;
   // The delay in plant steps, fractional: between sent commands a Catmull-Rom spline, which
@@ -174,14 +213,25 @@ void ModelIdentifier::Fit() {
     nudged_[1 + p][p] += h;
   }
   auto body = [this](int, int i) {
+    if (i > P) {  // start-state error i - 1 - P at the estimate
+      const int n = i - 1 - P;
+      if (nuisance_std_[n] <= 0) return;
+      writer_->Write(models_[i].get(), data_[i].get(), theta_, active_);
+      PerturbStart(n);
+      Predict(i, active_[kDelay] ? theta_[kDelay] : 0.0, &nuisance_qpos_[n * nq_],
+              &nuisance_qvel_[n * nv_], &nuisance_predicted_[n * nv_]);
+      return;
+    }
     if (i > 0 && !active_[i - 1]) return;
     writer_->Write(models_[i].get(), data_[i].get(), nudged_[i], active_);
-    Predict(i, active_[kDelay] ? nudged_[i][kDelay] : 0.0, &predicted_[i * nv_]);
+    Predict(i, active_[kDelay] ? nudged_[i][kDelay] : 0.0, start_qpos_.data(), start_qvel_.data(),
+            &predicted_[i * nv_]);
   };
+  const int slots = static_cast<int>(models_.size());
   if (pool_)
-    pool_->ParallelFor(1 + P, body);
+    pool_->ParallelFor(slots, body);
   else
-    for (int i = 0; i <= P; ++i) body(0, i);
+    for (int i = 0; i < slots; ++i) body(0, i);
 
   // Recursive least squares of the window's linearised measurement z = y - h(t) + J t = J theta
   // (y the measured velocities, h(t) the prediction at the estimate t, J its finite differences):
@@ -192,7 +242,20 @@ void ModelIdentifier::Fit() {
   Vector jtz = Vector::Zero();
   const double* v0 = &predicted_[0];
   bool finite = true;
+  // Errors in variables: the window's velocities also depend on the start state's errors x
+  // (root height, tilt, velocity; prior N(0, D), D their stds squared), with sensitivities Jx.
+  // Marginalising x out, the window's information about theta is J' W J with
+  // W = (s^2 I + Jx D Jx')^-1 = (I - Jx M^-1 Jx') / s^2, M = s^2 D^-1 + Jx'Jx (Woodbury).
+  using Nuisance = Eigen::Matrix<double, kNuisance, 1>;
+  Eigen::Matrix<double, P, kNuisance> jtx = Eigen::Matrix<double, P, kNuisance>::Zero();
+  Eigen::Matrix<double, kNuisance, kNuisance> xtx =
+      Eigen::Matrix<double, kNuisance, kNuisance>::Zero();
+  Nuisance xtz = Nuisance::Zero();
   for (int j = 0; j < nv_; ++j) {
+    double xcol[kNuisance] = {};
+    for (int n = 0; nuisance_ && n < kNuisance; ++n)
+      if (nuisance_std_[n] > 0)
+        xcol[n] = nuisance_predicted_[n * nv_ + j] - v0[j];  // an error of one std
     double col[P] = {};
     double z = end_qvel_[j] - v0[j];
     for (int p = 0; p < P; ++p) {
@@ -206,6 +269,24 @@ void ModelIdentifier::Fit() {
       jtz[p] += col[p] * z;
       for (int q = 0; q < P; ++q) jtj(p, q) += col[p] * col[q];
     }
+    if (!nuisance_) continue;
+    for (int n = 0; n < kNuisance; ++n) {
+      finite = finite && std::isfinite(xcol[n]);
+      xtz[n] += xcol[n] * z;
+      for (int p = 0; p < P; ++p) jtx(p, n) += col[p] * xcol[n];
+      for (int m = 0; m < kNuisance; ++m) xtx(n, m) += xcol[n] * xcol[m];
+    }
+  }
+  if (nuisance_ && finite) {
+    // xcol is per std of its error, so D is the identity in these units; an error left out
+    // (std 0) has a zero column and a unit diagonal, and drops out.
+    const double var = config_.velocity_noise * config_.velocity_noise;
+    Eigen::Matrix<double, kNuisance, kNuisance> m = xtx;
+    for (int n = 0; n < kNuisance; ++n) m(n, n) += nuisance_std_[n] > 0 ? var : 1.0;
+    const Eigen::LDLT<Eigen::Matrix<double, kNuisance, kNuisance>> ldlt(m);
+    jtj -= jtx * ldlt.solve(jtx.transpose());
+    jtz -= jtx * ldlt.solve(xtz);
+    finite = jtj.allFinite() && jtz.allFinite();
   }
   if (!finite) return;  // a diverged prediction teaches nothing
   Eigen::Map<Matrix> a(information_);

@@ -36,13 +36,15 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const LoopSettings& settings)
   if (config.estimator.enabled)
     estimation_ = std::make_unique<EstimationLoop>(
         plant_.model(), plant_.robot(), stack_.model.get(),
-        RobotDescription::FromModel(stack_.model.get(), config.robot, "planner"),
+        RobotDescription::FromModel(stack_.model.get(), config.robot, "planner",
+                                    config.task.object_body()),
         *stack_.from_plant, config.estimator, plant_.data());
   if (config.identify.enabled) {
     if (estimation_) RequireIdentifiableEstimate(stack_.from_plant->identity());
     ModelPtr model = LoadPlantModel(PlantSetupOf(config));
     identifier_ = std::make_unique<ModelIdentifier>(model.get(), plant_.robot().root_body,
-                                                    config.identify, plant_.data()->ctrl);
+                                                    config.identify, plant_.data()->ctrl,
+                                                    /*reads_estimate=*/estimation_ != nullptr);
     const mjData* d = plant_.data();
     identifier_->Reset(estimation_ ? estimation_->qpos() : d->qpos,
                        estimation_ ? estimation_->qvel() : d->qvel, d->time);

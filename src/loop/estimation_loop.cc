@@ -58,6 +58,23 @@ void EstimationLoop::AddErrors(const mjData* truth) {
   sum_q_ += dq;
   max_p_ = std::max(max_p_, std::sqrt(dp));
   ++n_;
+  if (layout_.object_qpos < 0 || truth_layout_.object_qpos < 0) return;
+  const int coords = std::min(layout_.object_coords, truth_layout_.object_coords);
+  const double* eo = qpos_.data() + layout_.object_qpos;
+  const double* to = truth->qpos + truth_layout_.object_qpos;
+  const double* eov = qvel_.data() + layout_.object_dof;
+  const double* tov = truth->qvel + truth_layout_.object_dof;
+  for (int i = 0; i < coords; ++i) {
+    sum_object_p_ += std::pow(eo[i] - to[i], 2);
+    sum_object_v_ += std::pow(eov[i] - tov[i], 2);
+  }
+  if (layout_.object_coords == 3 && truth_layout_.object_coords == 3) {
+    // A free joint's angular velocity is in its body's frame: both into the world's.
+    double ew[3], tw[3];
+    mju_rotVecQuat(ew, eov + 3, eo + 3);
+    mju_rotVecQuat(tw, tov + 3, to + 3);
+    for (int i = 0; i < 3; ++i) sum_object_w_ += std::pow(ew[i] - tw[i], 2);
+  }
 }
 
 EstimationStats EstimationLoop::Stats() const {
@@ -70,6 +87,10 @@ EstimationStats EstimationLoop::Stats() const {
   s.joint_velocity_rms_radps = std::sqrt(sum_q_ / n);
   s.position_max_m = max_p_;
   s.rejected_measurements = estimator_.rejected();
+  s.has_object = layout_.object_qpos >= 0 && truth_layout_.object_qpos >= 0;
+  s.object_position_rms_m = std::sqrt(sum_object_p_ / n);
+  s.object_velocity_rms_mps = std::sqrt(sum_object_v_ / n);
+  s.object_angular_velocity_rms_radps = std::sqrt(sum_object_w_ / n);
   return s;
 }
 

@@ -46,9 +46,14 @@ void Visit(V& v, EstimatorConfig& c) {
   v.Struct("sensors", c.sensors);
 }
 
+/// The radius [m] of a free object that is one sphere centred on its body (a ball), else 0. Its
+/// mocap gives its position only; the estimate gives it the spin of rolling without slipping.
+double RollingSphereRadius(const mjModel* m, const RobotDescription& robot);
+
 /// Runs at the sensor rate (Update once per plant step). Joint angles and velocities come straight
-/// from the encoders, angular velocity from the bias-corrected gyro, the box pose from its mocap
-/// (velocity by differencing). Allocation-free after construction (fixed-size Eigen).
+/// from the encoders, angular velocity from the bias-corrected gyro, the object's position from
+/// its mocap (velocity by differencing; a ball's spin that of rolling, RollingSphereRadius).
+/// Allocation-free after construction (fixed-size Eigen).
 class StateEstimator {
  public:
   using Vec3 = Eigen::Vector3d;
@@ -99,6 +104,7 @@ class StateEstimator {
   std::array<double, kMaxJoints> q_joint_{}, qd_joint_{};
   Vec3 box_p_ = Vec3::Zero(), box_v_ = Vec3::Zero();
   double box_time_ = -1;
+  double object_radius_ = 0;  // RollingSphereRadius of the object (0: not a sphere)
   long rejected_ = 0;
   int mocap_rejected_in_row_ = 0;
   Vec3 last_rejected_p_ = Vec3::Zero();

@@ -45,6 +45,12 @@ struct EstimationStats {
   double joint_velocity_rms_radps = 0;  ///< per joint
   double position_max_m = 0;
   long rejected_measurements = 0;
+  /// The scene's object (a box or a ball) in the estimate against the plant's: position, linear
+  /// velocity and (a free object) angular velocity in the world frame. Only with an object.
+  bool has_object = false;
+  double object_position_rms_m = 0;
+  double object_velocity_rms_mps = 0;
+  double object_angular_velocity_rms_radps = 0;  ///< 0 for a planar object
 };
 
 /// One identified parameter at the end of a run (runs with identify.enabled).

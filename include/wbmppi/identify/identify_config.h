@@ -80,6 +80,17 @@ struct IdentifyConfig {
   bool actuation_delay = true;                                ///< estimate the actuators' delay
   std::vector<double> actuation_delay_range_s = {0.0, 0.04};  ///< [s], within 0 .. 0.2
 
+  /// Errors in variables: when the identifier reads an estimate (the estimator in the loop, or
+  /// the bridge's controller), each window's start state is uncertain too, and its errors would
+  /// be fitted into the parameters (a tenth of a millimetre of root height moves the predicted
+  /// contact forces more than a kilogram of payload does). These are the estimate's std of the
+  /// root's height [m], its roll and pitch [rad] and its linear velocity [m/s], each in [0, 1]:
+  /// the window's fit is marginalised over start-state errors of that size (0 leaves that one
+  /// out). On the plant's true state they are not used.
+  double estimate_height_std_m = 0.001;
+  double estimate_tilt_std_rad = 0.001;
+  double estimate_velocity_std_mps = 0.03;
+
   bool Estimates(int p) const;
   /// Whether the planner takes parameter p's identified value (plan_on_estimate and plan_<p>).
   bool Plans(int p) const;
@@ -98,6 +109,9 @@ void Visit(V& v, IdentifyConfig& c) {
   v.Double("max_step", c.max_step, 1e-9, 1.0);
   v.Int("update_windows", c.update_windows, 1, 10000);
   v.Int("threads", c.threads, 1, 256);
+  v.Double("estimate_height_std_m", c.estimate_height_std_m, 0.0, 1.0);
+  v.Double("estimate_tilt_std_rad", c.estimate_tilt_std_rad, 0.0, 1.0);
+  v.Double("estimate_velocity_std_mps", c.estimate_velocity_std_mps, 0.0, 1.0);
   v.Bool("plan_on_estimate", c.plan_on_estimate);
   v.Bool("plan_payload", c.plan_payload);
   v.Bool("plan_kp_scale", c.plan_kp_scale);

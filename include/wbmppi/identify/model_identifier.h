@@ -5,8 +5,9 @@
 /// the model's own finite differences (a Gauss-Newton filter). Every window the model predicts
 /// the velocities at the window's end from the measured state at its start under the commands
 /// that were sent, at the estimate and with each parameter nudged; the prediction error and
-/// those sensitivities update the estimate and its information, which forgets towards the prior
-/// (docs/IDENTIFICATION.md).
+/// those sensitivities update the estimate and its information, which forgets towards the prior.
+/// Reading an estimator's states, each window is also marginalised over the start state's errors
+/// (errors in variables; docs/IDENTIFICATION.md).
 
 #include <mujoco/mujoco.h>
 
@@ -48,10 +49,12 @@ class ModelIdentifier {
   /// @param model the model predicted with (copied; its parameters are the nominal ones and the
   /// estimate's start), in the layout of the states Step() is given; its timestep is the plant
   /// step. @param root_body carries the payload. @param initial_ctrl the command in force before
-  /// the first Step (nu). Throws ConfigError when no parameter is estimated or the model cannot
-  /// take one.
+  /// the first Step (nu). @param reads_estimate the states Step() is given are an estimator's
+  /// (not the plant's truth): each window is then marginalised over the start state's errors
+  /// (identify.estimate_*_std). Throws ConfigError when no parameter is estimated or the model
+  /// cannot take one.
   ModelIdentifier(const mjModel* model, int root_body, const IdentifyConfig& config,
-                  const double* initial_ctrl);
+                  const double* initial_ctrl, bool reads_estimate = false);
   ~ModelIdentifier();
   ModelIdentifier(const ModelIdentifier&) = delete;
   ModelIdentifier& operator=(const ModelIdentifier&) = delete;
@@ -75,12 +78,25 @@ class ModelIdentifier {
 
  private:
   void Fit();  // one window: rollouts, Gauss-Newton step, information update
-  // Rolls slot s (its parameters written) over the window into `qvel_out` (nv); the delay [s].
-  void Predict(int slot, double delay, double* qvel_out);
+  // Rolls slot s (its parameters written) over the window from (qpos, qvel) into `qvel_out`
+  // (nv); the delay [s].
+  void Predict(int slot, double delay, const double* qpos, const double* qvel, double* qvel_out);
+  // The start state with start-state error i (root height, roll, pitch, vx, vy, vz) of size
+  // nuisance_step_[i], into nuisance_qpos_ / nuisance_qvel_ row i.
+  void PerturbStart(int i);
   void UpdateEstimate();
+
+  // Errors in variables: the start-state errors marginalised (reads_estimate): root height, roll,
+  // pitch and linear velocity.
+  static constexpr int kNuisance = 6;
 
   IdentifyConfig config_;
   int nq_, nv_, nu_;
+  int root_qpos_ = 0, root_dof_ = 0;  // the root's free joint
+  double nuisance_std_[kNuisance] = {};
+  bool nuisance_ = false;                              // any nuisance_std_ > 0
+  std::vector<double> nuisance_predicted_;             // kNuisance x nv
+  std::vector<double> nuisance_qpos_, nuisance_qvel_;  // kNuisance x nq, x nv
   double dt_;
   int ring_;                      // sent commands kept: the window, the longest delay and one more
   std::vector<ModelPtr> models_;  // the estimate, then each parameter nudged

@@ -47,6 +47,7 @@ class EstimationLoop {
   SensorSample sample_;
   std::vector<double> qpos_, qvel_;
   double sum_p_ = 0, sum_v_ = 0, sum_w_ = 0, sum_a_ = 0, sum_q_ = 0, max_p_ = 0;
+  double sum_object_p_ = 0, sum_object_v_ = 0, sum_object_w_ = 0;
   long n_ = 0;
 };
 
