@@ -47,8 +47,12 @@ task:
   goals:
     - {position: [0, 0, 0.27], gait: stand, threshold: 0.2, dwell_s: 1.0}
     # Walk to a point 0.6 m behind the box on the push line, then into the box along that line.
+    # Whenever the root is less than 0.35 m behind the box's centre along the push line, or more
+    # than 0.35 m off that line (the box turned and slid off the robot's side), back to the
+    # approach point: pushing on from there walks past the box instead of behind it.
     - {target: box, box_offset: 0.6, face: goal, position: [0, 0, 0.27], gait: trot, speed: 0.3, threshold: 0.15}
-    - {target: box, face: push, position: [0, 0, 0.27], gait: trot, speed: 0.3, done_when: box, threshold: 0.3}
+    - {target: box, face: push, position: [0, 0, 0.27], gait: trot, speed: 0.3, done_when: box, threshold: 0.3,
+       realign_distance: 0.35}
     - {target: hold, position: [0, 0, 0.27], gait: stand, box_weight: 0}
 run:
   duration_s: 12.0
