@@ -82,7 +82,7 @@ class ModelIdentifier {
   // (nv); the delay [s].
   void Predict(int slot, double delay, const double* qpos, const double* qvel, double* qvel_out);
   // The start state with start-state error i (root height, roll, pitch, vx, vy, vz) of size
-  // nuisance_step_[i], into nuisance_qpos_ / nuisance_qvel_ row i.
+  // nuisance_std_[i], into nuisance_qpos_ / nuisance_qvel_ row i.
   void PerturbStart(int i);
   void UpdateEstimate();
 
