@@ -73,6 +73,10 @@ void StateEstimator::Reset(const double* qpos) {
   if (layout_.object_qpos >= 0)
     box_p_ = Vec3(qpos[layout_.object_qpos], qpos[layout_.object_qpos + 1],
                   layout_.object_coords == 3 ? qpos[layout_.object_qpos + 2] : 0.0);
+  // The object at rest, its velocity differenced anew (a ball's spin follows it): nothing from
+  // before the reset carries over.
+  box_v_.setZero();
+  box_time_ = -1;
 }
 
 template <int M>
