@@ -6,6 +6,12 @@ model:
   keyframe: home
   planner_contacts:       # the planner's only contacts (predefined pairs, no broad phase): docs/PERFORMANCE.md
     - {a: [subtree:trunk], b: [world]}   # every robot geom against the ground and the terrain
+  # One contact per foot with the terrain's surface, not MuJoCo's one per grid prism it touches (six
+  # or seven on this 2.5 cm grid), and no joint dry friction (the plant keeps both of MuJoCo's):
+  # 36.6 -> 9.9 ms per iteration on a run's states, 10/10 kept (docs/PERFORMANCE.md).
+  planner_hfield_contact: surface
+  planner_solver:
+    frictionloss: false
 scene:
   terrain: {roughness: 0.05, bump_size: 0.25, flat_radius: 0.45, seed: 1}
 planner:

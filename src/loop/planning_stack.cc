@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "wbmppi/plant/contact_pairs.h"
+#include "wbmppi/plant/height_field_contact.h"
 #include "wbmppi/plant/perturbation.h"
 #include "wbmppi/plant/scene.h"
 #include "wbmppi/task/walk_task.h"
@@ -24,9 +25,11 @@ ScoringTargets TaskScoring(const RunConfig& config) {
 }
 
 ModelPtr LoadPlannerModel(const RunConfig& config) {
-  ModelPtr m =
-      LoadSceneWithContacts(config.model.planner, "planner", config.scene,
-                            config.model.planner_contacts, KeyframeXml(config.model.keyframes));
+  const bool surface = config.model.planner_hfield_contact == HeightFieldContact::kSurface;
+  ModelPtr m = LoadSceneWithContacts(
+      config.model.planner, "planner", config.scene, config.model.planner_contacts,
+      KeyframeXml(config.model.keyframes) + (surface ? SurfaceContactXml() : ""));
+  if (surface) MarkSurfaceContact(m.get(), "the planner model '" + config.model.planner + "'");
   ApplySolver(m.get(), config.model.planner_solver);
   ApplyMotorPd(m.get(), config.robot.motor_pd);
   return m;

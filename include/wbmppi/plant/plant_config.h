@@ -8,6 +8,7 @@
 
 #include "wbmppi/config/fields.h"
 #include "wbmppi/plant/contact_pairs.h"
+#include "wbmppi/plant/height_field_contact.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/ode_world.h"
 #include "wbmppi/plant/perturbation.h"
@@ -30,6 +31,9 @@ struct ModelConfig {
   SolverConfig plant_solver;      ///< overrides for the plant model only
   /// The only contacts the planner model simulates (contact_pairs.h); empty: all of the model's.
   std::vector<ContactPairConfig> planner_contacts;
+  /// How the planner model's height fields meet its spheres (height_field_contact.h): MuJoCo's
+  /// contact per grid prism, or one contact with the surface per sphere. The plant keeps MuJoCo's.
+  HeightFieldContact planner_hfield_contact = HeightFieldContact::kPrisms;
   /// Keyframes added to both models (for MJCF files without the poses wbmppi starts from).
   std::vector<KeyframeConfig> keyframes;
 };
@@ -43,6 +47,7 @@ void Visit(V& v, ModelConfig& c) {
   v.Struct("planner_solver", c.planner_solver);
   v.Struct("plant_solver", c.plant_solver);
   v.List("planner_contacts", c.planner_contacts, 0);
+  v.Enum("planner_hfield_contact", c.planner_hfield_contact, HeightFieldContactNames());
   v.List("keyframes", c.keyframes, 0);
 }
 
