@@ -89,7 +89,7 @@ wbmppi_module(safety
   DEPS wbmppi_robot wbmppi_config mujoco::mujoco)
 wbmppi_module(plant
   SOURCES src/plant/mujoco_model.cc src/plant/scene.cc src/plant/state_map.cc src/plant/simulated_plant.cc src/plant/perturbation.cc
-          src/plant/contact_pairs.cc src/plant/height_field_contact.cc
+          src/plant/contact_pairs.cc src/plant/height_field_contact.cc src/plant/box_collision_filter.cc
           src/plant/ode_world.cc
   DEPS wbmppi_robot wbmppi_planner wbmppi_safety PRIVATE_DEPS ${ODE_LIBRARY})
 target_include_directories(wbmppi_plant PRIVATE ${ODE_INCLUDE_DIR})

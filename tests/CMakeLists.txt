@@ -81,6 +81,7 @@ add_dependencies(live_session_test wbmppi_cli)
 wbmppi_add_test(simulated_plant_test LABELS unit SOURCES simulated_plant_test.cc)
 wbmppi_add_test(perturbation_test LABELS unit SOURCES perturbation_test.cc)
 wbmppi_add_test(contact_pairs_test LABELS unit SOURCES contact_pairs_test.cc)
+wbmppi_add_test(box_collision_filter_test LABELS unit SOURCES box_collision_filter_test.cc)
 wbmppi_add_test(height_field_contact_test LABELS unit
                 SOURCES height_field_contact_test.cc test_models.cc alloc_counter.cc)
 wbmppi_add_test(state_map_test LABELS unit SOURCES state_map_test.cc alloc_counter.cc)

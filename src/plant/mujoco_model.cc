@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/plant/box_collision_filter.h"
 #include "wbmppi/plant/height_field_contact.h"
 #include "wbmppi/plant/scene.h"
 
@@ -42,7 +43,9 @@ std::string KeyframeXml(const std::vector<KeyframeConfig>& keyframes) {
 }
 
 ModelPtr LoadModel(const std::string& path, const std::string& what, const std::string& extra_xml) {
-  InstallHeightFieldContact();  // before any model of this process collides (thread-safe, once)
+  // Before any model of this process collides (thread-safe, once each).
+  InstallHeightFieldContact();
+  InstallBoxCollisionFilter();
   if (!std::ifstream(path).good())
     throw ConfigError(what + " model '" + path + "': file not found or not readable");
   char error[1024] = "";
