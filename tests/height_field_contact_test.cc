@@ -258,6 +258,14 @@ TEST(HeightFieldContactTest, OnlyMarkedModelsAndTheirCopiesUseIt) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("geom user values"), std::string::npos) << e.what();
   }
+  ModelPtr own = HeightFieldScene(21, true);
+  own->geom_user[1] = 3;  // the ball's: the MJCF's own user data
+  try {
+    MarkSurfaceContact(own.get(), "the test model");
+    FAIL() << "a model with geom user data of its own was marked";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("user data of its own"), std::string::npos) << e.what();
+  }
   ModelPtr none = testing::FromString(
       "<mujoco><size nuser_geom=\"1\"/><worldbody><geom type=\"plane\" size=\"1 1 1\"/>"
       "</worldbody></mujoco>",

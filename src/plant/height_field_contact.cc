@@ -90,6 +90,12 @@ void MarkSurfaceContact(mjModel* m, const std::string& what) {
     throw ConfigError("field 'model.planner_hfield_contact': " + what + " has " +
                       std::to_string(m->nuser_geom) +
                       " geom user values (the surface contact needs its MJCF to have none)");
+  // The room is SurfaceContactXml's: an MJCF's own geom user data would be overwritten.
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_user[g] != 0)
+      throw ConfigError("field 'model.planner_hfield_contact': " + what +
+                        " has geom user data of its own (the surface contact needs its MJCF to "
+                        "have none)");
   int marked = 0;
   for (int g = 0; g < m->ngeom; ++g)
     if (m->geom_type[g] == mjGEOM_HFIELD) {

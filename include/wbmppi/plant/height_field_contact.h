@@ -47,7 +47,8 @@ std::string SurfaceContactXml();
 
 /// Marks every height field geom of `m` for the surface contact and installs the dispatcher.
 /// Throws ConfigError naming `what` when `m` has no height field or its geoms do not have exactly
-/// one user value (SurfaceContactXml; an MJCF with geom user data of its own cannot be marked).
+/// one user value, all 0 (SurfaceContactXml; an MJCF with geom user data of its own cannot be
+/// marked).
 void MarkSurfaceContact(mjModel* m, const std::string& what);
 
 /// True if height field geom `g` of `m` is marked.
