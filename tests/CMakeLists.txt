@@ -22,6 +22,8 @@ wbmppi_add_test(mppi_planner_test LABELS unit
                 SOURCES mppi_planner_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(planners_test LABELS unit
                 SOURCES planners_test.cc alloc_counter.cc test_models.cc)
+wbmppi_add_test(feedforward_test LABELS unit
+                SOURCES feedforward_test.cc alloc_counter.cc test_models.cc)
 wbmppi_add_test(rollout_engine_test LABELS unit
                 SOURCES rollout_engine_test.cc test_models.cc)
 wbmppi_add_test(time_budget_test LABELS unit

@@ -34,6 +34,7 @@ const Plan& AnnealedMppi::Iterate(const double* qpos, const double* qvel, double
   const int samples = engine_.samples(), n = config_.annealed.iterations;
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
+  engine_.AttachReference(&plan_);
   double* v = plan_.knot_values();
   for (int r = 0; r < n; ++r) {
     for (int j = 0; j < knots; ++j)

@@ -30,6 +30,7 @@ const Plan& CemPlanner::Iterate(const double* qpos, const double* qvel, double t
   const double a = config_.cem.smoothing, floor = config_.cem.min_std;
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
+  engine_.AttachReference(&plan_);
   if (!config_.cem.carry_std)
     for (int j = 0; j < engine_.knots(); ++j)
       for (int i = 0; i < nu; ++i) std_[j * nu + i] = std::max(floor, engine_.sigma()[i]);

@@ -52,6 +52,7 @@ void MppiPlanner::WeightedAverage(const RolloutEngine& engine, const double* wei
 const Plan& MppiPlanner::Iterate(const double* qpos, const double* qvel, double time) {
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
+  engine_.AttachReference(&plan_);
   engine_.Rollouts(plan_.knot_values(), iteration_);
 
   const int samples = engine_.samples();

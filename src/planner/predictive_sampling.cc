@@ -7,6 +7,7 @@ namespace wbmppi {
 const Plan& PredictiveSampling::Iterate(const double* qpos, const double* qvel, double time) {
   engine_.ShiftPlan(&plan_, time);
   engine_.Begin(qpos, qvel, time, plan_);
+  engine_.AttachReference(&plan_);
   engine_.Rollouts(plan_.knot_values(), iteration_);
   const int best = BestSample();
   if (best >= 0) {

@@ -89,6 +89,11 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
     if (!model->actuator_ctrllimited[i])
       throw ConfigError("planner: actuator " + std::to_string(i) + " has no ctrlrange");
   sigma_ = ExpandSigma(config.sigma, nu_);
+  if (config.feedforward && !task.has_reference_controls())
+    throw ConfigError(
+        "planner: field 'planner.feedforward' is true, but the task has no reference controls "
+        "(the walk family's gait gives them when every actuator is a position servo or a motor "
+        "behind robot.motor_pd; set planner.feedforward: false)");
   model_ = mj_copyModel(nullptr, model);
   model_->opt.timestep = config.dt;
   start_ = mj_makeData(model_);
@@ -104,6 +109,8 @@ RolloutEngine::RolloutEngine(const mjModel* model, const MppiConfig& config, Tas
   step_weights_.assign(static_cast<std::size_t>(t) * knots_, 0.0);
   for (int k = 0; k < t; ++k) basis_.Weights(k * config.dt, &step_weights_[k * knots_]);
   shifted_.assign(static_cast<std::size_t>(knots_) * nu_, 0.0);
+  if (config.feedforward) reference_.assign(static_cast<std::size_t>(t + 1) * nu_, 0.0);
+  scratch_.assign(static_cast<std::size_t>(2) * nu_, 0.0);
   sample_knots_.assign(static_cast<std::size_t>(config.samples) * knots_ * nu_, 0.0);
   sample_ctrl_.assign(static_cast<std::size_t>(config.samples) * t * nu_, 0.0);
   costs_.assign(config.samples, 0.0);
@@ -136,13 +143,33 @@ void RolloutEngine::ClampKnots(double* knots) const {
   for (int j = 0; j < knots_; ++j)
     for (int i = 0; i < nu_; ++i) {
       double& u = knots[j * nu_ + i];
-      u = std::clamp(u, model_->actuator_ctrlrange[2 * i], model_->actuator_ctrlrange[2 * i + 1]);
+      const double lo = model_->actuator_ctrlrange[2 * i],
+                   hi = model_->actuator_ctrlrange[2 * i + 1];
+      // Offsets from a reference inside the range: no offset beyond the range's width is useful.
+      u = config_.feedforward ? std::clamp(u, lo - hi, hi - lo) : std::clamp(u, lo, hi);
     }
+}
+
+void RolloutEngine::ResetKnots(const double* u, double t, Plan* plan) const {
+  double* v = plan->knot_values();
+  for (int j = 0; j < knots_; ++j)
+    for (int i = 0; i < nu_; ++i) v[j * nu_ + i] = config_.feedforward ? 0.0 : u[i];
+  ClampKnots(v);
+  plan->set_start_time(t);
+  if (config_.feedforward) {  // the controls u held until the first iteration's reference
+    plan->ReserveFeedforward(config_.horizon + 1);
+    plan->SetFeedforward(u, 1, t, config_.dt);
+  }
+}
+
+void RolloutEngine::AttachReference(Plan* plan) const {
+  if (config_.feedforward)
+    plan->SetFeedforward(reference_.data(), config_.horizon + 1, start_->time, config_.dt);
 }
 
 void RolloutEngine::ShiftPlan(Plan* plan, double time) {
   const std::vector<double>& tau = basis_.times();
-  for (int j = 0; j < knots_; ++j) plan->Evaluate(time + tau[j], &shifted_[j * nu_]);
+  for (int j = 0; j < knots_; ++j) plan->EvaluateSpline(time + tau[j], &shifted_[j * nu_]);
   std::copy(shifted_.begin(), shifted_.end(), plan->knot_values());
   plan->set_start_time(time);
 }
@@ -150,7 +177,26 @@ void RolloutEngine::ShiftPlan(Plan* plan, double time) {
 void RolloutEngine::Resample(const Plan& other, Plan* plan) {
   const std::vector<double>& tau = basis_.times();
   const double t = other.start_time();
-  for (int j = 0; j < knots_; ++j) other.Evaluate(t + tau[j], &shifted_[j * nu_]);
+  // With a feedforward the knots are offsets from it: `other`'s own offsets if it has one (its
+  // feedforward taken over), else its controls less this plan's feedforward.
+  const bool take_ff = config_.feedforward && other.feedforward_rows() > 0;
+  for (int j = 0; j < knots_; ++j) {
+    double* k = &shifted_[j * nu_];
+    if (take_ff) {
+      other.EvaluateSpline(t + tau[j], k);
+      continue;
+    }
+    other.Evaluate(t + tau[j], k);
+    if (!config_.feedforward || plan->feedforward_rows() == 0) continue;
+    double* full = scratch_.data();
+    double* spline = full + nu_;
+    plan->Evaluate(t + tau[j], full);
+    plan->EvaluateSpline(t + tau[j], spline);
+    for (int i = 0; i < nu_; ++i) k[i] -= full[i] - spline[i];
+  }
+  if (take_ff)
+    plan->SetFeedforward(other.feedforward(), other.feedforward_rows(), other.feedforward_start(),
+                         other.feedforward_dt());
   std::copy(shifted_.begin(), shifted_.end(), plan->knot_values());
   ClampKnots(plan->knot_values());
   plan->set_start_time(t);
@@ -169,6 +215,8 @@ void RolloutEngine::Begin(const double* qpos, const double* qvel, double time, c
   ++epoch_;  // every primed data is stale now
   not_run_ = planned_ = 0;
   task_.BeginIteration(model_, start_, time, config_.horizon, config_.dt);
+  if (config_.feedforward)
+    for (int k = 0; k <= config_.horizon; ++k) task_.ReferenceControl(k, &reference_[k * nu_]);
 }
 
 void RolloutEngine::SetRolloutModels(const std::vector<const mjModel*>& models) {
@@ -308,7 +356,10 @@ void RolloutEngine::MakeSample(int n, const double* nominal, std::uint64_t itera
   for (int k = 0; k < t; ++k) {
     double* u = ctrl + k * nu_;
     const double* w = &step_weights_[k * knots_];
-    std::fill(u, u + nu_, 0.0);
+    if (config_.feedforward)
+      std::copy(&reference_[k * nu_], &reference_[(k + 1) * nu_], u);
+    else
+      std::fill(u, u + nu_, 0.0);
     for (int j = 0; j < knots_; ++j)
       if (w[j] != 0)
         for (int i = 0; i < nu_; ++i) u[i] += w[j] * knots[j * nu_ + i];

@@ -14,13 +14,7 @@ SamplingPlanner::SamplingPlanner(const mjModel* model, const MppiConfig& config,
   ResetPlan(mid.data(), 0.0);
 }
 
-void SamplingPlanner::ResetPlan(const double* u, double t) {
-  const int nu = engine_.nu();
-  double* v = plan_.knot_values();
-  for (int j = 0; j < engine_.knots(); ++j) std::copy(u, u + nu, v + j * nu);
-  engine_.ClampKnots(v);
-  plan_.set_start_time(t);
-}
+void SamplingPlanner::ResetPlan(const double* u, double t) { engine_.ResetKnots(u, t, &plan_); }
 
 bool SamplingPlanner::ScaleNoise(double factor) {
   if (!(factor > 0) || !std::isfinite(factor)) return false;

@@ -231,6 +231,12 @@ void LegTerms::Prepare(bool trot, double t0, int horizon, double dt, double spee
   }
 }
 
+bool LegTerms::controls_are_targets() const {
+  for (int i = 0; i < joints_; ++i)
+    if (!servo_[i]) return false;
+  return true;
+}
+
 int LegTerms::Residual(WalkResidual kind, const mjData* d, int step, double* r) const {
   const JointTargets& uref = uref_[step];
   switch (kind) {

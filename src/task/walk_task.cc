@@ -187,6 +187,11 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
                 phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw);
 }
 
+void WalkTask::ReferenceControl(int step, double* u) const {
+  const JointTargets& r = legs_.reference(step);
+  std::copy(r.begin(), r.begin() + legs_.joints(), u);
+}
+
 int WalkTask::Residual(WalkResidual kind, const mjData* d, int step, double* r) const {
   switch (TermSetOf(kind)) {
     case TermSet::kBody:

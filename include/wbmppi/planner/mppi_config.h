@@ -166,6 +166,14 @@ struct MppiConfig {
   /// iteration that cannot fit the period degrades to fewer samples instead of arriving late.
   /// 0: no limit. Lock step ignores it (its results never depend on the machine's speed).
   double time_budget = 0;
+  /// The plan's knots are offsets from the task's reference controls (Task::ReferenceControl: for
+  /// the walk family the gait's joint targets, step by step over the horizon) instead of the
+  /// controls themselves: a rollout's control at step k is the reference at step k plus the spline
+  /// of the sample's offsets, clamped to the control range, and the plan carries the reference it
+  /// was planned on (Plan::feedforward). A gait's swing, faster than the knots can follow, then
+  /// comes from the reference; the samples explore corrections to it. Needs a task with reference
+  /// controls (servo targets) and is checked at setup.
+  bool feedforward = false;
 };
 
 inline const EnumNames<Interpolation>& InterpolationNames() {
@@ -202,6 +210,7 @@ void Visit(V& v, MppiConfig& c) {
   v.Double("divergence_cost", c.divergence_cost, 1.0, 1e300);
   v.Bool("share_first_step", c.share_first_step);
   v.Double("time_budget", c.time_budget, 0.0, 1.0);
+  v.Bool("feedforward", c.feedforward);
   // Cross-field rules.
   if ((c.interpolation == Interpolation::kCubic || c.interpolation == Interpolation::kLinear) &&
       c.knots < 2)

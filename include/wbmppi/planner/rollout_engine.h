@@ -62,11 +62,20 @@ class RolloutEngine {
   const std::vector<double>& sigma() const { return sigma_; }
   void scale_sigma(double factor);
 
-  /// Clamps knot values (K x nu, knot-major) to the actuators' control ranges.
+  /// Clamps knot values (K x nu, knot-major) to the actuators' control ranges (with
+  /// planner.feedforward, offsets to plus or minus each range's width).
   void ClampKnots(double* knots) const;
-  /// Warm start: knot j of `plan` <- the plan evaluated at time + tau_j; anchors it at `time`.
+  /// A plan that holds controls u from time t [s]: every knot u, or with planner.feedforward
+  /// every offset 0 and a one-row feedforward u.
+  void ResetKnots(const double* u, double t, Plan* plan) const;
+  /// With planner.feedforward, gives `plan` the reference of the last Begin() as its feedforward
+  /// (the plan's knots are then offsets from what the rollouts were given); else nothing.
+  void AttachReference(Plan* plan) const;
+  /// Warm start: knot j of `plan` <- the plan's spline at time + tau_j; anchors it at `time`.
   void ShiftPlan(Plan* plan, double time);
-  /// Writes `other` re-sampled at this engine's knot times from other's start time into `plan`.
+  /// Writes `other` re-sampled at this engine's knot times from other's start time into `plan`
+  /// (with planner.feedforward, as offsets: other's own with its feedforward, or other's controls
+  /// less plan's feedforward).
   void Resample(const Plan& other, Plan* plan);
 
   /// Sets the start state (qpos: nq, qvel: nv) at `time` [s] with the plan's controls at that
@@ -162,6 +171,8 @@ class RolloutEngine {
   std::size_t state_size_ = 0;        // nq + nv + na
   std::uint64_t epoch_ = 1;           // primed_epoch_ 0: never primed
   std::vector<double> shifted_;       // K x nu, warm-start scratch
+  std::vector<double> reference_;     // (T + 1) x nu, the task's reference (feedforward only)
+  std::vector<double> scratch_;       // 2 x nu
   std::vector<double> sample_knots_;  // N x K x nu
   std::vector<double> sample_ctrl_;   // N x T x nu
   std::vector<double> costs_;

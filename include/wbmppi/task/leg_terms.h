@@ -50,6 +50,13 @@ class LegTerms {
 
   const TrotGait& gait() const { return gait_; }
 
+  /// True if every actuator is a position servo, so that the reference is in control units.
+  bool controls_are_targets() const;
+  /// Number of joints (one per actuator, in actuator order).
+  int joints() const { return joints_; }
+  /// The joint-target reference of step k (0..horizon) of the last Prepare().
+  const JointTargets& reference(int step) const { return uref_[step]; }
+
  private:
   TrotGait gait_;
   int joints_ = 0;

@@ -24,6 +24,15 @@ class Task {
   /// Cost of the state `data` reached at the end of rollout step `step` (1..T) with `data->ctrl`
   /// applied. Must be thread-safe (const, reading only what BeginIteration prepared).
   virtual double StageCost(const mjModel* model, const mjData* data, int step) const = 0;
+
+  /// True if the task has reference controls (ReferenceControl) for a planner that plans offsets
+  /// from them (planner.feedforward). Constant over the task's life.
+  virtual bool has_reference_controls() const { return false; }
+
+  /// The reference controls (nu values, the model's control units) for time t0 + step * dt of the
+  /// last BeginIteration, step 0..horizon. Called on the planning thread after BeginIteration
+  /// only, when has_reference_controls(). Allocation-free.
+  virtual void ReferenceControl(int step, double* u) const { (void)step, (void)u; }
 };
 
 }  // namespace wbmppi

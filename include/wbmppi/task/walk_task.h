@@ -136,6 +136,10 @@ class WalkTask : public Task, public TaskProgram {
   void BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                       double dt) override;
   double StageCost(const mjModel* model, const mjData* data, int step) const override;
+  /// The gait's joint targets, where every actuator is a position servo (or a motor behind
+  /// robot.motor_pd).
+  bool has_reference_controls() const override { return legs_.controls_are_targets(); }
+  void ReferenceControl(int step, double* u) const override;
 
   /// Joint-target reference of the current phase at time t [s] for forward speed v [m/s].
   JointTargets Reference(double t, double v) const;
