@@ -177,6 +177,69 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
   }
 }
 
+// task.gait.lateral_feedback: a six-joint leg steps sideways with its hip roll (hip_x) and keeps
+// the sole level with its ankle roll (ankle_x). Checked with MuJoCo's kinematics: the ankle lies
+// the gait's lateral stride to the side of where it stands, at the stride's depth below the hip,
+// and the foot stays level, over a whole cycle.
+TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
+  const RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
+  ModelPtr m = LoadPlannerModel(config);
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), config.robot, "test");
+  const GaitModel g = ResolveGait(config.task.gait, m.get(), robot, config.model.keyframe);
+  ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
+  auto actuator = [&](const std::string& name) {
+    return mj_name2id(m.get(), mjOBJ_ACTUATOR, name.c_str());
+  };
+  for (int leg = 0; leg < 4; ++leg) {
+    const std::string side = leg < 2 ? "right_" : "left_";
+    EXPECT_EQ(g.legs[leg].hip_roll, actuator(side + "hip_x")) << leg;
+    EXPECT_EQ(g.legs[leg].ankle_roll, actuator(side + "ankle_x")) << leg;
+    EXPECT_NEAR(std::abs(g.legs[leg].hip_roll_x), 1.0, 1e-9) << leg;
+    EXPECT_NEAR(std::abs(g.legs[leg].ankle_roll_x), 1 / std::sqrt(1.25), 1e-6) << leg;
+  }
+  const TrotGait gait(config.task.gait, g);
+  DataPtr d(mj_makeData(m.get()));
+  const int key = KeyframeId(m.get(), "stand", "planner");
+  const char* feet[2] = {"right_foot", "left_foot"};
+  const char* hips[2] = {"right_hip_y", "left_hip_y"};
+  const char* ankles[2] = {"right_ankle_y", "left_ankle_y"};
+  // Hip-to-ankle vector in the trunk's frame for targets q.
+  auto ankle_from_hip = [&](const JointTargets& q, int foot, double* rel) {
+    mj_resetDataKeyframe(m.get(), d.get(), key);
+    for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
+    mj_kinematics(m.get(), d.get());
+    const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, hips[foot]);
+    const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, ankles[foot]);
+    double world[3];
+    mju_sub3(world, ankle, hip);
+    mju_mulMatTVec(rel, d->xmat + 9 * robot.root_body, world, 3, 3);
+  };
+  const double lateral = 0.3;  // [m/s] to the left
+  int moved = 0;
+  for (double t = 0; t < 0.8; t += 0.05) {
+    for (int foot = 0; foot < 2; ++foot) {
+      const int leg = 2 * foot;
+      double stand[3], rel[3];
+      ankle_from_hip(gait.Targets(t, 0.0), foot, stand);
+      ankle_from_hip(gait.Targets(t, 0.0, nullptr, 0.0, lateral), foot, rel);
+      const double dy = gait.Foot(leg, t, lateral)[0];
+      // The roll also carries the shin's 1 cm sideways offset from the hip: up or down by at most
+      // 0.01 m x sin(0.11 rad) = 1.1 mm, sideways by 0.01 (1 - cos 0.11) = 0.06 mm.
+      EXPECT_NEAR(rel[1] - stand[1], dy, 1e-4) << "t " << t << " foot " << foot;
+      EXPECT_NEAR(rel[0], stand[0], 1e-9) << "t " << t << " foot " << foot;
+      EXPECT_NEAR(-rel[2], gait.Foot(leg, t, 0.0)[1], 1.5e-3) << "t " << t << " foot " << foot;
+      moved += std::abs(dy) > 0.01;
+      // Level across the foot to 0.03 degrees; along it within the second-order tilt of the
+      // ankle's leaning roll axis (x component c = 0.894, z s = 0.447): s c (1 - cos psi), at most
+      // 0.0034 for the largest roll psi = 0.122 rad of this stride.
+      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, feet[foot]);
+      EXPECT_NEAR(f[7], 0.0, 5e-4) << "sole level across the foot, t " << t;
+      EXPECT_NEAR(f[6], 0.0, 0.004) << "sole level along the foot, t " << t;
+    }
+  }
+  EXPECT_GT(moved, 10);  // the feet really stepped sideways
+}
+
 // robot.motor_pd: each motor becomes a joint PD servo with the motor's own torque limit. The
 // joint torque (actuator force x gear) is kp (u - q) - kd qdot below the limit and gear x 1 N m
 // (ctrlrange [-1, 1], gain 1) above it; the keyframe's ctrl holds the standing angles; the robot

@@ -89,6 +89,17 @@ TEST(TaskClosedLoopTest, HumanoidStandsThroughALateralShove) {
   EXPECT_LT(s.final_position_error_m, 0.3);
 }
 
+TEST(TaskClosedLoopTest, HumanoidWalksForwardPlanningOffsetsFromItsSixJointTrot) {
+  // configs/humanoid_walk.yaml: 0.5 s standing, then the trot toward (1, 0) at 0.25 m/s with the
+  // knots as offsets from the gait's joint targets (planner.feedforward). In 3.5 s it must have
+  // covered at least 0.15 m of the metre without falling (measured: 0.22 m, torso never below
+  // 1.215 m); standing in place leaves the goal 1 m away.
+  const RunSummary s = RunFor("humanoid_walk.yaml", {"run.duration_s=3.5"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.min_root_height_m, 1.1);
+  EXPECT_LT(s.final_position_error_m, 0.85);
+}
+
 TEST(TaskClosedLoopTest, BallDribbleMovesTheBallTowardAGoalOffTheShippedLayout) {
   // configs/ball_dribble.yaml with the ball at (0.7, 0.2) and its goal at (2.2, 0.8), neither
   // shipped: 1.62 m apart. Within 10 s the robot must have brought the ball >= 0.5 m closer (it

@@ -212,6 +212,50 @@ TEST(WalkTaskTest, SpeedFeedbackStepsForTheMeasuredSpeed) {
   }
 }
 
+// task.step_toward_goal: the commanded velocity points at the goal in the root's frame. A goal
+// straight to the left of a robot facing +x (held heading) gives no forward stride and a lateral
+// one at the commanded speed; forward_velocity then tracks 0 and body_velocity's lateral part the
+// commanded speed. gait.lateral_feedback adds k (v_y - v_y,cmd) to the lateral stepping speed.
+TEST(WalkTaskTest, StepTowardGoalCommandsTheGoalsDirectionInTheRootsFrame) {
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.gait = GaitKind::kTrot;
+  g.speed = 0.4;
+  g.position = {0.0, 1.5, 0.27};  // the keyframe's root is at the origin, facing +x
+  c.goals = {g};
+  c.face_goal_distance = 5;  // hold the heading
+  c.step_toward_goal = true;
+  f.d->qvel[1] = 0.1;  // moving left at 0.1 m/s
+  for (double k : {0.0, 2.0}) {
+    c.gait.lateral_feedback = k;
+    const double lateral = 0.4 + k * (0.1 - 0.4);
+    WalkTask task(f.m.get(), c, 40);
+    task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
+    double u[12];
+    task.ReferenceControl(5, u);
+    const JointTargets want = task.gait().Targets(0.25, 0.0, nullptr, 0.0, lateral);
+    const JointTargets in_place = task.gait().Targets(0.25, 0.0);
+    double moved = 0;
+    for (int i = 0; i < 12; ++i) {
+      EXPECT_NEAR(u[i], want[i], 1e-12) << "k " << k << " joint " << i;
+      moved += std::abs(want[i] - in_place[i]);
+    }
+    EXPECT_GT(moved, 0.01) << "the lateral stride moves the abduction joints";
+  }
+  c.gait.lateral_feedback = 0;
+  WalkTask fwd(f.m.get(), OneTerm(c, Term(WalkResidual::kForwardVelocity, Norm::kQuadratic, 1.0)),
+               40);
+  fwd.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  f.d->qvel[0] = 0.3;
+  EXPECT_NEAR(fwd.StageCost(f.m.get(), f.d.get(), 1), 0.3 * 0.3, 1e-9);  // target 0, not 0.4
+  WalkTask body(f.m.get(), OneTerm(c, Term(WalkResidual::kBodyVelocity, Norm::kQuadratic, 1.0)),
+                40);
+  f.d->qvel[0] = 0;
+  body.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  EXPECT_NEAR(body.StageCost(f.m.get(), f.d.get(), 1), (0.1 - 0.4) * (0.1 - 0.4), 1e-9);
+}
+
 TEST(WalkTaskTest, SpeedRampsDownNearTheGoal) {
   Fixture f;
   WalkTaskConfig c;

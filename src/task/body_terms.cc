@@ -29,9 +29,11 @@ double BodyTerms::Pitch(const double* q) {
 }
 
 void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
-                        const double* push_yaw, const double* terrain_pitch, bool face_goal) {
+                        const double* push_yaw, const double* terrain_pitch, bool face_goal,
+                        double side) {
   goal_ = goal;
   speed_ = speed;
+  side_ = side;
   const double* p = qpos + root_qpos_;
   const double* q = p + 3;
   const double dx = goal_[0] - p[0];
@@ -113,7 +115,7 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
         r[0] = vb[0] - speed_;
         return 1;
       }
-      r[0] = vb[1];
+      r[0] = vb[1] - side_;
       r[1] = vb[2];
       for (int i = 0; i < 3; ++i) r[2 + i] = v[3 + i];
       return 5;
@@ -142,6 +144,10 @@ int BodyTerms::Residual(WalkResidual kind, const mjData* d, double* r) const {
       const double lead = speed_ * tau;
       r[0] = com[0] + vc[0] * tau - feet[0] - lead * std::cos(yaw_ref_);
       r[1] = com[1] + vc[1] * tau - feet[1] - lead * std::sin(yaw_ref_);
+      if (side_ != 0) {  // and by side * tau to the left of it
+        r[0] += side_ * tau * std::sin(yaw_ref_);
+        r[1] -= side_ * tau * std::cos(yaw_ref_);
+      }
       return 2;
     }
     default:

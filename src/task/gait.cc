@@ -67,8 +67,8 @@ double TrotGait::SwingLift(int leg, double t) const {
   return config_.swing_height * (1 - std::abs(2 * s - 1));
 }
 
-JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
-                               double pitch) const {
+JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets, double pitch,
+                               double lateral) const {
   // The level foot vector expressed in a root frame rotated by `pitch` about y (inverse rotation).
   const double c = config_.level_feet ? std::cos(pitch) : 1.0;
   const double s = config_.level_feet ? std::sin(pitch) : 0.0;
@@ -77,7 +77,21 @@ JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets,
     const TrotLeg& l = model_.legs[leg];
     const auto level = Foot(leg, t, v, depth_offsets ? depth_offsets[leg] : 0.0);
     const double x = c * level[0] + s * level[1];
-    const double z = c * level[1] - s * level[0];
+    double z = c * level[1] - s * level[0];
+    if (lateral != 0 && l.hip_roll >= 0) {
+      // Sideways as forwards: the same stride profile for the lateral speed. The leg rolls by
+      // phi about the root's x axis (positive: the foot to +y); the leg's plane then holds the
+      // foot sqrt(z^2 + y^2) from the hip.
+      // A hinge whose axis leans from x (its x component c) turns the leg's roll by asin(c sin
+      // angle): the angle that rolls by phi is asin(sin phi / c). Two geoms of one foot share its
+      // joints, so the targets are set from the standing pose, not added to.
+      const double y = Foot(leg, t, lateral)[0];
+      const double phi = std::atan2(y, z);
+      auto angle = [phi](double c) { return std::asin(std::clamp(std::sin(phi) / c, -1.0, 1.0)); };
+      q[l.hip_roll] = stand_[l.hip_roll] + angle(l.hip_roll_x);
+      if (l.ankle_roll >= 0) q[l.ankle_roll] = stand_[l.ankle_roll] - angle(l.ankle_roll_x);
+      z = std::hypot(z, y);
+    }
     const auto angles = LegIk(x, z, l.thigh_length, l.calf_length, l.knee);
     q[l.actuator[1]] = l.axis_sign[0] * angles[0];
     q[l.actuator[2]] = l.axis_sign[1] * angles[1];

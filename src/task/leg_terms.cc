@@ -28,6 +28,36 @@ int PitchActuator(const mjModel* m, const RobotDescription& robot, const LegDesc
   return -1;
 }
 
+// The leg's actuator on `body` whose joint is a hinge nearest the root's x axis, within 45
+// degrees of it (a roll); -1 if none.
+int RollActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+                 const std::vector<double>& axis, int body) {
+  int best = -1;
+  for (int a : leg.actuators) {
+    const int joint = robot.joint[a];
+    const double x = std::abs(axis[3 * joint]);
+    if (m->jnt_bodyid[joint] == body && m->jnt_type[joint] == mjJNT_HINGE && x > std::sqrt(0.5) &&
+        (best < 0 || x > std::abs(axis[3 * robot.joint[best]])))
+      best = a;
+  }
+  return best;
+}
+
+// The first roll actuator (RollActuator) on `from` or a body above it, below `root`; -1 if none.
+int RollAbove(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+              const std::vector<double>& axis, int from, int root) {
+  for (int b = from; b > 0 && b != root; b = m->body_parentid[b]) {
+    const int a = RollActuator(m, robot, leg, axis, b);
+    if (a >= 0) return a;
+  }
+  return -1;
+}
+
+void SetRollAxes(const RobotDescription& robot, const std::vector<double>& axis, TrotLeg* l) {
+  if (l->hip_roll >= 0) l->hip_roll_x = axis[3 * robot.joint[l->hip_roll]];
+  if (l->ankle_roll >= 0) l->ankle_roll_x = axis[3 * robot.joint[l->ankle_roll]];
+}
+
 // Length of a segment in the root's sagittal (x, z) plane.
 double SagittalLength(const double* from, const double* to) {
   return std::hypot(to[0] - from[0], to[2] - from[2]);
@@ -58,6 +88,9 @@ std::string ChainLeg(const GaitConfig& g, const mjModel* m, const RobotDescripti
   if (thigh < 0)
     return "no actuated hinge about the root's y axis on its thigh body '" + name(thigh_body) + "'";
   l->actuator = {-1, thigh, knee};
+  l->hip_roll = RollAbove(m, robot, leg, axis, thigh_body, robot.root_body);
+  if (l->ankle >= 0) l->ankle_roll = RollActuator(m, robot, leg, axis, foot_body);
+  SetRollAxes(robot, axis, l);
   const int jt = robot.joint[thigh], jk = robot.joint[knee];
   l->axis_sign = {axis[3 * jt + 1] > 0 ? 1.0 : -1.0, axis[3 * jk + 1] > 0 ? 1.0 : -1.0};
   const double* end = foot.data() + 3 * leg.foot_geom;
@@ -139,6 +172,8 @@ std::string TrotLegs(const GaitConfig& g, const mjModel* m, const RobotDescripti
                           " is not a hip, thigh and knee body with the foot geom on the last; "
                           "set both lengths [m]");
     }
+    if (std::abs(axis[3 * robot.joint[l.actuator[0]]]) > std::sqrt(0.5)) l.hip_roll = l.actuator[0];
+    SetRollAxes(robot, axis, &l);
     l.thigh_length =
         g.thigh_length > 0 ? g.thigh_length : mju_norm3(m->body_pos + 3 * leg.bodies[2]);
     l.calf_length = g.calf_length > 0 ? g.calf_length : mju_norm3(m->geom_pos + 3 * leg.foot_geom);
@@ -215,17 +250,17 @@ LegTerms::LegTerms(const mjModel* m, const RobotDescription& robot, const GaitCo
 }
 
 JointTargets LegTerms::Reference(bool trot, double t, double v, const double* depth_offsets,
-                                 double root_pitch) const {
-  return trot ? gait_.Targets(t, v, depth_offsets, root_pitch) : gait_.Stand();
+                                 double root_pitch, double lateral) const {
+  return trot ? gait_.Targets(t, v, depth_offsets, root_pitch, lateral) : gait_.Stand();
 }
 
 void LegTerms::Prepare(bool trot, double t0, int horizon, double dt, double speed,
-                       const double* depth_offsets, double root_pitch) {
+                       const double* depth_offsets, double root_pitch, double lateral) {
   const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
   const bool swing = trot && gait_.legs() == feet_;
   for (int k = 0; k <= steps; ++k) {
     const double t = t0 + k * dt;
-    uref_[k] = Reference(trot, t, speed, depth_offsets, root_pitch);
+    uref_[k] = Reference(trot, t, speed, depth_offsets, root_pitch, lateral);
     for (int f = 0; f < feet_; ++f)
       lift_[k][f] = swing && !gait_.InStance(f, t) ? gait_.SwingLift(f, t) : std::nan("");
   }

@@ -145,7 +145,7 @@ ScoringTargets WalkTask::scoring() const {
 
 JointTargets WalkTask::Reference(double t, double v) const {
   return legs_.Reference(goals_.current().gait == GaitKind::kTrot, t, v, depth_offsets().data(),
-                         root_pitch_);
+                         root_pitch_, lateral_);
 }
 
 double WalkTask::CommandedSpeed(double distance, double object_distance) const {
@@ -172,19 +172,34 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
-  double leg_speed = speed;
-  if (phase.gait == GaitKind::kTrot && config_.gait.speed_feedback > 0) {
+  const bool trot = phase.gait == GaitKind::kTrot;
+  double forward = speed, side = 0;  // commanded velocity in the root's frame [m/s]
+  if (trot && config_.step_toward_goal) {
+    const double dx = goal[0] - p[0], dy = goal[1] - p[1], d = std::hypot(dx, dy);
+    const double* q = p + 3;
+    const double yaw =
+        std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+    if (d > 1e-9) {
+      forward = speed * (std::cos(yaw) * dx + std::sin(yaw) * dy) / d;
+      side = speed * (-std::sin(yaw) * dx + std::cos(yaw) * dy) / d;
+    }
+  }
+  double leg_speed = forward;
+  lateral_ = side;
+  if (trot && (config_.gait.speed_feedback > 0 || config_.gait.lateral_feedback > 0)) {
     double vb[3];
     BodyTerms::BodyLinearVelocity(p + 3, start->qvel + root_dof_, vb);
-    leg_speed += config_.gait.speed_feedback * (vb[0] - speed);
+    leg_speed += config_.gait.speed_feedback * (vb[0] - forward);
+    lateral_ += config_.gait.lateral_feedback * (vb[1] - side);
   }
   legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, leg_speed, depth_offsets().data(),
-                root_pitch_);
+                root_pitch_, lateral_);
   const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
   const double slope = terrain_pitch();
-  body_.Prepare(start->qpos, goal, speed, phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,
+  body_.Prepare(start->qpos, goal, forward,
+                phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,
                 config_.pitch_reference == PitchReference::kTerrain ? &slope : nullptr,
-                phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw);
+                phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw, side);
 }
 
 void WalkTask::ReferenceControl(int step, double* u) const {

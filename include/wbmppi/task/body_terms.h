@@ -33,8 +33,10 @@ class BodyTerms {
   /// @param push_yaw if not null, the yaw to face [rad] (pushing); else the goal's direction.
   /// @param terrain_pitch if not null, the pitch reference [rad]; else minus the goal's elevation.
   /// @param face_goal false: hold the yaw (and no goal pitch) however far the goal is.
+  /// @param side commanded speed to the root's left [m/s] (task.step_toward_goal), 0 otherwise.
   void Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
-               const double* push_yaw, const double* terrain_pitch, bool face_goal = true);
+               const double* push_yaw, const double* terrain_pitch, bool face_goal = true,
+               double side = 0);
 
   /// Writes residual `kind` of state d into r; returns its size.
   int Residual(WalkResidual kind, const mjData* d, double* r) const;
@@ -63,6 +65,7 @@ class BodyTerms {
   std::array<double, 3> goal_{};
   std::array<double, 4> quat_ref_{1, 0, 0, 0};
   double speed_ = 0;
+  double side_ = 0;  // commanded speed to the root's left [m/s]
   double yaw_ref_ = 0;
   bool have_yaw_ = false;
 };

@@ -52,6 +52,14 @@ struct GaitConfig {
   /// the commanded speed alone. 1: the measured speed, so a root moving faster than commanded
   /// lands its feet further ahead.
   double speed_feedback = 0;
+  /// Lateral foot placement: the legs step sideways for lateral_feedback * the root's measured
+  /// lateral speed v_y at the iteration's start [m/s], as they step forwards for the forward
+  /// speed: touchdown v_y T_stance / 2 to that side of the foot's standing place, back through it
+  /// in stance. A leg turns its foot sideways with its hip's roll hinge (the hinge about the
+  /// root's x axis above the knee), its ankle's roll hinge (about x on the foot's body) keeping
+  /// the sole level; a leg without a roll hinge does not. 0 (the paper's reference): feet at their
+  /// standing width.
+  double lateral_feedback = 0;
 };
 
 template <class V>
@@ -71,6 +79,7 @@ void Visit(V& v, GaitConfig& c) {
   v.Double("terrain_lookahead", c.terrain_lookahead, 0.0, 1.0);
   v.Bool("level_feet", c.level_feet);
   v.Double("speed_feedback", c.speed_feedback, 0.0, 2.0);
+  v.Double("lateral_feedback", c.lateral_feedback, 0.0, 5.0);
 }
 
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
@@ -96,7 +105,13 @@ struct TrotLeg {
   std::array<double, 2> axis_sign{1.0, 1.0};
   int ankle = -1;                ///< the ankle's pitch actuator; -1: none (a point foot)
   double ankle_axis_sign = 1.0;  ///< as axis_sign, for the ankle
-  double foot_pitch = 0;         ///< thigh + calf + ankle about the root's +y, standing [rad]
+  /// The hip's roll actuator (a hinge within 45 degrees of the root's x axis above the knee: a
+  /// three-joint leg's abduction) and the ankle's (on the foot's body); -1: none. Each with its
+  /// axis' x component in the root frame (+1: the +x axis; MuJoCo's humanoid's ankle leans 27
+  /// degrees up from x, 0.894).
+  int hip_roll = -1, ankle_roll = -1;
+  double hip_roll_x = 1.0, ankle_roll_x = 1.0;
+  double foot_pitch = 0;  ///< thigh + calf + ankle about the root's +y, standing [rad]
   /// Thigh joint to knee joint, knee joint to ankle joint (or to the foot geom) [m].
   double thigh_length = 0, calf_length = 0;
   /// Depth of the calf's end (the ankle joint, or the foot) below the thigh joint in stance [m].
@@ -138,8 +153,9 @@ class TrotGait {
   /// offsets [m] (one per leg, or nullptr). With `level_feet` the feet are placed in the
   /// gravity-aligned frame of a root pitched by `pitch` [rad] (about its y axis, positive = nose
   /// down); otherwise `pitch` is ignored.
-  JointTargets Targets(double t, double v, const double* depth_offsets = nullptr,
-                       double pitch = 0) const;
+  /// `lateral` [m/s] moves each foot sideways as `v` moves it forwards (lateral_feedback).
+  JointTargets Targets(double t, double v, const double* depth_offsets = nullptr, double pitch = 0,
+                       double lateral = 0) const;
 
   /// The standing pose.
   JointTargets Stand() const { return stand_; }

@@ -53,6 +53,13 @@ struct WalkTaskConfig {
   /// Stand phases hold the yaw they start with instead of turning to face a goal farther than
   /// face_goal_distance (a standing robot cannot walk to it; turning only moves it further).
   bool stand_holds_yaw = false;
+  /// Trot phases command a velocity toward the goal in the root's frame instead of the commanded
+  /// speed along the heading: its forward part drives the gait's stride and forward_velocity,
+  /// its part to the left the gait's lateral stepping (gait.lateral_feedback's, which needs a
+  /// roll hinge per leg) and body_velocity's lateral target. A robot inside face_goal_distance,
+  /// which holds its heading there, then steps back or sideways to a goal it passed, where it
+  /// would walk on along its heading. Off (the paper's): the speed along the heading.
+  bool step_toward_goal = false;
   PitchReference pitch_reference = PitchReference::kGoal;
   /// Commanded speed ramps down linearly inside this distance to the goal [m] (0 = constant speed),
   /// so the Raibert stride shrinks to trotting in place at the goal.
@@ -92,6 +99,7 @@ void Visit(V& v, WalkTaskConfig& c) {
   v.Double("face_goal_distance", c.face_goal_distance, 0.0, 100.0);
   v.Double("max_pitch", c.max_pitch, 0.0, 1.5);
   v.Bool("stand_holds_yaw", c.stand_holds_yaw);
+  v.Bool("step_toward_goal", c.step_toward_goal);
   v.Enum("pitch_reference", c.pitch_reference, PitchReferenceNames());
   if (c.pitch_reference == PitchReference::kTerrain && !c.gait.terrain_aware)
     v.Fail("pitch_reference", "is 'terrain', which needs gait.terrain_aware: true");
@@ -181,6 +189,7 @@ class WalkTask : public Task, public TaskProgram {
   std::vector<int> term_site_;           // per cost term: its site id, -1 for non-site residuals
   std::vector<TermSet> term_set_;        // per cost term: TermSetOf(residual)
   double root_pitch_ = 0;                // measured root pitch at the iteration start [rad]
+  double lateral_ = 0;                   // lateral stepping speed of the iteration [m/s]
 };
 
 }  // namespace wbmppi
