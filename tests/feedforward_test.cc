@@ -142,16 +142,23 @@ TEST(FeedforwardTest, ATaskWithoutReferenceControlsIsRejectedNamingTheField) {
   }
 }
 
+// A planner with planner.feedforward on the Go1 fixture's walk, reset to the keyframe's controls.
+std::unique_ptr<Planner> Go1Planner(const testing::Go1Fixture& f, WalkTask& task, int samples,
+                                    int threads) {
+  MppiConfig c;
+  c.samples = samples;
+  c.threads = threads;
+  c.feedforward = true;
+  std::unique_ptr<Planner> p = MakePlanner(f.model.get(), c, task);
+  p->ResetPlan(f.model->key_ctrl, 0.0);
+  return p;
+}
+
 TEST(FeedforwardTest, TheWalkTasksReferenceControlsAreItsGaitTargets) {
   testing::Go1Fixture f;
   WalkTask task(f.model.get(), f.task_config, 40);
   ASSERT_TRUE(task.has_reference_controls());  // the Go1's position servos
-  MppiConfig c;
-  c.samples = 4;
-  c.threads = 1;
-  c.feedforward = true;
-  std::unique_ptr<Planner> p = MakePlanner(f.model.get(), c, task);
-  p->ResetPlan(f.model->key_ctrl, 0.0);
+  std::unique_ptr<Planner> p = Go1Planner(f, task, 4, 1);
   p->Iterate(f.qpos.data(), f.qvel.data(), 0.3);
   const int nu = f.model->nu;
   std::vector<double> u(nu);
@@ -167,12 +174,7 @@ TEST(FeedforwardTest, TheWalkTasksReferenceControlsAreItsGaitTargets) {
 TEST(FeedforwardTest, IterationsAllocateNothing) {
   testing::Go1Fixture f;
   WalkTask task(f.model.get(), f.task_config, 40);
-  MppiConfig c;
-  c.samples = 6;
-  c.threads = 2;
-  c.feedforward = true;
-  std::unique_ptr<Planner> p = MakePlanner(f.model.get(), c, task);
-  p->ResetPlan(f.model->key_ctrl, 0.0);
+  std::unique_ptr<Planner> p = Go1Planner(f, task, 6, 2);
   p->Iterate(f.qpos.data(), f.qvel.data(), 0.0);
   testing::AllocationCounter count;
   for (int i = 1; i <= 3; ++i) p->Iterate(f.qpos.data(), f.qvel.data(), 0.01 * i);

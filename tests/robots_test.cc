@@ -127,6 +127,11 @@ TEST(HumanoidTest, TorqueMotorsConfigKeyframeAndWhatItCannotDo) {
 // targets of a trot at 0.3 m/s put each ankle where TrotGait::Foot says, below its hip joint in
 // the trunk's frame, and keep each foot at its standing pitch (level): MuJoCo's own kinematics,
 // not the gait's, are the check.
+// MuJoCo's humanoid's feet, hip flexions and ankle pitches, right then left.
+constexpr const char* kFeet[2] = {"right_foot", "left_foot"};
+constexpr const char* kHips[2] = {"right_hip_y", "left_hip_y"};
+constexpr const char* kAnkles[2] = {"right_ankle_y", "left_ankle_y"};
+
 TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel) {
   const RunConfig config =
       LoadRunConfig(kConfigs + "humanoid_stand.yaml",
@@ -151,9 +156,6 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
   const TrotGait gait(config.task.gait, g);
   DataPtr d(mj_makeData(m.get()));
   const int key = KeyframeId(m.get(), "stand", "planner");
-  const char* feet[2] = {"right_foot", "left_foot"};
-  const char* hips[2] = {"right_hip_y", "left_hip_y"};
-  const char* ankles[2] = {"right_ankle_y", "left_ankle_y"};
   for (double t = 0; t < 0.8; t += 0.05) {
     mj_resetDataKeyframe(m.get(), d.get(), key);
     const JointTargets q = gait.Targets(t, 0.3);
@@ -162,8 +164,8 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
     const double* trunk = d->xmat + 9 * robot.root_body;
     for (int foot = 0; foot < 2; ++foot) {
       const int leg = 2 * foot;  // the first of the foot's two geoms
-      const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, hips[foot]);
-      const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, ankles[foot]);
+      const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kHips[foot]);
+      const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kAnkles[foot]);
       double world[3], rel[3];
       mju_sub3(world, ankle, hip);
       mju_mulMatTVec(rel, trunk, world, 3, 3);
@@ -171,7 +173,7 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
       EXPECT_NEAR(rel[0], want[0], 1e-9) << "t " << t << " foot " << foot;
       EXPECT_NEAR(-rel[2], want[1], 1e-9) << "t " << t << " foot " << foot;
       // The foot's x axis (heel to toe) stays in the trunk's horizontal plane.
-      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, feet[foot]);
+      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, kFeet[foot]);
       EXPECT_NEAR(f[6], 0.0, 1e-9) << "t " << t << " foot " << foot;
     }
   }
@@ -200,16 +202,13 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
   const TrotGait gait(config.task.gait, g);
   DataPtr d(mj_makeData(m.get()));
   const int key = KeyframeId(m.get(), "stand", "planner");
-  const char* feet[2] = {"right_foot", "left_foot"};
-  const char* hips[2] = {"right_hip_y", "left_hip_y"};
-  const char* ankles[2] = {"right_ankle_y", "left_ankle_y"};
   // Hip-to-ankle vector in the trunk's frame for targets q.
   auto ankle_from_hip = [&](const JointTargets& q, int foot, double* rel) {
     mj_resetDataKeyframe(m.get(), d.get(), key);
     for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
     mj_kinematics(m.get(), d.get());
-    const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, hips[foot]);
-    const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, ankles[foot]);
+    const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kHips[foot]);
+    const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kAnkles[foot]);
     double world[3];
     mju_sub3(world, ankle, hip);
     mju_mulMatTVec(rel, d->xmat + 9 * robot.root_body, world, 3, 3);
@@ -232,7 +231,7 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
       // Level across the foot to 0.03 degrees; along it within the second-order tilt of the
       // ankle's leaning roll axis (x component c = 0.894, z s = 0.447): s c (1 - cos psi), at most
       // 0.0034 for the largest roll psi = 0.122 rad of this stride.
-      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, feet[foot]);
+      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, kFeet[foot]);
       EXPECT_NEAR(f[7], 0.0, 5e-4) << "sole level across the foot, t " << t;
       EXPECT_NEAR(f[6], 0.0, 0.004) << "sole level along the foot, t " << t;
     }
