@@ -239,6 +239,51 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
   EXPECT_GT(moved, 10);  // the feet really stepped sideways
 }
 
+// task.gait.turn_gain: a six-joint leg turns its foot about the hip with its hip rotation (hip_z)
+// as it moves it along its stride. Checked with MuJoCo's kinematics: each foot's heading
+// relative to the trunk is the gait's turning profile over a cycle, while the stride's other
+// joints are those of the straight step.
+TEST(HumanoidTest, SixJointLegsTurnTheirFeetWithTheHipRotation) {
+  const RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
+  ModelPtr m = LoadPlannerModel(config);
+  const RobotDescription robot = RobotDescription::FromModel(m.get(), config.robot, "test");
+  const GaitModel g = ResolveGait(config.task.gait, m.get(), robot, config.model.keyframe);
+  ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
+  for (int leg = 0; leg < 4; ++leg) {
+    const std::string side = leg < 2 ? "right_" : "left_";
+    EXPECT_EQ(g.legs[leg].hip_yaw, mj_name2id(m.get(), mjOBJ_ACTUATOR, (side + "hip_z").c_str()));
+  }
+  const TrotGait gait(config.task.gait, g);
+  DataPtr d(mj_makeData(m.get()));
+  const int key = KeyframeId(m.get(), "stand", "planner");
+  const double rate = 0.5;  // [rad/s], counter-clockwise
+  int turned = 0;
+  for (double t = 0; t < 0.8; t += 0.05) {
+    const JointTargets q = gait.Targets(t, 0.2, nullptr, 0.0, 0.0, rate);
+    const JointTargets straight = gait.Targets(t, 0.2);
+    mj_resetDataKeyframe(m.get(), d.get(), key);
+    for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
+    mj_kinematics(m.get(), d.get());
+    const double* trunk = d->xmat + 9 * robot.root_body;
+    for (int foot = 0; foot < 2; ++foot) {
+      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, kFeet[foot]);
+      const double ahead[3] = {f[0], f[3], f[6]};  // the foot's x axis in the world
+      double rel[3];
+      mju_mulMatTVec(rel, trunk, ahead, 3, 3);
+      const double want = gait.Foot(2 * foot, t, rate)[0];
+      EXPECT_NEAR(std::atan2(rel[1], rel[0]), want, 1e-9) << "t " << t << " foot " << foot;
+      turned += std::abs(want) > 0.02;
+    }
+    for (int i = 0; i < robot.joints(); ++i) {
+      const bool yaw = i == g.legs[0].hip_yaw || i == g.legs[2].hip_yaw;
+      if (!yaw) {
+        EXPECT_EQ(q[i], straight[i]) << "joint " << i << " t " << t;
+      }
+    }
+  }
+  EXPECT_GT(turned, 10);
+}
+
 // robot.motor_pd: each motor becomes a joint PD servo with the motor's own torque limit. The
 // joint torque (actuator force x gear) is kp (u - q) - kd qdot below the limit and gear x 1 N m
 // (ctrlrange [-1, 1], gain 1) above it; the keyframe's ctrl holds the standing angles; the robot

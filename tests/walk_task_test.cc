@@ -256,6 +256,24 @@ TEST(WalkTaskTest, StepTowardGoalCommandsTheGoalsDirectionInTheRootsFrame) {
   EXPECT_NEAR(body.StageCost(f.m.get(), f.d.get(), 1), (0.1 - 0.4) * (0.1 - 0.4), 1e-9);
 }
 
+// task.gait.turn_gain: trot phases turn at turn_gain x the heading error, at most
+// max_turn_rate. A Go1 leg has no hip rotation hinge, so its reference does not turn; the rate
+// reaches the gait all the same (WalkTask::Reference, the reference the planner was given).
+TEST(WalkTaskTest, TurnGainTurnsTowardTheHeadingReferenceAtABoundedRate) {
+  Fixture f;
+  WalkTaskConfig c = TrotAlongX();
+  c.goals[0].position = {0.0, 5.0, 0.27};  // to the left: heading reference +90 degrees
+  c.gait.turn_gain = 0.2;
+  c.gait.max_turn_rate = 0.25;
+  WalkTask task(f.m.get(), c, 40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.2, 40, 0.01);
+  const double rate = std::min(0.2 * M_PI / 2, 0.25);
+  const JointTargets want = task.gait().Targets(0.25, 0.4, nullptr, 0.0, 0.0, rate);
+  const JointTargets got = task.Reference(0.25, 0.4);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(got[i], want[i]) << i;
+  for (int leg = 0; leg < 4; ++leg) EXPECT_EQ(task.gait().leg(leg).hip_yaw, -1);
+}
+
 TEST(WalkTaskTest, SpeedRampsDownNearTheGoal) {
   Fixture f;
   WalkTaskConfig c;

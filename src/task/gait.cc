@@ -68,7 +68,7 @@ double TrotGait::SwingLift(int leg, double t) const {
 }
 
 JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets, double pitch,
-                               double lateral) const {
+                               double lateral, double yaw_rate) const {
   // The level foot vector expressed in a root frame rotated by `pitch` about y (inverse rotation).
   const double c = config_.level_feet ? std::cos(pitch) : 1.0;
   const double s = config_.level_feet ? std::sin(pitch) : 0.0;
@@ -92,6 +92,8 @@ JointTargets TrotGait::Targets(double t, double v, const double* depth_offsets, 
       if (l.ankle_roll >= 0) q[l.ankle_roll] = stand_[l.ankle_roll] - angle(l.ankle_roll_x);
       z = std::hypot(z, y);
     }
+    if (yaw_rate != 0 && l.hip_yaw >= 0)  // the foot's yaw about the hip, as its stride
+      q[l.hip_yaw] = stand_[l.hip_yaw] + Foot(leg, t, yaw_rate)[0] / l.hip_yaw_z;
     const auto angles = LegIk(x, z, l.thigh_length, l.calf_length, l.knee);
     q[l.actuator[1]] = l.axis_sign[0] * angles[0];
     q[l.actuator[2]] = l.axis_sign[1] * angles[1];

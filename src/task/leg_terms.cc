@@ -28,32 +28,39 @@ int PitchActuator(const mjModel* m, const RobotDescription& robot, const LegDesc
   return -1;
 }
 
-// The leg's actuator on `body` whose joint is a hinge nearest the root's x axis, within 45
-// degrees of it (a roll); -1 if none.
-int RollActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
-                 const std::vector<double>& axis, int body) {
+// The leg's actuator on `body` whose joint is a hinge nearest the root's axis `k` (0: x, a
+// roll; 2: z, a rotation), within 45 degrees of it; -1 if none.
+int AxisActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+                 const std::vector<double>& axis, int body, int k) {
   int best = -1;
   for (int a : leg.actuators) {
     const int joint = robot.joint[a];
-    const double x = std::abs(axis[3 * joint]);
-    if (m->jnt_bodyid[joint] == body && m->jnt_type[joint] == mjJNT_HINGE && x > std::sqrt(0.5) &&
-        (best < 0 || x > std::abs(axis[3 * robot.joint[best]])))
+    const double c = std::abs(axis[3 * joint + k]);
+    if (m->jnt_bodyid[joint] == body && m->jnt_type[joint] == mjJNT_HINGE && c > std::sqrt(0.5) &&
+        (best < 0 || c > std::abs(axis[3 * robot.joint[best] + k])))
       best = a;
   }
   return best;
 }
 
-// The first roll actuator (RollActuator) on `from` or a body above it, below `root`; -1 if none.
-int RollAbove(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
-              const std::vector<double>& axis, int from, int root) {
+int RollActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+                 const std::vector<double>& axis, int body) {
+  return AxisActuator(m, robot, leg, axis, body, 0);
+}
+
+// The first actuator about axis k (AxisActuator) on `from` or a body above it, below `root`; -1
+// if none.
+int AxisAbove(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
+              const std::vector<double>& axis, int from, int root, int k) {
   for (int b = from; b > 0 && b != root; b = m->body_parentid[b]) {
-    const int a = RollActuator(m, robot, leg, axis, b);
+    const int a = AxisActuator(m, robot, leg, axis, b, k);
     if (a >= 0) return a;
   }
   return -1;
 }
 
 void SetRollAxes(const RobotDescription& robot, const std::vector<double>& axis, TrotLeg* l) {
+  if (l->hip_yaw >= 0) l->hip_yaw_z = axis[3 * robot.joint[l->hip_yaw] + 2];
   if (l->hip_roll >= 0) l->hip_roll_x = axis[3 * robot.joint[l->hip_roll]];
   if (l->ankle_roll >= 0) l->ankle_roll_x = axis[3 * robot.joint[l->ankle_roll]];
 }
@@ -88,7 +95,8 @@ std::string ChainLeg(const GaitConfig& g, const mjModel* m, const RobotDescripti
   if (thigh < 0)
     return "no actuated hinge about the root's y axis on its thigh body '" + name(thigh_body) + "'";
   l->actuator = {-1, thigh, knee};
-  l->hip_roll = RollAbove(m, robot, leg, axis, thigh_body, robot.root_body);
+  l->hip_roll = AxisAbove(m, robot, leg, axis, thigh_body, robot.root_body, 0);
+  l->hip_yaw = AxisAbove(m, robot, leg, axis, thigh_body, robot.root_body, 2);
   if (l->ankle >= 0) l->ankle_roll = RollActuator(m, robot, leg, axis, foot_body);
   SetRollAxes(robot, axis, l);
   const int jt = robot.joint[thigh], jk = robot.joint[knee];
@@ -250,17 +258,18 @@ LegTerms::LegTerms(const mjModel* m, const RobotDescription& robot, const GaitCo
 }
 
 JointTargets LegTerms::Reference(bool trot, double t, double v, const double* depth_offsets,
-                                 double root_pitch, double lateral) const {
-  return trot ? gait_.Targets(t, v, depth_offsets, root_pitch, lateral) : gait_.Stand();
+                                 double root_pitch, double lateral, double yaw_rate) const {
+  return trot ? gait_.Targets(t, v, depth_offsets, root_pitch, lateral, yaw_rate) : gait_.Stand();
 }
 
 void LegTerms::Prepare(bool trot, double t0, int horizon, double dt, double speed,
-                       const double* depth_offsets, double root_pitch, double lateral) {
+                       const double* depth_offsets, double root_pitch, double lateral,
+                       double yaw_rate) {
   const int steps = std::min(horizon, static_cast<int>(uref_.size()) - 1);
   const bool swing = trot && gait_.legs() == feet_;
   for (int k = 0; k <= steps; ++k) {
     const double t = t0 + k * dt;
-    uref_[k] = Reference(trot, t, speed, depth_offsets, root_pitch, lateral);
+    uref_[k] = Reference(trot, t, speed, depth_offsets, root_pitch, lateral, yaw_rate);
     for (int f = 0; f < feet_; ++f)
       lift_[k][f] = swing && !gait_.InStance(f, t) ? gait_.SwingLift(f, t) : std::nan("");
   }

@@ -145,7 +145,7 @@ ScoringTargets WalkTask::scoring() const {
 
 JointTargets WalkTask::Reference(double t, double v) const {
   return legs_.Reference(goals_.current().gait == GaitKind::kTrot, t, v, depth_offsets().data(),
-                         root_pitch_, lateral_);
+                         root_pitch_, lateral_, yaw_rate_);
 }
 
 double WalkTask::CommandedSpeed(double distance, double object_distance) const {
@@ -173,17 +173,23 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
   const bool trot = phase.gait == GaitKind::kTrot;
+  const double* q = p + 3;
+  const double yaw =
+      std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
   double forward = speed, side = 0;  // commanded velocity in the root's frame [m/s]
   if (trot && config_.step_toward_goal) {
     const double dx = goal[0] - p[0], dy = goal[1] - p[1], d = std::hypot(dx, dy);
-    const double* q = p + 3;
-    const double yaw =
-        std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
     if (d > 1e-9) {
       forward = speed * (std::cos(yaw) * dx + std::sin(yaw) * dy) / d;
       side = speed * (-std::sin(yaw) * dx + std::cos(yaw) * dy) / d;
     }
   }
+  const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
+  const double slope = terrain_pitch();
+  body_.Prepare(start->qpos, goal, forward,
+                phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,
+                config_.pitch_reference == PitchReference::kTerrain ? &slope : nullptr,
+                phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw, side);
   double leg_speed = forward;
   lateral_ = side;
   if (trot && (config_.gait.speed_feedback > 0 || config_.gait.lateral_feedback > 0)) {
@@ -192,14 +198,14 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
     leg_speed += config_.gait.speed_feedback * (vb[0] - forward);
     lateral_ += config_.gait.lateral_feedback * (vb[1] - side);
   }
+  yaw_rate_ = 0;
+  if (trot && config_.gait.turn_gain > 0) {  // toward the heading the body terms hold
+    const double error = std::remainder(body_.yaw_reference() - yaw, 2 * M_PI);
+    yaw_rate_ = std::clamp(config_.gait.turn_gain * error, -config_.gait.max_turn_rate,
+                           config_.gait.max_turn_rate);
+  }
   legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, leg_speed, depth_offsets().data(),
-                root_pitch_, lateral_);
-  const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
-  const double slope = terrain_pitch();
-  body_.Prepare(start->qpos, goal, forward,
-                phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,
-                config_.pitch_reference == PitchReference::kTerrain ? &slope : nullptr,
-                phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw, side);
+                root_pitch_, lateral_, yaw_rate_);
 }
 
 void WalkTask::ReferenceControl(int step, double* u) const {

@@ -41,6 +41,8 @@ class BodyTerms {
   /// Writes residual `kind` of state d into r; returns its size.
   int Residual(WalkResidual kind, const mjData* d, double* r) const;
 
+  /// The heading of the orientation reference of the last Prepare() [rad].
+  double yaw_reference() const { return yaw_ref_; }
   /// Orientation reference (w, x, y, z) of the last Prepare().
   const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
   /// Measured root pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).

@@ -60,6 +60,14 @@ struct GaitConfig {
   /// the sole level; a leg without a roll hinge does not. 0 (the paper's reference): feet at their
   /// standing width.
   double lateral_feedback = 0;
+  /// Turning steps: the legs turn the root toward its heading reference at the yaw rate
+  /// turn_gain * (heading error) [1/s], at most max_turn_rate [rad/s], as they step forwards for
+  /// the forward speed: each foot's yaw relative to the root runs from +w T_stance / 2 to
+  /// -w T_stance / 2 in stance and back in swing, through the leg's hip rotation hinge (the hinge
+  /// nearest the root's z axis above the knee). A leg without one does not turn. 0 (the paper's
+  /// reference): the hips hold their standing rotation, and turning is the planner's alone.
+  double turn_gain = 0;
+  double max_turn_rate = 0.5;
 };
 
 template <class V>
@@ -80,6 +88,8 @@ void Visit(V& v, GaitConfig& c) {
   v.Bool("level_feet", c.level_feet);
   v.Double("speed_feedback", c.speed_feedback, 0.0, 2.0);
   v.Double("lateral_feedback", c.lateral_feedback, 0.0, 5.0);
+  v.Double("turn_gain", c.turn_gain, 0.0, 20.0);
+  v.Double("max_turn_rate", c.max_turn_rate, 0.0, 5.0);
 }
 
 /// Planar two-link leg inverse kinematics in the sagittal plane of the thigh joint.
@@ -111,6 +121,10 @@ struct TrotLeg {
   /// degrees up from x, 0.894).
   int hip_roll = -1, ankle_roll = -1;
   double hip_roll_x = 1.0, ankle_roll_x = 1.0;
+  /// The hip's rotation actuator (a hinge within 45 degrees of the root's z axis above the knee)
+  /// and its axis' z component in the root frame; -1: none.
+  int hip_yaw = -1;
+  double hip_yaw_z = 1.0;
   double foot_pitch = 0;  ///< thigh + calf + ankle about the root's +y, standing [rad]
   /// Thigh joint to knee joint, knee joint to ankle joint (or to the foot geom) [m].
   double thigh_length = 0, calf_length = 0;
@@ -153,9 +167,10 @@ class TrotGait {
   /// offsets [m] (one per leg, or nullptr). With `level_feet` the feet are placed in the
   /// gravity-aligned frame of a root pitched by `pitch` [rad] (about its y axis, positive = nose
   /// down); otherwise `pitch` is ignored.
-  /// `lateral` [m/s] moves each foot sideways as `v` moves it forwards (lateral_feedback).
+  /// `lateral` [m/s] moves each foot sideways as `v` moves it forwards (lateral_feedback);
+  /// `yaw_rate` [rad/s] turns each foot about its hip as it does (turn_gain).
   JointTargets Targets(double t, double v, const double* depth_offsets = nullptr, double pitch = 0,
-                       double lateral = 0) const;
+                       double lateral = 0, double yaw_rate = 0) const;
 
   /// The standing pose.
   JointTargets Stand() const { return stand_; }

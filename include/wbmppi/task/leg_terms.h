@@ -37,14 +37,15 @@ class LegTerms {
            const std::string& keyframe, int max_horizon);
 
   /// Joint-target reference at time t [s]: the trot at forward speed v [m/s] with per-leg stance
-  /// depth offsets [m], the root's measured pitch [rad] and the lateral stepping speed [m/s]
-  /// (gait.lateral_feedback), or the standing pose.
+  /// depth offsets [m], the root's measured pitch [rad], the lateral stepping speed [m/s]
+  /// (gait.lateral_feedback) and the yaw rate [rad/s] (gait.turn_gain), or the standing pose.
   JointTargets Reference(bool trot, double t, double v, const double* depth_offsets,
-                         double root_pitch, double lateral = 0) const;
+                         double root_pitch, double lateral = 0, double yaw_rate = 0) const;
 
   /// Fills the reference of steps 0..horizon (step k at t0 + k dt).
   void Prepare(bool trot, double t0, int horizon, double dt, double speed,
-               const double* depth_offsets, double root_pitch, double lateral = 0);
+               const double* depth_offsets, double root_pitch, double lateral = 0,
+               double yaw_rate = 0);
 
   /// Writes residual `kind` of state d at rollout step `step` into r; returns its size.
   int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;

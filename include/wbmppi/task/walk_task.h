@@ -190,6 +190,7 @@ class WalkTask : public Task, public TaskProgram {
   std::vector<TermSet> term_set_;        // per cost term: TermSetOf(residual)
   double root_pitch_ = 0;                // measured root pitch at the iteration start [rad]
   double lateral_ = 0;                   // lateral stepping speed of the iteration [m/s]
+  double yaw_rate_ = 0;                  // turning rate of the iteration's steps [rad/s]
 };
 
 }  // namespace wbmppi
