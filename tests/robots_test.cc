@@ -179,18 +179,27 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
   }
 }
 
+// configs/humanoid_walk.yaml's planner model, its robot and its gait resolved from the model.
+struct HumanoidWalkGait {
+  RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
+  ModelPtr model = LoadPlannerModel(config);
+  RobotDescription robot = RobotDescription::FromModel(model.get(), config.robot, "test");
+  GaitModel gait = ResolveGait(config.task.gait, model.get(), robot, config.model.keyframe);
+};
+
 // task.gait.lateral_feedback: a six-joint leg steps sideways with its hip roll (hip_x) and keeps
 // the sole level with its ankle roll (ankle_x). Checked with MuJoCo's kinematics: the ankle lies
 // the gait's lateral stride to the side of where it stands, at the stride's depth below the hip,
 // and the foot stays level, over a whole cycle.
 TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
-  const RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
-  ModelPtr m = LoadPlannerModel(config);
-  const RobotDescription robot = RobotDescription::FromModel(m.get(), config.robot, "test");
-  const GaitModel g = ResolveGait(config.task.gait, m.get(), robot, config.model.keyframe);
+  const HumanoidWalkGait w;
+  const RunConfig& config = w.config;
+  const mjModel* m = w.model.get();
+  const RobotDescription& robot = w.robot;
+  const GaitModel& g = w.gait;
   ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
   auto actuator = [&](const std::string& name) {
-    return mj_name2id(m.get(), mjOBJ_ACTUATOR, name.c_str());
+    return mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
   };
   for (int leg = 0; leg < 4; ++leg) {
     const std::string side = leg < 2 ? "right_" : "left_";
@@ -200,15 +209,15 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
     EXPECT_NEAR(std::abs(g.legs[leg].ankle_roll_x), 1 / std::sqrt(1.25), 1e-6) << leg;
   }
   const TrotGait gait(config.task.gait, g);
-  DataPtr d(mj_makeData(m.get()));
-  const int key = KeyframeId(m.get(), "stand", "planner");
+  DataPtr d(mj_makeData(m));
+  const int key = KeyframeId(m, "stand", "planner");
   // Hip-to-ankle vector in the trunk's frame for targets q.
   auto ankle_from_hip = [&](const JointTargets& q, int foot, double* rel) {
-    mj_resetDataKeyframe(m.get(), d.get(), key);
+    mj_resetDataKeyframe(m, d.get(), key);
     for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
-    mj_kinematics(m.get(), d.get());
-    const double* hip = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kHips[foot]);
-    const double* ankle = d->xanchor + 3 * mj_name2id(m.get(), mjOBJ_JOINT, kAnkles[foot]);
+    mj_kinematics(m, d.get());
+    const double* hip = d->xanchor + 3 * mj_name2id(m, mjOBJ_JOINT, kHips[foot]);
+    const double* ankle = d->xanchor + 3 * mj_name2id(m, mjOBJ_JOINT, kAnkles[foot]);
     double world[3];
     mju_sub3(world, ankle, hip);
     mju_mulMatTVec(rel, d->xmat + 9 * robot.root_body, world, 3, 3);
@@ -231,7 +240,7 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
       // Level across the foot to 0.03 degrees; along it within the second-order tilt of the
       // ankle's leaning roll axis (x component c = 0.894, z s = 0.447): s c (1 - cos psi), at most
       // 0.0034 for the largest roll psi = 0.122 rad of this stride.
-      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, kFeet[foot]);
+      const double* f = d->xmat + 9 * mj_name2id(m, mjOBJ_BODY, kFeet[foot]);
       EXPECT_NEAR(f[7], 0.0, 5e-4) << "sole level across the foot, t " << t;
       EXPECT_NEAR(f[6], 0.0, 0.004) << "sole level along the foot, t " << t;
     }
@@ -244,29 +253,30 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
 // relative to the trunk is the gait's turning profile over a cycle, while the stride's other
 // joints are those of the straight step.
 TEST(HumanoidTest, SixJointLegsTurnTheirFeetWithTheHipRotation) {
-  const RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
-  ModelPtr m = LoadPlannerModel(config);
-  const RobotDescription robot = RobotDescription::FromModel(m.get(), config.robot, "test");
-  const GaitModel g = ResolveGait(config.task.gait, m.get(), robot, config.model.keyframe);
+  const HumanoidWalkGait w;
+  const RunConfig& config = w.config;
+  const mjModel* m = w.model.get();
+  const RobotDescription& robot = w.robot;
+  const GaitModel& g = w.gait;
   ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
   for (int leg = 0; leg < 4; ++leg) {
     const std::string side = leg < 2 ? "right_" : "left_";
-    EXPECT_EQ(g.legs[leg].hip_yaw, mj_name2id(m.get(), mjOBJ_ACTUATOR, (side + "hip_z").c_str()));
+    EXPECT_EQ(g.legs[leg].hip_yaw, mj_name2id(m, mjOBJ_ACTUATOR, (side + "hip_z").c_str()));
   }
   const TrotGait gait(config.task.gait, g);
-  DataPtr d(mj_makeData(m.get()));
-  const int key = KeyframeId(m.get(), "stand", "planner");
+  DataPtr d(mj_makeData(m));
+  const int key = KeyframeId(m, "stand", "planner");
   const double rate = 0.5;  // [rad/s], counter-clockwise
   int turned = 0;
   for (double t = 0; t < 0.8; t += 0.05) {
     const JointTargets q = gait.Targets(t, 0.2, nullptr, 0.0, 0.0, rate);
     const JointTargets straight = gait.Targets(t, 0.2);
-    mj_resetDataKeyframe(m.get(), d.get(), key);
+    mj_resetDataKeyframe(m, d.get(), key);
     for (int i = 0; i < robot.joints(); ++i) d->qpos[robot.joint_qpos[i]] = q[i];
-    mj_kinematics(m.get(), d.get());
+    mj_kinematics(m, d.get());
     const double* trunk = d->xmat + 9 * robot.root_body;
     for (int foot = 0; foot < 2; ++foot) {
-      const double* f = d->xmat + 9 * mj_name2id(m.get(), mjOBJ_BODY, kFeet[foot]);
+      const double* f = d->xmat + 9 * mj_name2id(m, mjOBJ_BODY, kFeet[foot]);
       const double ahead[3] = {f[0], f[3], f[6]};  // the foot's x axis in the world
       double rel[3];
       mju_mulMatTVec(rel, trunk, ahead, 3, 3);

@@ -28,6 +28,10 @@ double BodyTerms::Pitch(const double* q) {
   return std::asin(std::clamp(2 * (q[0] * q[2] - q[3] * q[1]), -1.0, 1.0));
 }
 
+double BodyTerms::Yaw(const double* q) {
+  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+}
+
 void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
                         const double* push_yaw, const double* terrain_pitch, bool face_goal,
                         double side) {
@@ -41,7 +45,7 @@ void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, d
   const double dxy = std::hypot(dx, dy);
   double pitch = 0;
   if (!have_yaw_) {
-    yaw_ref_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+    yaw_ref_ = Yaw(q);
     have_yaw_ = true;
   }
   if (push_yaw) {

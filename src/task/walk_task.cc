@@ -173,9 +173,7 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
   const bool trot = phase.gait == GaitKind::kTrot;
-  const double* q = p + 3;
-  const double yaw =
-      std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+  const double yaw = BodyTerms::Yaw(p + 3);
   double forward = speed, side = 0;  // commanded velocity in the root's frame [m/s]
   if (trot && config_.step_toward_goal) {
     const double dx = goal[0] - p[0], dy = goal[1] - p[1], d = std::hypot(dx, dy);

@@ -47,6 +47,8 @@ class BodyTerms {
   const std::array<double, 4>& attitude_reference() const { return quat_ref_; }
   /// Measured root pitch [rad] (ZYX Euler, positive = nose down) of root quaternion q (w,x,y,z).
   static double Pitch(const double* q);
+  /// Heading [rad] (ZYX Euler yaw) of root quaternion q (w, x, y, z).
+  static double Yaw(const double* q);
   /// A world-frame velocity `v_world` in the frame of a root with quaternion `quat` (w,x,y,z).
   static void BodyLinearVelocity(const double* quat, const double* v_world, double* v_body);
 

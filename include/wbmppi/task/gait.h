@@ -167,7 +167,7 @@ class TrotGait {
   /// offsets [m] (one per leg, or nullptr). With `level_feet` the feet are placed in the
   /// gravity-aligned frame of a root pitched by `pitch` [rad] (about its y axis, positive = nose
   /// down); otherwise `pitch` is ignored.
-  /// `lateral` [m/s] moves each foot sideways as `v` moves it forwards (lateral_feedback);
+  /// `lateral` [m/s] moves each foot sideways as `v` moves it forwards (lateral_feedback), and
   /// `yaw_rate` [rad/s] turns each foot about its hip as it does (turn_gain).
   JointTargets Targets(double t, double v, const double* depth_offsets = nullptr, double pitch = 0,
                        double lateral = 0, double yaw_rate = 0) const;
