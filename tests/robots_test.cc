@@ -180,23 +180,20 @@ TEST(HumanoidTest, SixJointLegsTrotWithTheAnkleWhereTheGaitPutsItAndTheFootLevel
 }
 
 // configs/humanoid_walk.yaml's planner model, its robot and its gait resolved from the model.
-struct HumanoidWalkGait {
-  RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
-  ModelPtr model = LoadPlannerModel(config);
-  RobotDescription robot = RobotDescription::FromModel(model.get(), config.robot, "test");
-  GaitModel gait = ResolveGait(config.task.gait, model.get(), robot, config.model.keyframe);
+class HumanoidGaitTest : public ::testing::Test {
+ protected:
+  const RunConfig config = LoadRunConfig(kConfigs + "humanoid_walk.yaml");
+  const ModelPtr model = LoadPlannerModel(config);
+  const mjModel* m = model.get();
+  const RobotDescription robot = RobotDescription::FromModel(m, config.robot, "test");
+  const GaitModel g = ResolveGait(config.task.gait, m, robot, config.model.keyframe);
 };
 
 // task.gait.lateral_feedback: a six-joint leg steps sideways with its hip roll (hip_x) and keeps
 // the sole level with its ankle roll (ankle_x). Checked with MuJoCo's kinematics: the ankle lies
 // the gait's lateral stride to the side of where it stands, at the stride's depth below the hip,
 // and the foot stays level, over a whole cycle.
-TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
-  const HumanoidWalkGait w;
-  const RunConfig& config = w.config;
-  const mjModel* m = w.model.get();
-  const RobotDescription& robot = w.robot;
-  const GaitModel& g = w.gait;
+TEST_F(HumanoidGaitTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
   ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
   auto actuator = [&](const std::string& name) {
     return mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
@@ -248,16 +245,11 @@ TEST(HumanoidTest, SixJointLegsStepSidewaysWithTheHipRollAndKeepTheSoleLevel) {
   EXPECT_GT(moved, 10);  // the feet really stepped sideways
 }
 
-// task.gait.turn_gain: a six-joint leg turns its foot about the hip with its hip rotation (hip_z)
+// task.gait.turn_gain: a six-joint leg turns its foot about the hip with its hip rotation, hip_z,
 // as it moves it along its stride. Checked with MuJoCo's kinematics: each foot's heading
 // relative to the trunk is the gait's turning profile over a cycle, while the stride's other
 // joints are those of the straight step.
-TEST(HumanoidTest, SixJointLegsTurnTheirFeetWithTheHipRotation) {
-  const HumanoidWalkGait w;
-  const RunConfig& config = w.config;
-  const mjModel* m = w.model.get();
-  const RobotDescription& robot = w.robot;
-  const GaitModel& g = w.gait;
+TEST_F(HumanoidGaitTest, SixJointLegsTurnTheirFeetWithTheHipRotation) {
   ASSERT_EQ(g.legs.size(), 4u) << g.no_trot;
   for (int leg = 0; leg < 4; ++leg) {
     const std::string side = leg < 2 ? "right_" : "left_";

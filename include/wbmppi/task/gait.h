@@ -121,7 +121,7 @@ struct TrotLeg {
   /// degrees up from x, 0.894).
   int hip_roll = -1, ankle_roll = -1;
   double hip_roll_x = 1.0, ankle_roll_x = 1.0;
-  /// The hip's rotation actuator (a hinge within 45 degrees of the root's z axis above the knee)
+  /// The hip's rotation actuator, a hinge within 45 degrees of the root's z axis above the knee,
   /// and its axis' z component in the root frame; -1: none.
   int hip_yaw = -1;
   double hip_yaw_z = 1.0;
