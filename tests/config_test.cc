@@ -78,6 +78,12 @@ TEST(ConfigTest, ResolvedDoublesAreTheShortestTextThatReadsBack) {
 TEST(ConfigTest, OutOfRangeValuesNameFieldAndRange) {
   ExpectError(kWalk, {"task.goals[1].settle_hold=true"},
               {"task.goals[1].settle_hold", "applies only to a phase with done_when: box"});
+  ExpectError(kWalk, {"task.goals[1].face=heading", "task.goals[1].done_when=box"},
+              {"task.goals[1].face", "done_when: robot"});
+  ExpectError(kWalk, {"task.goals[1].face=heading", "task.goals[1].heading_threshold=0"},
+              {"task.goals[1].heading_threshold", "[0.1, 180]"});
+  ExpectError(kWalk, {"task.goals[1].heading=90"},
+              {"task.goals[1].heading", "applies only to a phase with face: heading"});
   ExpectError(kWalk, {"planner.samples=0"}, {"walk.yaml", "planner.samples", "[1, 100000]"});
   ExpectError(kWalk, {"planner.lambda=-1"}, {"planner.lambda", "-1", "allowed range"});
   ExpectError(kWalk, {"planner.knots=1"}, {"planner.knots", "[2, horizon]", "cubic"});

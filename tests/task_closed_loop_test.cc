@@ -100,6 +100,20 @@ TEST(TaskClosedLoopTest, HumanoidWalksForwardPlanningOffsetsFromItsSixJointTrot)
   EXPECT_LT(s.final_position_error_m, 0.85);
 }
 
+TEST(TaskClosedLoopTest, HumanoidTurnsOnTheSpotToAHeadingItWasNotTunedFor) {
+  // configs/humanoid_turn.yaml turns left; here the turn is to the right (heading -90 degrees)
+  // and the walk after it goes to (0, -0.5). The turn phase is reached only with the torso's yaw
+  // within 10 degrees of -90 and within 0.3 m of where it began, and 0.5 s later the walk phase
+  // starts (phases_reached 3). Measured: the yaw -87.5 degrees at 1.5 s, 0.14 m off the spot, the
+  // walk phase from 1.7 s; 2.5 s leaves 0.8 s to spare. Standing in place never reaches it.
+  const RunSummary s =
+      RunFor("humanoid_turn.yaml", {"run.duration_s=2.5", "task.goals[1].heading=-90",
+                                    "task.goals[2].position=[0, -0.5, 1.285]"});
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.min_root_height_m, 1.1);
+  EXPECT_GE(s.phases_reached, 3);
+}
+
 TEST(TaskClosedLoopTest, BallDribbleMovesTheBallTowardAGoalOffTheShippedLayout) {
   // configs/ball_dribble.yaml with the ball at (0.7, 0.2) and its goal at (2.2, 0.8), neither
   // shipped: 1.62 m apart. Within 10 s the robot must have brought the ball >= 0.5 m closer (it

@@ -157,6 +157,30 @@ TEST(WalkTaskTest, OrientationFacesTheGoal) {
   EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), r * r, 1e-9);
 }
 
+TEST(WalkTaskTest, AHeadingPhaseFacesItsHeadingWhereverTheGoalIs) {
+  // The goal straight ahead at 2 m (its direction: yaw 0), the phase's heading -120 degrees: the
+  // orientation reference is the heading, standing or trotting.
+  Fixture f;
+  for (GaitKind gait : {GaitKind::kStand, GaitKind::kTrot}) {
+    WalkTaskConfig c;
+    GoalPhase g;
+    g.position = {2.0, 0.0, 0.27};
+    g.gait = gait;
+    g.face = Facing::kHeading;
+    g.heading = -120;
+    c.goals = {g};
+    c.stand_holds_yaw = true;
+    WalkTask task(f.m.get(), OneTerm(c, Term(WalkResidual::kOrientation, Norm::kQuadratic, 1.0)),
+                  40);
+    task.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+    const auto q = task.attitude_reference();
+    EXPECT_NEAR(2 * std::atan2(q[3], q[0]), -120 * M_PI / 180, 1e-9);
+    // The robot faces +x: 1 - |<q, q_ref>| = 1 - cos(60 deg).
+    const double r = 1 - std::cos(M_PI / 3);
+    EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), r * r, 1e-9);
+  }
+}
+
 // A walk config with one trot phase toward (5, 0) at 0.4 m/s.
 WalkTaskConfig TrotAlongX() {
   WalkTaskConfig c;
@@ -982,6 +1006,32 @@ TEST(GoalSequenceTest, SettleNeedsAnUnbrokenStretchWithinTheThreshold) {
     s.Update(root, box, 0.1 * k);
     EXPECT_EQ(s.index(), k < 10 ? 0 : 1) << "t = " << 0.1 * k;
   }
+}
+
+TEST(GoalSequenceTest, AHeadingPhaseIsReachedOnlyWithinItsHeadingThreshold) {
+  // Turn to 90 degrees within 10, at the spot (1, 2) within the default 0.2 m. The yaws are given
+  // in any turn: -259.9 degrees is 100.1, -260.1 is 99.9.
+  GoalPhase turn, after;
+  turn.position = {1.0, 2.0, 1.0};
+  turn.face = Facing::kHeading;
+  turn.heading = 90;
+  turn.heading_threshold = 10;
+  GoalSequence s({turn, after});
+  auto at_yaw = [](double deg, double x) {
+    const double h = 0.5 * deg * M_PI / 180;
+    return std::array<double, 7>{x, 2.0, 1.0, std::cos(h), 0.0, 0.0, std::sin(h)};
+  };
+  s.Update(at_yaw(0, 1.0).data(), nullptr, 0.0);
+  EXPECT_EQ(s.completed(), 0);
+  s.Update(at_yaw(79.9, 1.0).data(), nullptr, 0.1);
+  EXPECT_EQ(s.completed(), 0);
+  s.Update(at_yaw(80.1, 1.5).data(), nullptr, 0.2);  // the heading, but 0.5 m from the spot
+  EXPECT_EQ(s.completed(), 0);
+  s.Update(at_yaw(-259.9, 1.0).data(), nullptr, 0.3);  // 100.1 degrees: outside, past the heading
+  EXPECT_EQ(s.completed(), 0);
+  s.Update(at_yaw(-260.1, 1.1).data(), nullptr, 0.4);  // 99.9 degrees, 0.1 m off: reached
+  EXPECT_EQ(s.completed(), 1);
+  EXPECT_EQ(s.index(), 1);
 }
 
 TEST(BoxTermsTest, VelocityResidualIsTheBoxVelocityLessTheCommandedSpeedTowardItsTarget) {

@@ -33,7 +33,7 @@ double BodyTerms::Yaw(const double* q) {
 }
 
 void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
-                        const double* push_yaw, const double* terrain_pitch, bool face_goal,
+                        const double* fixed_yaw, const double* terrain_pitch, bool face_goal,
                         double side) {
   goal_ = goal;
   speed_ = speed;
@@ -48,8 +48,8 @@ void BodyTerms::Prepare(const double* qpos, const std::array<double, 3>& goal, d
     yaw_ref_ = Yaw(q);
     have_yaw_ = true;
   }
-  if (push_yaw) {
-    yaw_ref_ = *push_yaw;
+  if (fixed_yaw) {
+    yaw_ref_ = *fixed_yaw;
   } else if (face_goal && dxy > face_goal_distance_) {
     yaw_ref_ = std::atan2(dy, dx);
     pitch = -std::atan2(goal_[2] - p[2], dxy);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "wbmppi/config/config_error.h"
+#include "wbmppi/task/body_terms.h"
 
 namespace wbmppi {
 
@@ -49,6 +50,12 @@ double GoalSequence::DoneDistance(const double* root, const double* box) const {
   if (current().done_when == DoneWhen::kBox) {
     if (!box) return std::numeric_limits<double>::infinity();
     return std::hypot(box[0] - box_target_[0], box[1] - box_target_[1]);
+  }
+  if (current().face == Facing::kHeading) {
+    const double error =
+        std::remainder(BodyTerms::Yaw(root + 3) - current().heading * M_PI / 180, 2 * M_PI);
+    if (std::abs(error) * 180 / M_PI >= current().heading_threshold)
+      return std::numeric_limits<double>::infinity();
   }
   const auto g = Goal(box);
   return std::hypot(root[0] - g[0], root[1] - g[1]);

@@ -182,10 +182,11 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
       side = speed * (-std::sin(yaw) * dx + std::cos(yaw) * dy) / d;
     }
   }
-  const double push_yaw = box_ ? box_->PushYaw(start->qpos) : 0.0;
+  double fixed_yaw = phase.heading * M_PI / 180;  // face: heading
+  if (phase.face == Facing::kPush && box_) fixed_yaw = box_->PushYaw(start->qpos);
+  const bool fixed = phase.face == Facing::kHeading || (phase.face == Facing::kPush && box_);
   const double slope = terrain_pitch();
-  body_.Prepare(start->qpos, goal, forward,
-                phase.face == Facing::kPush && box_ ? &push_yaw : nullptr,
+  body_.Prepare(start->qpos, goal, forward, fixed ? &fixed_yaw : nullptr,
                 config_.pitch_reference == PitchReference::kTerrain ? &slope : nullptr,
                 phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw, side);
   double leg_speed = forward;

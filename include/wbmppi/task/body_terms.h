@@ -30,12 +30,13 @@ class BodyTerms {
 
   /// Prepares one iteration from the start state's qpos.
   /// @param goal root goal (world) [m]; @param speed commanded forward speed [m/s].
-  /// @param push_yaw if not null, the yaw to face [rad] (pushing); else the goal's direction.
+  /// @param fixed_yaw if not null, the yaw to face [rad] (pushing, or a phase's heading); else
+  /// the goal's direction.
   /// @param terrain_pitch if not null, the pitch reference [rad]; else minus the goal's elevation.
   /// @param face_goal false: hold the yaw (and no goal pitch) however far the goal is.
   /// @param side commanded speed to the root's left [m/s] (task.step_toward_goal), 0 otherwise.
   void Prepare(const double* qpos, const std::array<double, 3>& goal, double speed,
-               const double* push_yaw, const double* terrain_pitch, bool face_goal = true,
+               const double* fixed_yaw, const double* terrain_pitch, bool face_goal = true,
                double side = 0);
 
   /// Writes residual `kind` of state d into r; returns its size.

@@ -37,12 +37,14 @@ inline const EnumNames<GoalTarget>& GoalTargetNames() {
 
 /// What the root's yaw reference faces.
 enum class Facing {
-  kGoal,  ///< the phase goal (while farther than task.face_goal_distance)
-  kPush,  ///< along the line from the box to the box target: the direction to push in
+  kGoal,     ///< the phase goal (while farther than task.face_goal_distance)
+  kPush,     ///< along the line from the box to the box target: the direction to push in
+  kHeading,  ///< the phase's `heading`, a fixed direction in the world (a turn on the spot)
 };
 
 inline const EnumNames<Facing>& FacingNames() {
-  static const EnumNames<Facing> names = {{"goal", Facing::kGoal}, {"push", Facing::kPush}};
+  static const EnumNames<Facing> names = {
+      {"goal", Facing::kGoal}, {"push", Facing::kPush}, {"heading", Facing::kHeading}};
   return names;
 }
 
@@ -86,6 +88,11 @@ struct GoalPhase {
   /// settled (settle_s), the goal is where the root was when it came within, and the commanded
   /// speed is 0: the robot stops pushing an object that is arriving instead of kicking it past.
   bool settle_hold = false;
+  /// face: heading: the root's yaw reference, counter-clockwise from the world's x axis [deg].
+  double heading = 0.0;
+  /// face: heading: the phase counts as reached only while the root's yaw is also within this of
+  /// `heading` [deg], as well as within `threshold` of its goal.
+  double heading_threshold = 10.0;
 };
 
 template <class V>
@@ -108,6 +115,13 @@ void Visit(V& v, GoalPhase& p) {
   v.Bool("settle_hold", p.settle_hold);
   if (p.settle_hold && p.done_when != DoneWhen::kBox)
     v.Fail("settle_hold", "applies only to a phase with done_when: box");
+  v.Double("heading", p.heading, -360.0, 360.0);
+  v.Double("heading_threshold", p.heading_threshold, 0.1, 180.0);
+  if (p.face != Facing::kHeading && (p.heading != 0.0 || p.heading_threshold != 10.0))
+    v.Fail(p.heading != 0.0 ? "heading" : "heading_threshold",
+           "applies only to a phase with face: heading");
+  if (p.face == Facing::kHeading && p.done_when != DoneWhen::kRobot)
+    v.Fail("face", "'heading' needs done_when: robot (the turn is the robot's to finish)");
 }
 
 /// Tracks which phase is active. Single-threaded; called once per control step with the observed
@@ -118,8 +132,9 @@ class GoalSequence {
   /// the box should go (x, y) [m].
   GoalSequence(std::vector<GoalPhase> phases, std::array<double, 2> box_target = {0, 0});
 
-  /// Advances phases given the observed root position (x, y, z) and box position (x, y, z; nullptr
-  /// if the scene has no box) at time t [s].
+  /// Advances phases given the observed root pose (x, y, z, then its quaternion w, x, y, z: read
+  /// only by a phase with face: heading) and box position (x, y, z; nullptr if the scene has no
+  /// box) at time t [s].
   void Update(const double* root, const double* box, double t);
 
   /// The current phase's goal position for the given observation.
