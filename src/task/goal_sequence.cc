@@ -53,7 +53,7 @@ double GoalSequence::DoneDistance(const double* root, const double* box) const {
   }
   if (current().face == Facing::kHeading) {
     const double error =
-        std::remainder(BodyTerms::Yaw(root + 3) - current().heading * M_PI / 180, 2 * M_PI);
+        std::remainder(BodyTerms::Yaw(root + 3) - current().heading_rad(), 2 * M_PI);
     if (std::abs(error) * 180 / M_PI >= current().heading_threshold)
       return std::numeric_limits<double>::infinity();
   }

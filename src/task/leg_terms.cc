@@ -43,11 +43,6 @@ int AxisActuator(const mjModel* m, const RobotDescription& robot, const LegDescr
   return best;
 }
 
-int RollActuator(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
-                 const std::vector<double>& axis, int body) {
-  return AxisActuator(m, robot, leg, axis, body, 0);
-}
-
 // The first actuator about axis k (AxisActuator) on `from` or a body above it, below `root`; -1
 // if none.
 int AxisAbove(const mjModel* m, const RobotDescription& robot, const LegDescription& leg,
@@ -59,7 +54,8 @@ int AxisAbove(const mjModel* m, const RobotDescription& robot, const LegDescript
   return -1;
 }
 
-void SetRollAxes(const RobotDescription& robot, const std::vector<double>& axis, TrotLeg* l) {
+// The root-frame components of the leg's rotation (z) and roll (x) hinges' axes.
+void SetAxisComponents(const RobotDescription& robot, const std::vector<double>& axis, TrotLeg* l) {
   if (l->hip_yaw >= 0) l->hip_yaw_z = axis[3 * robot.joint[l->hip_yaw] + 2];
   if (l->hip_roll >= 0) l->hip_roll_x = axis[3 * robot.joint[l->hip_roll]];
   if (l->ankle_roll >= 0) l->ankle_roll_x = axis[3 * robot.joint[l->ankle_roll]];
@@ -97,8 +93,8 @@ std::string ChainLeg(const GaitConfig& g, const mjModel* m, const RobotDescripti
   l->actuator = {-1, thigh, knee};
   l->hip_roll = AxisAbove(m, robot, leg, axis, thigh_body, robot.root_body, 0);
   l->hip_yaw = AxisAbove(m, robot, leg, axis, thigh_body, robot.root_body, 2);
-  if (l->ankle >= 0) l->ankle_roll = RollActuator(m, robot, leg, axis, foot_body);
-  SetRollAxes(robot, axis, l);
+  if (l->ankle >= 0) l->ankle_roll = AxisActuator(m, robot, leg, axis, foot_body, 0);
+  SetAxisComponents(robot, axis, l);
   const int jt = robot.joint[thigh], jk = robot.joint[knee];
   l->axis_sign = {axis[3 * jt + 1] > 0 ? 1.0 : -1.0, axis[3 * jk + 1] > 0 ? 1.0 : -1.0};
   const double* end = foot.data() + 3 * leg.foot_geom;
@@ -181,7 +177,7 @@ std::string TrotLegs(const GaitConfig& g, const mjModel* m, const RobotDescripti
                           "set both lengths [m]");
     }
     if (std::abs(axis[3 * robot.joint[l.actuator[0]]]) > std::sqrt(0.5)) l.hip_roll = l.actuator[0];
-    SetRollAxes(robot, axis, &l);
+    SetAxisComponents(robot, axis, &l);
     l.thigh_length =
         g.thigh_length > 0 ? g.thigh_length : mju_norm3(m->body_pos + 3 * leg.bodies[2]);
     l.calf_length = g.calf_length > 0 ? g.calf_length : mju_norm3(m->geom_pos + 3 * leg.foot_geom);

@@ -182,13 +182,19 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
       side = speed * (-std::sin(yaw) * dx + std::cos(yaw) * dy) / d;
     }
   }
-  double fixed_yaw = phase.heading * M_PI / 180;  // face: heading
-  if (phase.face == Facing::kPush && box_) fixed_yaw = box_->PushYaw(start->qpos);
-  const bool fixed = phase.face == Facing::kHeading || (phase.face == Facing::kPush && box_);
+  double yaw_to_face = 0;  // a yaw fixed by the phase, else the goal's direction
+  const double* fixed_yaw = nullptr;
+  if (phase.face == Facing::kHeading) {
+    yaw_to_face = phase.heading_rad();
+    fixed_yaw = &yaw_to_face;
+  } else if (phase.face == Facing::kPush && box_) {
+    yaw_to_face = box_->PushYaw(start->qpos);
+    fixed_yaw = &yaw_to_face;
+  }
   const double slope = terrain_pitch();
-  body_.Prepare(start->qpos, goal, forward, fixed ? &fixed_yaw : nullptr,
+  body_.Prepare(start->qpos, goal, forward, fixed_yaw,
                 config_.pitch_reference == PitchReference::kTerrain ? &slope : nullptr,
-                phase.gait == GaitKind::kTrot || !config_.stand_holds_yaw, side);
+                trot || !config_.stand_holds_yaw, side);
   double leg_speed = forward;
   lateral_ = side;
   if (trot && (config_.gait.speed_feedback > 0 || config_.gait.lateral_feedback > 0)) {
@@ -203,8 +209,8 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
     yaw_rate_ = std::clamp(config_.gait.turn_gain * error, -config_.gait.max_turn_rate,
                            config_.gait.max_turn_rate);
   }
-  legs_.Prepare(phase.gait == GaitKind::kTrot, t0, horizon, dt, leg_speed, depth_offsets().data(),
-                root_pitch_, lateral_, yaw_rate_);
+  legs_.Prepare(trot, t0, horizon, dt, leg_speed, depth_offsets().data(), root_pitch_, lateral_,
+                yaw_rate_);
 }
 
 void WalkTask::ReferenceControl(int step, double* u) const {

@@ -3,6 +3,7 @@
 /// A sequence of goal phases: where to go, how fast, with which gait, and when a phase is done.
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,7 @@ struct GoalPhase {
   /// face: heading: the phase counts as reached only while the root's yaw is also within this of
   /// `heading` [deg], as well as within `threshold` of its goal.
   double heading_threshold = 10.0;
+  double heading_rad() const { return heading * M_PI / 180; }  ///< `heading` [rad]
 };
 
 template <class V>
