@@ -103,6 +103,37 @@ TEST(WalkTaskTest, BasePositionL1WithScales) {
   EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), expected, 1e-9);
 }
 
+TEST(WalkTaskTest, ATermWithPhasesCountsOnlyInThosePhases) {
+  // Two phases with the same goal; the second term (10x the first) counts in phase 1 only, so the
+  // cost there is 11x phase 0's.
+  Fixture f;
+  WalkTaskConfig c;
+  GoalPhase g;
+  g.position = {1.0, -0.5, 0.3};
+  c.goals = {g, g};
+  WalkCostTerm late = Term(WalkResidual::kBasePosition, Norm::kQuadratic, 10.0);
+  late.phases = {1};
+  c.costs = {Term(WalkResidual::kBasePosition, Norm::kQuadratic, 1.0), late};
+  WalkTask task(f.m.get(), c, 40);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.0, 40, 0.01);
+  const double first = task.StageCost(f.m.get(), f.d.get(), 1);
+  EXPECT_NEAR(first, 1.0 + 0.25 + (0.27 - 0.3) * (0.27 - 0.3), 1e-9);
+  task.mutable_goals().Jump(1);
+  task.BeginIteration(f.m.get(), f.d.get(), 0.01, 40, 0.01);
+  EXPECT_NEAR(task.StageCost(f.m.get(), f.d.get(), 1), 11 * first, 1e-9);
+
+  late.phases = {0, 2};
+  c.costs[1] = late;
+  try {
+    WalkTask bad(f.m.get(), c, 40);
+    FAIL() << "a term in a phase that does not exist was accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("task.costs[1].phases': phase 2 does not exist"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("allowed 0 to 1"), std::string::npos) << msg;
+  }
+}
+
 TEST(GoalSequenceTest, ANavigationGoalWalksThereAndStandsWhateverThePhase) {
   // stand at the origin, trot to (1, 0), stand there: the walk's phases.
   auto walk = [] {

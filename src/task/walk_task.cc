@@ -109,8 +109,14 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
         throw ConfigError(field + ".site': the model has no site '" + t.site +
                           "' (sites: " + ModelNames(m, mjOBJ_SITE, m->nsite) + ")");
     }
+    for (int phase : t.phases)
+      if (phase >= static_cast<int>(config.goals.size()))
+        throw ConfigError(field + ".phases': phase " + std::to_string(phase) +
+                          " does not exist; allowed 0 to " +
+                          std::to_string(config.goals.size() - 1) + " (indices into task.goals)");
     term_site_.push_back(site);
     term_set_.push_back(TermSetOf(t.residual));
+    term_on_.push_back(t.phases.empty() ? 1 : 0);
   }
   if (config.gait.terrain_aware) {
     // The upper leg of each leg: the second body below the root (hip, then thigh).
@@ -172,6 +178,10 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
+  for (size_t i = 0; i < config_.costs.size(); ++i) {
+    const std::vector<int>& on = config_.costs[i].phases;
+    term_on_[i] = on.empty() || std::find(on.begin(), on.end(), goals_.index()) != on.end();
+  }
   const bool trot = phase.gait == GaitKind::kTrot;
   const double yaw = BodyTerms::Yaw(p + 3);
   double forward = speed, side = 0;  // commanded velocity in the root's frame [m/s]
@@ -236,6 +246,7 @@ double WalkTask::StageCost(const mjModel*, const mjData* d, int step) const {
   double r[kMaxJoints];
   double cost = 0;
   for (size_t i = 0; i < config_.costs.size(); ++i) {
+    if (!term_on_[i]) continue;
     const WalkCostTerm& term = config_.costs[i];
     int n = 0;
     switch (term_set_[i]) {

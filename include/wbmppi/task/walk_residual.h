@@ -119,6 +119,7 @@ void Visit(V& v, WalkCostTerm& c) {
   v.String("site", c.site);
   v.String("body", c.body);
   v.Doubles("target", c.target, 0, 3, -1e4, 1e4);
+  v.Ints("phases", c.phases, 0, 10000, 0, 9999);
   const int n = ResidualSize(c.residual);
   const bool by_body = c.residual == WalkResidual::kBodyPosition;
   const bool site = TermSetOf(c.residual) == TermSet::kSite && !by_body;
