@@ -57,12 +57,16 @@ task:
     - {residual: body_velocity, norm: quadratic, weight: 5}
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: effort, norm: quadratic, weight: 1.0e-3}
+    # Only in the turn on the spot, the stepping and the stand at the goal (phases [1, 3, 4]): hold the spot as
+    # humanoid_stand_pd.yaml does, where the walk's weak x, y must not pull
+    - {residual: base_position, norm: quadratic, weight: 1, scale: [1000, 1000, 0], phases: [1, 3, 4]}
+    - {residual: com_over_feet, norm: quadratic, weight: 3000, phases: [1, 3, 4]}
   goals:
     - {position: [0, 0, 1.285], gait: stand, threshold: 0.3, dwell_s: 0.5}
     # the turn: stepping on the spot, the yaw reference 90 degrees left
     - {position: [0, 0, 1.285], target: hold, gait: trot, speed: 0, face: heading, heading: 90,
        heading_threshold: 10, threshold: 0.3, dwell_s: 0.5}
-    - {position: [0, 0.5, 1.285], gait: trot, speed: 0.25, threshold: 0.1}
+    - {position: [0, 0.5, 1.285], gait: trot, speed: 0.25, threshold: 0.2}   # as humanoid_walk.yaml
     - {position: [0, 0.5, 1.285], gait: trot, speed: 0, threshold: 0.3, dwell_s: 1.5}
     - {position: [0, 0.5, 1.285], gait: stand, threshold: 0.3}
 run:

@@ -58,9 +58,15 @@ task:
     - {residual: body_velocity, norm: quadratic, weight: 5}
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: effort, norm: quadratic, weight: 1.0e-3}
+    # Only in the stepping and the stand at the goal (phases [2, 3]): hold the spot as
+    # humanoid_stand_pd.yaml does, where the walk's weak x, y must not pull
+    - {residual: base_position, norm: quadratic, weight: 1, scale: [1000, 1000, 0], phases: [2, 3]}
+    - {residual: com_over_feet, norm: quadratic, weight: 3000, phases: [2, 3]}
   goals:
     - {position: [0, 0, 1.285], gait: stand, threshold: 0.3, dwell_s: 0.5}
-    - {position: [1, 0, 1.285], gait: trot, speed: 0.25, threshold: 0.1}
+    # within 0.2 m the stepping phase takes over and its position term brings it the rest of the way
+    # (at 0.1 it stalled near 0.85 m, the slowed speed too low to step on, and drifted sideways)
+    - {position: [1, 0, 1.285], gait: trot, speed: 0.25, threshold: 0.2}
     - {position: [1, 0, 1.285], gait: trot, speed: 0, threshold: 0.3, dwell_s: 1.5}
     - {position: [1, 0, 1.285], gait: stand, threshold: 0.3}
 run:

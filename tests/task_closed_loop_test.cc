@@ -100,6 +100,23 @@ TEST(TaskClosedLoopTest, HumanoidWalksForwardPlanningOffsetsFromItsSixJointTrot)
   EXPECT_LT(s.final_position_error_m, 0.85);
 }
 
+TEST(TaskClosedLoopTest, HumanoidWalksToAGoalItWasNotTunedForAndStopsThere) {
+  // configs/humanoid_walk.yaml with its goal moved from (1, 0) to (0.7, 0.3), a heading of 23
+  // degrees: the trot until within 0.2 m, then stepping on the spot and the stand, whose own terms
+  // (task.costs' phases) hold the spot. In 7 s every phase must be reached and the torso must end
+  // within the config's 0.2 m success radius without a fall. Measured: the goal radius at 3.94 s,
+  // all four phases, 0.100 m off at 7 s; with the walk's former 0.1 m threshold and no stand
+  // terms, 3 of 4 phases by 7 s. Standing in place stays 0.76 m away.
+  std::vector<std::string> sets = {"run.duration_s=7"};
+  for (int phase = 1; phase <= 3; ++phase)
+    sets.push_back("task.goals[" + std::to_string(phase) + "].position=[0.7, 0.3, 1.285]");
+  const RunSummary s = RunFor("humanoid_walk.yaml", sets);
+  EXPECT_FALSE(s.fell);
+  EXPECT_GT(s.min_root_height_m, 1.1);
+  EXPECT_EQ(s.phases_reached, 4);
+  EXPECT_LT(s.final_position_error_m, 0.2);
+}
+
 TEST(TaskClosedLoopTest, HumanoidTurnsOnTheSpotToAHeadingItWasNotTunedFor) {
   // configs/humanoid_turn.yaml turns left; here the turn is to the right, to a heading of -90
   // degrees, and the walk after it goes to (0, -0.5). The turn phase is reached only with the
