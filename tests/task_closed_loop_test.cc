@@ -121,7 +121,7 @@ TEST(TaskClosedLoopTest, HumanoidTurnsOnTheSpotToAHeadingItWasNotTunedFor) {
   // configs/humanoid_turn.yaml turns left; here the turn is to the right, to a heading of -90
   // degrees, and the walk after it goes to (0, -0.5). The turn phase is reached only with the
   // torso's yaw within 10 degrees of -90 and within 0.3 m of where it began, and 0.5 s later the
-  // walk phase starts (phases_reached 3). Measured: the yaw -87.5 degrees at 1.5 s, 0.14 m off the
+  // walk phase starts (phases_reached 3). Measured: the yaw -86.3 degrees at 1.5 s, 0.11 m off the
   // spot, the walk phase from 1.7 s; 2.5 s leaves 0.8 s to spare. Standing in place never reaches
   // it.
   const RunSummary s =
