@@ -57,8 +57,8 @@ task:
     - {residual: body_velocity, norm: quadratic, weight: 5}
     - {residual: joint_velocity, norm: quadratic, weight: 0.1}
     - {residual: effort, norm: quadratic, weight: 1.0e-3}
-    # Only in the turn on the spot, the stepping and the stand at the goal (phases [1, 3, 4]): hold the spot as
-    # humanoid_stand_pd.yaml does, where the walk's weak x, y must not pull
+    # Only in the turn on the spot, the stepping and the stand at the goal (phases [1, 3, 4]): hold
+    # the spot as humanoid_stand_pd.yaml does, where the walk's weak x, y must not pull
     - {residual: base_position, norm: quadratic, weight: 1, scale: [1000, 1000, 0], phases: [1, 3, 4]}
     - {residual: com_over_feet, norm: quadratic, weight: 3000, phases: [1, 3, 4]}
   goals:

@@ -64,8 +64,8 @@ task:
     - {residual: com_over_feet, norm: quadratic, weight: 3000, phases: [2, 3]}
   goals:
     - {position: [0, 0, 1.285], gait: stand, threshold: 0.3, dwell_s: 0.5}
-    # within 0.2 m the stepping phase takes over and its position term brings it the rest of the way
-    # (at 0.1 it stalled near 0.85 m, the slowed speed too low to step on, and drifted sideways)
+    # within 0.2 m the stepping phase takes over and its position term brings it the rest of the way;
+    # at 0.1 it stalled near 0.85 m, the slowed speed too low to step on, and drifted sideways
     - {position: [1, 0, 1.285], gait: trot, speed: 0.25, threshold: 0.2}
     - {position: [1, 0, 1.285], gait: trot, speed: 0, threshold: 0.3, dwell_s: 1.5}
     - {position: [1, 0, 1.285], gait: stand, threshold: 0.3}

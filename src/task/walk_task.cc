@@ -116,8 +116,9 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
                           std::to_string(config.goals.size() - 1) + " (indices into task.goals)");
     term_site_.push_back(site);
     term_set_.push_back(TermSetOf(t.residual));
-    term_on_.push_back(t.phases.empty() ? 1 : 0);
+    term_on_.push_back(1);
   }
+  SelectPhaseTerms();
   if (config.gait.terrain_aware) {
     // The upper leg of each leg: the second body below the root (hip, then thigh).
     std::vector<int> thigh(robot.feet());
@@ -164,6 +165,13 @@ double WalkTask::CommandedSpeed(double distance, double object_distance) const {
   return speed;
 }
 
+void WalkTask::SelectPhaseTerms() {
+  for (size_t i = 0; i < config_.costs.size(); ++i) {
+    const std::vector<int>& on = config_.costs[i].phases;
+    term_on_[i] = on.empty() || std::find(on.begin(), on.end(), goals_.index()) != on.end();
+  }
+}
+
 void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,
                               double dt) {
   const std::array<double, 3> goal = Goal(start->qpos);
@@ -178,10 +186,7 @@ void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double 
   if (box_) box_->Prepare(phase.box_weight, speed);
   root_pitch_ = BodyTerms::Pitch(p + 3);
   if (terrain_) terrain_->Update(model, start);
-  for (size_t i = 0; i < config_.costs.size(); ++i) {
-    const std::vector<int>& on = config_.costs[i].phases;
-    term_on_[i] = on.empty() || std::find(on.begin(), on.end(), goals_.index()) != on.end();
-  }
+  SelectPhaseTerms();
   const bool trot = phase.gait == GaitKind::kTrot;
   const double yaw = BodyTerms::Yaw(p + 3);
   double forward = speed, side = 0;  // commanded velocity in the root's frame [m/s]

@@ -38,8 +38,8 @@ struct CostTermConfig {
   std::string body;            ///< body residuals: the MJCF body whose origin they measure
   std::vector<double> target;  ///< site/body residuals: target height (1) or position (3),
                                ///< world [m]
-  /// Walk tasks: the goal phases (indices into task.goals, from 0) in which the term counts;
-  /// empty: every phase. A stand after a walk can hold its spot harder than the walk may.
+  /// Walk tasks: the goal phases in which the term counts, as indices into task.goals from 0
+  /// (empty: every phase). A stand after a walk can hold its spot harder than the walk may.
   std::vector<int> phases;
 };
 

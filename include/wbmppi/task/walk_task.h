@@ -176,6 +176,8 @@ class WalkTask : public Task, public TaskProgram {
            const RobotDescription& robot, const std::string& keyframe);
   static constexpr std::array<double, kMaxFeet> kNoOffsets{};
   const double* BoxPose(const double* qpos) const { return box_ ? box_->Pose(qpos) : nullptr; }
+  /// Marks the cost terms that count in the current goal phase (their `phases`).
+  void SelectPhaseTerms();
   int Residual(WalkResidual kind, const mjData* d, int step, double* r) const;
 
   WalkTaskConfig config_;
@@ -188,10 +190,10 @@ class WalkTask : public Task, public TaskProgram {
   std::optional<TerrainProbe> terrain_;  // only with gait.terrain_aware
   std::vector<int> term_site_;           // per cost term: its site id, -1 for non-site residuals
   std::vector<TermSet> term_set_;        // per cost term: TermSetOf(residual)
-  std::vector<char> term_on_;  // per cost term: whether it counts in this iteration's phase
-  double root_pitch_ = 0;      // measured root pitch at the iteration start [rad]
-  double lateral_ = 0;         // lateral stepping speed of the iteration [m/s]
-  double yaw_rate_ = 0;        // turning rate of the iteration's steps [rad/s]
+  std::vector<char> term_on_;            // per cost term: whether it counts in the current phase
+  double root_pitch_ = 0;                // measured root pitch at the iteration start [rad]
+  double lateral_ = 0;                   // lateral stepping speed of the iteration [m/s]
+  double yaw_rate_ = 0;                  // turning rate of the iteration's steps [rad/s]
 };
 
 }  // namespace wbmppi
