@@ -132,6 +132,9 @@ TEST(WalkTaskTest, ATermWithPhasesCountsOnlyInThosePhases) {
     EXPECT_NE(msg.find("task.costs[1].phases': phase 2 does not exist"), std::string::npos) << msg;
     EXPECT_NE(msg.find("allowed 0 to 1"), std::string::npos) << msg;
   }
+  late.phases = {-1};  // a config built in code, past the YAML reader's range check
+  c.costs[1] = late;
+  EXPECT_THROW(WalkTask(f.m.get(), c, 40), ConfigError);
 }
 
 TEST(GoalSequenceTest, ANavigationGoalWalksThereAndStandsWhateverThePhase) {

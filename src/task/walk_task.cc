@@ -110,14 +110,14 @@ WalkTask::WalkTask(const mjModel* m, const WalkTaskConfig& config, int max_horiz
                           "' (sites: " + ModelNames(m, mjOBJ_SITE, m->nsite) + ")");
     }
     for (int phase : t.phases)
-      if (phase >= static_cast<int>(config.goals.size()))
+      if (phase < 0 || phase >= static_cast<int>(config.goals.size()))
         throw ConfigError(field + ".phases': phase " + std::to_string(phase) +
                           " does not exist; allowed 0 to " +
                           std::to_string(config.goals.size() - 1) + " (indices into task.goals)");
     term_site_.push_back(site);
     term_set_.push_back(TermSetOf(t.residual));
-    term_on_.push_back(1);
   }
+  term_on_.resize(config.costs.size());
   SelectPhaseTerms();
   if (config.gait.terrain_aware) {
     // The upper leg of each leg: the second body below the root (hip, then thigh).
