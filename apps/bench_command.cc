@@ -1,4 +1,5 @@
 // `wbmppi bench`: planner iteration rate and efficiency against raw mj_step throughput.
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -17,13 +18,23 @@ namespace wbmppi::app {
 
 namespace {
 
-// The task of the config, reduced to its first trot phase (the flat-walk workload), if it has one.
+// The task of the config, reduced to its first trot phase (the flat-walk workload), if it has one,
+// with the cost terms that count in that phase: a term limited to other phases is dropped, and one
+// that counts in it counts in the reduced task's only phase.
 WalkTaskConfig TrotTask(WalkTaskConfig task) {
-  for (const GoalPhase& p : task.goals)
-    if (p.gait == GaitKind::kTrot) {
-      task.goals = {p};
-      break;
+  for (std::size_t i = 0; i < task.goals.size(); ++i) {
+    if (task.goals[i].gait != GaitKind::kTrot) continue;
+    task.goals = {task.goals[i]};
+    std::vector<WalkCostTerm> kept;
+    for (WalkCostTerm term : task.costs) {
+      const std::vector<int>& on = term.phases;
+      if (!on.empty() && std::find(on.begin(), on.end(), static_cast<int>(i)) == on.end()) continue;
+      term.phases.clear();
+      kept.push_back(term);
     }
+    task.costs = kept;
+    break;
+  }
   return task;
 }
 

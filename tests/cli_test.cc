@@ -71,6 +71,12 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
                                  "/configs/humanoid_stand_pd.yaml --iterations 2 --json");
   EXPECT_EQ(humanoid.code, 0) << humanoid.output;
   EXPECT_NE(humanoid.output.find("\"samples\":16"), std::string::npos) << humanoid.output;
+  // bench reduces a walk to its trot phase and keeps the terms that count there: the humanoid
+  // walk's terms limited to later phases were once refused as naming phases it no longer had.
+  const Result walk = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
+                             "/configs/humanoid_walk.yaml --iterations 2 --json");
+  EXPECT_EQ(walk.code, 0) << walk.output;
+  EXPECT_NE(walk.output.find("\"samples\":30"), std::string::npos) << walk.output;
   // Bridge gains: none (the model's), one, or one per actuator; anything else names the config.
   const Result gains =
       RunCli("sim-robot " + kWalk + " --set bridge.controller.kp=[1,2] --out " + TempDir("gains"));
