@@ -166,6 +166,52 @@ TEST(ModelIdentifierTest, FromTheNominalModelTheFitFindsAKnownPlant) {
   }
 }
 
+TEST(ModelIdentifierTest, ANominalPlantIsPlannedOnTheNominalModelExactly) {
+  // The swing of the nominal plant identifies every parameter at its nominal value, up to
+  // rounding (the fit's steps are not exactly zero): the planner takes none of them, since none
+  // lies more than identify.plan_min_deviation_std (3) stds from the nominal. With the test off
+  // (0) it takes every identified one, the values a rounding error away from the nominal.
+  for (const double min_std : {3.0, 0.0}) {
+    SwingFixture f({"identify.enabled=true", "identify.plan_floor_friction=true",
+                    "identify.plan_actuation_delay=true",
+                    "identify.plan_min_deviation_std=" + std::to_string(min_std)});
+    f.Run(2.0, 0.3);
+    const IdentifyEstimate& e = f.identifier->estimate();
+    const double nominal[4] = {0.0, 1.0, 0.8, 0.0};
+    for (int p = 0; p < 4; ++p) {
+      EXPECT_TRUE(e.identified[p]) << IdentifiedParameterName(p);
+      EXPECT_LT(std::abs(e.mean[p] - nominal[p]), 3 * e.std[p]) << IdentifiedParameterName(p);
+      EXPECT_EQ(f.identifier->planned_mask()[p], min_std == 0.0) << IdentifiedParameterName(p);
+      if (min_std > 0) {
+        EXPECT_EQ(e.planned[p], nominal[p]) << IdentifiedParameterName(p);
+      }
+    }
+  }
+  // A 1.5 kg payload lies far outside 3 stds of none: it is planned on, the rest stay nominal.
+  SwingFixture f({"identify.enabled=true", "plant.perturb.payload_kg=1.5"});
+  f.Run(2.0, 0.3);
+  const IdentifyEstimate& e = f.identifier->estimate();
+  EXPECT_TRUE(f.identifier->planned_mask()[kPayload]);
+  EXPECT_EQ(e.planned[kPayload], e.mean[kPayload]);
+  EXPECT_FALSE(f.identifier->planned_mask()[kKp]);
+  EXPECT_EQ(e.planned[kKp], 1.0);
+}
+
+TEST(ModelIdentifierTest, OnTheNominalPlantTheIdentifiedPlannerIsTheNominalPlanner) {
+  // The closed loop, lock step: planning on what was identified from a nominal plant is planning
+  // on the nominal model, bit for bit (the planner model is rewritten every 0.1 s with nominal
+  // values), so the walk's closed-loop cost is the nominal planner's to the last digit.
+  RunConfig nominal = Walk({"run.duration_s=2.0"});
+  RunConfig identified = Walk({"run.duration_s=2.0", "identify.enabled=true"});
+  const RunSummary a = SyncRunner(nominal).Run(nullptr);
+  const RunSummary b = SyncRunner(identified).Run(nullptr);
+  ASSERT_TRUE(b.identification.has_value());
+  ASSERT_TRUE(a.closed_loop_cost.has_value() && b.closed_loop_cost.has_value());
+  EXPECT_GT(*a.closed_loop_cost, 0);
+  EXPECT_EQ(*a.closed_loop_cost, *b.closed_loop_cost);
+  EXPECT_EQ(a.final_position_error_m, b.final_position_error_m);
+}
+
 TEST(ModelIdentifierTest, AnEstimatesErrorsInTheStartStateAreMarginalisedNotFitted) {
   // The swing of a plant with a 1.5 kg payload, seen through smooth root height and tilt errors
   // (SwingFixture::Estimated). Fitted as if the states were true, the contact forces those errors

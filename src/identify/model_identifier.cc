@@ -344,7 +344,9 @@ void ModelIdentifier::UpdateEstimate() {
     }
     e.std[p] = std::sqrt(std::max(0.0, variance[p]));
     e.identified[p] = e.std[p] < config_.identified_ratio * e.prior_std[p];
-    planned_mask_[p] = e.identified[p] && config_.Plans(p);
+    const double deviation = std::abs(theta_[p] - nominal_[p]);
+    planned_mask_[p] = e.identified[p] && config_.Plans(p) &&
+                       deviation > config_.plan_min_deviation_std * e.std[p];
     e.planned[p] = planned_mask_[p] ? theta_[p] : nominal_[p];
   }
 }

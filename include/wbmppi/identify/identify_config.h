@@ -45,6 +45,11 @@ struct IdentifyConfig {
   /// A parameter is identified while its std is below this fraction of its prior's (a uniform
   /// range's std, range / sqrt(12)), (0, 1].
   double identified_ratio = 0.25;
+  /// The planner takes an identified value only where it lies more than this many of its stds from
+  /// the nominal value, [0, 100]: a test against the nominal model, so that a plant whose motion
+  /// is the nominal model's is planned on that model exactly, not on an estimate a rounding error
+  /// away from it. 0: every identified value.
+  double plan_min_deviation_std = 3.0;
   /// The finite difference of each parameter, as a fraction of its range, (0, 0.5].
   double difference = 0.01;
   /// The largest change of a parameter per window, as a fraction of its range, (0, 1].
@@ -105,6 +110,7 @@ void Visit(V& v, IdentifyConfig& c) {
   v.Double("forgetting", c.forgetting, 1e-9, 1.0);
   v.Double("prior_weight", c.prior_weight, 1e-9, 1.0);
   v.Double("identified_ratio", c.identified_ratio, 1e-9, 1.0);
+  v.Double("plan_min_deviation_std", c.plan_min_deviation_std, 0.0, 100.0);
   v.Double("difference", c.difference, 1e-9, 0.5);
   v.Double("max_step", c.max_step, 1e-9, 1.0);
   v.Int("update_windows", c.update_windows, 1, 10000);
