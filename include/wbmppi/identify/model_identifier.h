@@ -30,9 +30,9 @@ struct IdentifyEstimate {
   double mean[kIdentifiedParameters] = {};       ///< the estimate (the nominal value when off)
   double std[kIdentifiedParameters] = {};        ///< its std (marginal, correlations included)
   double prior_std[kIdentifiedParameters] = {};  ///< the prior range's std, range / sqrt(12)
-  /// The value to plan with: the estimate when identified, planned with (IdentifyConfig::Plans)
-  /// and more than identify.plan_min_deviation_std stds from the nominal value, else the nominal
-  /// (payload 0, gain scale 1, the model's own floor friction, delay 0).
+  /// The value to plan with: the estimate where it is identified, planned with as
+  /// IdentifyConfig::Plans says and more than identify.plan_min_deviation_std stds from the
+  /// nominal value; else the nominal: payload 0, gain scale 1, the model's floor friction, delay 0.
   double planned[kIdentifiedParameters] = {};
   long windows = 0;  ///< windows fitted so far
 };
