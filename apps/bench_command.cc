@@ -1,5 +1,4 @@
 // `wbmppi bench`: planner iteration rate and efficiency against raw mj_step throughput.
-#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -27,8 +26,7 @@ WalkTaskConfig TrotTask(WalkTaskConfig task) {
     task.goals = {task.goals[i]};
     std::vector<WalkCostTerm> kept;
     for (WalkCostTerm term : task.costs) {
-      const std::vector<int>& on = term.phases;
-      if (!on.empty() && std::find(on.begin(), on.end(), static_cast<int>(i)) == on.end()) continue;
+      if (!term.CountsIn(static_cast<int>(i))) continue;
       term.phases.clear();
       kept.push_back(term);
     }

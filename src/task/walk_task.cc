@@ -166,10 +166,8 @@ double WalkTask::CommandedSpeed(double distance, double object_distance) const {
 }
 
 void WalkTask::SelectPhaseTerms() {
-  for (size_t i = 0; i < config_.costs.size(); ++i) {
-    const std::vector<int>& on = config_.costs[i].phases;
-    term_on_[i] = on.empty() || std::find(on.begin(), on.end(), goals_.index()) != on.end();
-  }
+  for (size_t i = 0; i < config_.costs.size(); ++i)
+    term_on_[i] = config_.costs[i].CountsIn(goals_.index());
 }
 
 void WalkTask::BeginIteration(const mjModel* model, const mjData* start, double t0, int horizon,

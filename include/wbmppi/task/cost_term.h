@@ -2,6 +2,7 @@
 /// @file
 /// A cost term = residual r (a named function of the state) -> norm -> weight (Crocoddyl style).
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ struct CostTermConfig {
   /// Walk tasks: the goal phases in which the term counts, as indices into task.goals from 0
   /// (empty: every phase). A stand after a walk can hold its spot harder than the walk may.
   std::vector<int> phases;
+
+  /// Whether the term counts in goal phase `phase` (its `phases`).
+  bool CountsIn(int phase) const {
+    return phases.empty() || std::find(phases.begin(), phases.end(), phase) != phases.end();
+  }
 };
 
 /// The residual names of `costs`, in order (the live weights' labels).
