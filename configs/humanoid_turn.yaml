@@ -34,6 +34,10 @@ planner:
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
+  # Real time: the rollouts get 95 % of the 10 ms period; one that would end later is not started
+  # (30 samples take about 16 ms on 2 cores, so about 43 % are not run: docs/ROBOTS.md). Lock
+  # step ignores it.
+  time_budget: 0.95
   seed: 42
   compensation: {enabled: true}
   feedforward: true        # the knots are offsets from the gait's joint targets (docs/PLANNERS.md)
