@@ -43,7 +43,7 @@ planner:
   weighting: normalized
   rate_hz: 100
   # Real time: the rollouts get 95 % of the 10 ms period; one that would end later is not started
-  # (30 samples take about 16 ms on 2 cores, so about 43 % are not run: docs/ROBOTS.md). Lock
+  # (30 samples take about 15 ms on 2 cores, so about 36 % are not run: docs/ROBOTS.md). Lock
   # step ignores it.
   time_budget: 0.95
   seed: 42
