@@ -32,6 +32,9 @@ planner:
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
+  # Real time: the rollouts get 95 % of the 10 ms period; one that would end later is not started
+  # (30 samples take about 17 ms on 2 cores: docs/PERFORMANCE.md). Lock step ignores it.
+  time_budget: 0.95
   seed: 42
 task:
   stand_holds_yaw: true   # standing, keep the heading rather than turn toward a goal it cannot walk to
