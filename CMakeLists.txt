@@ -100,7 +100,7 @@ wbmppi_module(identify
 wbmppi_module(eval
   SOURCES src/eval/run_log.cc src/eval/log_reader.cc src/eval/run_monitor.cc src/eval/run_summary.cc
           src/eval/success_predicates.cc
-          src/eval/planner_benchmark.cc
+          src/eval/planner_benchmark.cc src/eval/step_profile.cc
   DEPS wbmppi_plant wbmppi_task wbmppi_planner PRIVATE_DEPS nlohmann_json::nlohmann_json)
 wbmppi_module(run_config SOURCES src/config/run_config.cc
   DEPS wbmppi_task wbmppi_estimation wbmppi_identify wbmppi_planner wbmppi_plant wbmppi_eval

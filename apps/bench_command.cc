@@ -1,5 +1,6 @@
 // `wbmppi bench`: planner iteration rate and efficiency against raw mj_step throughput.
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "commands.h"
@@ -7,6 +8,7 @@
 #include "wbmppi/config/run_config.h"
 #include "wbmppi/eval/log_reader.h"
 #include "wbmppi/eval/planner_benchmark.h"
+#include "wbmppi/eval/step_profile.h"
 #include "wbmppi/loop/planning_stack.h"
 #include "wbmppi/plant/mujoco_model.h"
 #include "wbmppi/plant/scene.h"
@@ -50,27 +52,87 @@ void PrintRow(const BenchmarkResult& r) {
   std::fflush(stdout);
 }
 
-// The planner's iterations from every `every`-th state of RUN_DIR/log.csv, a run of this config:
-// the log holds the plant's states, mapped to the planner model's layout (state_map.h).
-BenchmarkResult BenchOnStates(const BenchOptions& o, const RunConfig& config, const mjModel* model,
-                              const std::vector<const mjModel*>& robust) {
+// Every `every`-th state of RUN_DIR/log.csv, a run of this config, in the planner model's layout
+// (the log holds the plant's states: state_map.h), each with the controls logged beside it.
+struct LoggedStarts {
+  std::vector<PlanningStart> starts;
+  std::vector<std::vector<double>> ctrls;  ///< nu each
+};
+
+LoggedStarts StartsFromLog(const BenchOptions& o, const RunConfig& config, const mjModel* model) {
   const ModelPtr plant =
       LoadScene(config.model.plant, "plant", config.scene, KeyframeXml(config.model.keyframes));
   const StateMap map(plant.get(), model);
   const std::vector<LoggedState> rows = ReadLog(o.states + "/log.csv", plant.get());
   if (rows.empty()) throw ConfigError("--states: '" + o.states + "/log.csv' has no rows");
-  std::vector<PlanningStart> starts;
+  LoggedStarts out;
   for (std::size_t i = 0; i < rows.size(); i += o.every) {
     PlanningStart s;
     s.time = rows[i].time;
     s.qpos.resize(model->nq);
     s.qvel.resize(model->nv);
     map.Map(rows[i].qpos.data(), rows[i].qvel.data(), s.qpos.data(), s.qvel.data());
-    starts.push_back(std::move(s));
+    out.starts.push_back(std::move(s));
+    out.ctrls.push_back(rows[i].ctrl);
   }
+  return out;
+}
+
+// The planner's iterations from the logged states, each once, in order.
+BenchmarkResult BenchOnStates(const BenchOptions& o, const RunConfig& config, const mjModel* model,
+                              const std::vector<const mjModel*>& robust) {
+  const LoggedStarts logged = StartsFromLog(o, config, model);
   const std::unique_ptr<TaskProgram> task = MakeTaskProgram(model, config, config.planner.horizon);
-  return MeasurePlannerOnStates(model, *task, config.planner, starts, rows.front().ctrl.data(),
-                                robust);
+  return MeasurePlannerOnStates(model, *task, config.planner, logged.starts,
+                                logged.ctrls.front().data(), robust);
+}
+
+// `--stages`: the step profile of the planner model from the logged states (each once, its logged
+// controls held) or from the config's keyframe (`iterations` times, its controls held).
+int BenchStages(const BenchOptions& o, const RunConfig& config, const mjModel* model) {
+  LoggedStarts s;
+  int repeats = 1;
+  std::string from;
+  if (!o.states.empty()) {
+    s = StartsFromLog(o, config, model);
+    from = std::to_string(s.starts.size()) + " states of " + o.states + "/log.csv";
+  } else {
+    mjData* d = mj_makeData(model);
+    mj_resetDataKeyframe(model, d, KeyframeId(model, config.model.keyframe, "the planner"));
+    s.starts.push_back({d->time, std::vector<double>(d->qpos, d->qpos + model->nq),
+                        std::vector<double>(d->qvel, d->qvel + model->nv)});
+    s.ctrls.emplace_back(d->ctrl, d->ctrl + model->nu);
+    mj_deleteData(d);
+    repeats = o.iterations;
+    from = "the keyframe '" + config.model.keyframe + "', " + std::to_string(repeats) + " times";
+  }
+  const int horizon = config.planner.horizon;
+  const StepProfile p = ProfileSteps(model, s.starts, s.ctrls, horizon, repeats);
+  if (o.json) {
+    std::printf("%s\n", ToJson(p).c_str());
+    return 0;
+  }
+  std::printf(
+      "where a step of the planner model goes: %ld steps (rollouts of %d from %s), one "
+      "thread, MuJoCo's stage timers\n",
+      p.steps, horizon, from.c_str());
+  const auto row = [&p](const char* stage, double us) {
+    std::printf("  %-28s %9.2f us %6.1f %%\n", stage, us, 100.0 * us / p.step_us);
+  };
+  row("mj_step", p.step_us);
+  row("  position", p.position_us);
+  row("    kinematics", p.kinematics_us);
+  row("    inertia, factorisation", p.inertia_us);
+  row("    collision", p.collision_us);
+  row("    constraint rows", p.make_us);
+  row("  velocity", p.velocity_us);
+  row("  actuation", p.actuation_us);
+  row("  acceleration", p.acceleration_us);
+  row("  constraint solver", p.constraint_us);
+  row("  integration", p.integration_us);
+  std::printf("  per step: %.2f contacts, %.1f constraint rows, %.2f solver iterations\n",
+              p.contacts, p.rows, p.solver_iterations);
+  return 0;
 }
 
 }  // namespace
@@ -78,6 +140,11 @@ BenchmarkResult BenchOnStates(const BenchOptions& o, const RunConfig& config, co
 int BenchCommand(const BenchOptions& o) {
   RunConfig config = LoadRunConfig(o.config, o.sets);
   ModelPtr model = LoadPlannerModel(config);
+  if (o.stages) {
+    if (o.table)
+      throw ConfigError("--stages profiles the config's planner model only: leave out --table");
+    return BenchStages(o, config, model.get());
+  }
   RunConfig trot = config;  // the task of the config's kind, a walk reduced to its trot phase
   trot.task = TrotTask(config.task);
   const std::vector<ModelPtr> robust = MakeRolloutModels(model.get(), config);

@@ -35,6 +35,9 @@ struct BenchOptions {
   /// keyframe, with the config's whole task program ("" = the keyframe and the first trot phase).
   std::string states;
   int every = 1;  ///< with states: every `every`-th logged state
+  /// Instead of the planner: where a step of the planner model goes (step_profile.h), from the
+  /// keyframe or the states, horizon steps each, on one thread.
+  bool stages = false;
 };
 int BenchCommand(const BenchOptions& options);
 

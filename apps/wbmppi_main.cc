@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
                         "RUN_DIR of a run of this config: plan once from each state of its log "
                         "(in order, the whole task) instead of the keyframe");
   bench_cmd->add_option("--every", bench.every, "with --states: every K-th logged state");
+  bench_cmd->add_flag("--stages", bench.stages,
+                      "where one mj_step of the planner model goes: MuJoCo's stage timers over "
+                      "rollouts of the horizon from the keyframe or --states, one thread");
 
   EvalOptions eval;
   CLI::App* eval_cmd = app.add_subcommand("eval", "K seeded trials in parallel processes");

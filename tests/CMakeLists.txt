@@ -88,6 +88,7 @@ wbmppi_add_test(height_field_contact_test LABELS unit
                 SOURCES height_field_contact_test.cc test_models.cc alloc_counter.cc)
 wbmppi_add_test(state_map_test LABELS unit SOURCES state_map_test.cc alloc_counter.cc)
 wbmppi_add_test(log_reader_test LABELS unit SOURCES log_reader_test.cc)
+wbmppi_add_test(step_profile_test LABELS unit SOURCES step_profile_test.cc test_models.cc)
 wbmppi_add_test(state_predictor_test LABELS unit SOURCES state_predictor_test.cc test_models.cc)
 
 # Install into a temporary prefix, build examples/cpp against the installed package, run it and the

@@ -77,6 +77,16 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
                              "/configs/humanoid_walk.yaml --iterations 2 --json");
   EXPECT_EQ(walk.code, 0) << walk.output;
   EXPECT_NE(walk.output.find("\"samples\":30"), std::string::npos) << walk.output;
+  // bench --stages profiles the humanoid's planner model from its keyframe: 2 rollouts of its
+  // horizon 50, its feet on the floor; with --table it is refused.
+  const Result stages = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
+                               "/configs/humanoid_walk.yaml --stages --iterations 2 --json");
+  EXPECT_EQ(stages.code, 0) << stages.output;
+  EXPECT_NE(stages.output.find("\"steps\":100,"), std::string::npos) << stages.output;
+  EXPECT_NE(stages.output.find("\"constraint_us\":"), std::string::npos) << stages.output;
+  const Result table = RunCli("bench --config " + kWalk + " --stages --table");
+  EXPECT_EQ(table.code, 2) << table.output;
+  EXPECT_NE(table.output.find("leave out --table"), std::string::npos) << table.output;
   // Bridge gains: none (the model's), one, or one per actuator; anything else names the config.
   const Result gains =
       RunCli("sim-robot " + kWalk + " --set bridge.controller.kp=[1,2] --out " + TempDir("gains"));
