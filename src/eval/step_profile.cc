@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "wbmppi/config/config_error.h"
 
@@ -25,6 +26,32 @@ struct TimerCallback {
 
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+// Each timed field with its MuJoCo timer and its JSON name.
+struct TimedField {
+  double StepProfile::*field;
+  int timer;
+  const char* name;
+};
+constexpr TimedField kTimed[] = {
+    {&StepProfile::step_us, mjTIMER_STEP, "step_us"},
+    {&StepProfile::position_us, mjTIMER_POSITION, "position_us"},
+    {&StepProfile::kinematics_us, mjTIMER_POS_KINEMATICS, "kinematics_us"},
+    {&StepProfile::inertia_us, mjTIMER_POS_INERTIA, "inertia_us"},
+    {&StepProfile::collision_us, mjTIMER_POS_COLLISION, "collision_us"},
+    {&StepProfile::make_us, mjTIMER_POS_MAKE, "make_us"},
+    {&StepProfile::velocity_us, mjTIMER_VELOCITY, "velocity_us"},
+    {&StepProfile::actuation_us, mjTIMER_ACTUATION, "actuation_us"},
+    {&StepProfile::acceleration_us, mjTIMER_ACCELERATION, "acceleration_us"},
+    {&StepProfile::constraint_us, mjTIMER_CONSTRAINT, "constraint_us"},
+};
+// The other per-step means, untimed or derived.
+constexpr std::pair<double StepProfile::*, const char*> kOther[] = {
+    {&StepProfile::integration_us, "integration_us"},
+    {&StepProfile::contacts, "contacts"},
+    {&StepProfile::rows, "rows"},
+    {&StepProfile::solver_iterations, "solver_iterations"},
 };
 
 }  // namespace
@@ -64,45 +91,21 @@ StepProfile ProfileSteps(const mjModel* model, const std::vector<PlanningStart>&
         p.solver_iterations += d->solver_iter;
       }
       p.steps += horizon;
-      p.step_us += d->timer[mjTIMER_STEP].duration;
+      for (const TimedField& t : kTimed) p.*t.field += d->timer[t.timer].duration;
       forward_us += d->timer[mjTIMER_FORWARD].duration;
-      p.position_us += d->timer[mjTIMER_POSITION].duration;
-      p.kinematics_us += d->timer[mjTIMER_POS_KINEMATICS].duration;
-      p.inertia_us += d->timer[mjTIMER_POS_INERTIA].duration;
-      p.collision_us += d->timer[mjTIMER_POS_COLLISION].duration;
-      p.make_us += d->timer[mjTIMER_POS_MAKE].duration;
-      p.velocity_us += d->timer[mjTIMER_VELOCITY].duration;
-      p.actuation_us += d->timer[mjTIMER_ACTUATION].duration;
-      p.acceleration_us += d->timer[mjTIMER_ACCELERATION].duration;
-      p.constraint_us += d->timer[mjTIMER_CONSTRAINT].duration;
     }
   p.integration_us = p.step_us - forward_us;
   const double n = static_cast<double>(p.steps);
-  for (double* x :
-       {&p.step_us, &p.position_us, &p.kinematics_us, &p.inertia_us, &p.collision_us, &p.make_us,
-        &p.velocity_us, &p.actuation_us, &p.acceleration_us, &p.constraint_us, &p.integration_us,
-        &p.contacts, &p.rows, &p.solver_iterations})
-    *x /= n;
+  for (const TimedField& t : kTimed) p.*t.field /= n;
+  for (const auto& [field, name] : kOther) p.*field /= n;
   return p;
 }
 
 std::string ToJson(const StepProfile& p) {
   nlohmann::ordered_json j;
   j["steps"] = p.steps;
-  j["step_us"] = p.step_us;
-  j["position_us"] = p.position_us;
-  j["kinematics_us"] = p.kinematics_us;
-  j["inertia_us"] = p.inertia_us;
-  j["collision_us"] = p.collision_us;
-  j["make_us"] = p.make_us;
-  j["velocity_us"] = p.velocity_us;
-  j["actuation_us"] = p.actuation_us;
-  j["acceleration_us"] = p.acceleration_us;
-  j["constraint_us"] = p.constraint_us;
-  j["integration_us"] = p.integration_us;
-  j["contacts"] = p.contacts;
-  j["rows"] = p.rows;
-  j["solver_iterations"] = p.solver_iterations;
+  for (const TimedField& t : kTimed) j[t.name] = p.*t.field;
+  for (const auto& [field, name] : kOther) j[name] = p.*field;
   return j.dump();
 }
 
