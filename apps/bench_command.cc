@@ -97,8 +97,9 @@ int BenchStages(const BenchOptions& o, const RunConfig& config, const mjModel* m
     s = StartsFromLog(o, config, model);
     from = std::to_string(s.starts.size()) + " states of " + o.states + "/log.csv";
   } else {
+    const int key = KeyframeId(model, config.model.keyframe, "the planner");  // throws first
     mjData* d = mj_makeData(model);
-    mj_resetDataKeyframe(model, d, KeyframeId(model, config.model.keyframe, "the planner"));
+    mj_resetDataKeyframe(model, d, key);
     s.starts.push_back({d->time, std::vector<double>(d->qpos, d->qpos + model->nq),
                         std::vector<double>(d->qvel, d->qvel + model->nv)});
     s.ctrls.emplace_back(d->ctrl, d->ctrl + model->nu);
