@@ -1,9 +1,9 @@
-# MuJoCo's humanoid behind joint PD servos (configs/humanoid_stand_pd.yaml's model and servos)
-# walks 1 m forward and stands: a stand, a walk at 0.25 m/s to (1, 0), stepping on the spot at the
-# goal for 1.5 s, a stand. Its six-joint legs trot from the model (docs/ROBOTS.md: the hip flexion,
-# knee and ankle pitch by planar leg IK, the other joints at the standing pose; the two capsules of
-# each foot in phase, the feet half a cycle apart). The planner samples offsets from the gait's
-# joint targets (planner.feedforward): four knots over 0.5 s cannot follow a 0.32 s swing
+# MuJoCo's humanoid behind joint PD servos (configs/humanoid_stand_pd.yaml's model; the servos
+# twice as stiff) walks 1 m forward and stands: a stand, a walk at 0.25 m/s to (1, 0), stepping on
+# the spot at the goal for 1.5 s, a stand. Its six-joint legs trot from the model (docs/ROBOTS.md:
+# the hip flexion, knee and ankle pitch by planar leg IK, the other joints at the standing pose; the
+# two capsules of each foot in phase, the feet half a cycle apart). The planner samples offsets from
+# the gait's joint targets (planner.feedforward): four knots over 0.5 s cannot follow a 0.32 s swing
 # themselves. docs/ROBOTS.md has the results and what was tried.
 model:
   file: /usr/share/mujoco/model/humanoid/humanoid.xml
@@ -20,10 +20,14 @@ model:
 robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
-    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left
-    kp: [80, 80, 80,  80, 80, 240, 160, 40, 40,  80, 80, 240, 160, 40, 40,  40, 40, 80, 40, 40, 80]
-    kd: [1.6, 1.6, 1.6,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,
-         0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
+    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
+    # kp four times each motor's gear, kd kp/50: twice the stand's. At the stand's gains a stance
+    # knee sagged 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can
+    # follow; these walk 17/20 with 2 falls against 14/20 with 5 (6x the gear: 4/10; docs/ROBOTS.md)
+    kp: [160, 160, 160,  160, 160, 480, 320, 80, 80,  160, 160, 480, 320, 80, 80,
+         80, 80, 160, 80, 80, 160]
+    kd: [3.2, 3.2, 3.2,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,
+         1.6, 1.6, 3.2, 1.6, 1.6, 3.2]
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
   samples: 30

@@ -92,8 +92,8 @@ TEST(TaskClosedLoopTest, HumanoidStandsThroughALateralShove) {
 TEST(TaskClosedLoopTest, HumanoidWalksForwardPlanningOffsetsFromItsSixJointTrot) {
   // configs/humanoid_walk.yaml: 0.5 s standing, then the trot toward (1, 0) at 0.25 m/s with the
   // knots as offsets from the gait's joint targets (planner.feedforward). In 3.5 s it must have
-  // covered at least 0.15 m of the metre without falling (measured: 0.22 m, torso never below
-  // 1.215 m); standing in place leaves the goal 1 m away.
+  // covered at least 0.15 m of the metre without falling (measured: 0.31 m, torso never below
+  // 1.214 m; 0.22 m at the stand's servo gains); standing in place leaves the goal 1 m away.
   const RunSummary s = RunFor("humanoid_walk.yaml", {"run.duration_s=3.5"});
   EXPECT_FALSE(s.fell);
   EXPECT_GT(s.min_root_height_m, 1.1);
@@ -104,9 +104,10 @@ TEST(TaskClosedLoopTest, HumanoidWalksToAGoalItWasNotTunedForAndStopsThere) {
   // configs/humanoid_walk.yaml with its goal moved from (1, 0) to (0.7, 0.3), a heading of 23
   // degrees: the trot until within 0.2 m, then stepping on the spot and the stand, whose own terms
   // (task.costs' phases) hold the spot. In 7 s every phase must be reached and the torso must end
-  // within the config's 0.2 m success radius without a fall. Measured: the goal radius at 3.94 s,
-  // all four phases, 0.100 m off at 7 s; with the walk's former 0.1 m threshold and no stand
-  // terms, 3 of 4 phases by 7 s. Standing in place stays 0.76 m away.
+  // within the config's 0.2 m success radius without a fall. Measured: the goal radius at 5.30 s,
+  // all four phases, 0.141 m off at 7 s (at the stand's servo gains: 3.94 s, 0.100 m; with the
+  // walk's former 0.1 m threshold and no stand terms, 3 of 4 phases by 7 s). Standing in place
+  // stays 0.76 m away.
   std::vector<std::string> sets = {"run.duration_s=7"};
   for (int phase = 1; phase <= 3; ++phase)
     sets.push_back("task.goals[" + std::to_string(phase) + "].position=[0.7, 0.3, 1.285]");
@@ -121,9 +122,9 @@ TEST(TaskClosedLoopTest, HumanoidTurnsOnTheSpotToAHeadingItWasNotTunedFor) {
   // configs/humanoid_turn.yaml turns left; here the turn is to the right, to a heading of -90
   // degrees, and the walk after it goes to (0, -0.5). The turn phase is reached only with the
   // torso's yaw within 10 degrees of -90 and within 0.3 m of where it began, and 0.5 s later the
-  // walk phase starts (phases_reached 3). Measured: the yaw -86.3 degrees at 1.5 s, 0.11 m off the
-  // spot, the walk phase from 1.7 s; 2.5 s leaves 0.8 s to spare. Standing in place never reaches
-  // it.
+  // walk phase starts (phases_reached 3). Measured: the yaw -86.9 degrees at 1.5 s, 0.14 m off the
+  // spot, the walk phase from 1.67 s; 2.5 s leaves 0.8 s to spare. Standing in place never
+  // reaches it.
   const RunSummary s =
       RunFor("humanoid_turn.yaml", {"run.duration_s=2.5", "task.goals[1].heading=-90",
                                     "task.goals[2].position=[0, -0.5, 1.285]"});
