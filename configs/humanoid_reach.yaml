@@ -1,4 +1,4 @@
-# MuJoCo's humanoid, standing behind its joint PD servos as in configs/humanoid_stand_pd.yaml,
+# MuJoCo's humanoid, standing behind joint PD servos (configs/humanoid_stand_pd.yaml's, at half its gains),
 # brings its right hand to a point 0.4 m in front of the chest (the torso's origin at its standing
 # height) and holds it there. Success is the task's own (run.predicates): the hand within 0.05 m
 # of the point for 1 s without a break, and no fall. docs/TASKS.md has the results.
@@ -23,8 +23,8 @@ robot:
          0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
-  # configs/humanoid_stand_pd.yaml's real-time planner: 16 samples at sigma 0.07 fit the 10 ms
-  # period on 2 cores; synchronous 10/10 as the 30 at 0.1 (docs/TASKS.md)
+  # configs/humanoid_stand_pd.yaml's former real-time planner: 16 samples at sigma 0.07 fit the
+  # 10 ms period on 2 cores; synchronous 10/10 as the 30 at 0.1 (docs/TASKS.md)
   samples: 16
   horizon: 50
   dt: 0.01

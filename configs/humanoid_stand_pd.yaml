@@ -17,24 +17,29 @@ model:
 robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
-    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left
-    kp: [80, 80, 80,  80, 80, 240, 160, 40, 40,  80, 80, 240, 160, 40, 40,  40, 40, 80, 40, 40, 80]
-    kd: [1.6, 1.6, 1.6,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,
-         0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
+    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
+    # kp four times each motor's gear, kd kp/50, as the walk's (docs/ROBOTS.md): with the 30
+    # samples at sigma 0.1 below, the 200 N shove 18/20; the former 16 at sigma 0.07 with half these
+    # gains took 6/10
+    kp: [160, 160, 160,  160, 160, 480, 320, 80, 80,  160, 160, 480, 320, 80, 80,
+         80, 80, 160, 80, 80, 160]
+    kd: [3.2, 3.2, 3.2,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,
+         1.6, 1.6, 3.2, 1.6, 1.6, 3.2]
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
-  # 16 samples at sigma 0.07 fit the 10 ms period on 2 cores (8.4 ms mean, 100 Hz in real time).
-  # Synchronous, with the shove, they stand as often as the 30 at 0.1 did (seeds 1-20: 20/20), but
-  # drift further from the spot (up to 0.17 m against 0.09; docs/ROBOTS.md)
-  samples: 16
+  samples: 30
   horizon: 50
   dt: 0.01
   knots: 4
   interpolation: cubic
-  sigma: [0.07]             # every joint target [rad]
+  sigma: [0.1]              # every joint target [rad]
   lambda: 0.1
   weighting: normalized
   rate_hz: 100
+  # Real time: the rollouts get 95 % of the 10 ms period and one that would end later is not
+  # started (30 samples take about 16 ms on 2 cores, so about 17 run), as in humanoid_walk.yaml.
+  # Lock step ignores it and runs all 30
+  time_budget: 0.95
   seed: 42
   # Real time: plan from the state predicted the measured latency ahead (5-9 ms). Lock step has no
   # latency, so synchronous runs are unchanged.

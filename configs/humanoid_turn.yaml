@@ -20,7 +20,7 @@ robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
     # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
-    # kp four times each motor's gear, kd kp/50: twice the stand's. At the stand's gains a stance
+    # kp four times each motor's gear, kd kp/50: twice the former gains. At those a stance
     # knee sagged 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can
     # follow; with these the turn and walk succeed 17/20 with 1 fall against 14/20 with 4
     # (docs/ROBOTS.md)

@@ -1,5 +1,5 @@
-# MuJoCo's humanoid behind joint PD servos (configs/humanoid_stand_pd.yaml's model; the servos
-# twice as stiff) walks 1 m forward and stands: a stand, a walk at 0.25 m/s to (1, 0), stepping on
+# MuJoCo's humanoid behind joint PD servos (configs/humanoid_stand_pd.yaml's model and servos)
+# walks 1 m forward and stands: a stand, a walk at 0.25 m/s to (1, 0), stepping on
 # the spot at the goal for 1.5 s, a stand. Its six-joint legs trot from the model (docs/ROBOTS.md:
 # the hip flexion, knee and ankle pitch by planar leg IK, the other joints at the standing pose; the
 # two capsules of each foot in phase, the feet half a cycle apart). The planner samples offsets from
@@ -21,7 +21,7 @@ robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
     # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
-    # kp four times each motor's gear, kd kp/50: twice the stand's. At the stand's gains a stance
+    # kp four times each motor's gear, kd kp/50: twice the former gains. At those a stance
     # knee sagged 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can
     # follow; these walk 17/20 with 2 falls against 14/20 with 5 (6x the gear: 4/10; docs/ROBOTS.md)
     kp: [160, 160, 160,  160, 160, 480, 320, 80, 80,  160, 160, 480, 320, 80, 80,

@@ -390,14 +390,20 @@ TEST_F(BridgeTest, OverDdsARos2ControlRobotWalksToTheGoal) {
 TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
   // MuJoCo's humanoid behind robot.motor_pd (21 geared torque motors as PD servos) on the G1's
   // topics: the robot applies the model's own servos, and the safety layer's torque limit is each
-  // motor's (gear x control range), so the 100 N shove at 1 s is taken as in one process. The
-  // controller plans with 30 samples at sigma 0.1, whose targets in this lock-step run never ask a
-  // motor for more than it has (the config's 16 at 0.07 do, 138 times): a limited command would
-  // be a safety limit tighter than the motor's.
-  const Result r = RunPair("humanoid_stand_pd.yaml",
-                           Dds({"bridge.lock_step=true", "bridge.dds.profile=unitree_hg"}),
-                           Dds({"bridge.lock_step=true", "bridge.dds.profile=unitree_hg",
-                                "planner.samples=30", "planner.sigma=[0.1]"}));
+  // motor's (gear x control range), so the 100 N shove at 1 s is taken as in one process. Both
+  // sides run the servos at kp twice each motor's gear (kd kp/50), half the config's: with those
+  // the config's 30 samples at sigma 0.1 never ask a motor for more than it has in this lock-step
+  // run, so a limited command would be a safety limit tighter than the motor's. (At the config's
+  // gains they ask for more 495 times, and the layer cuts them to the motor's own limit, as the
+  // motor would.)
+  const std::vector<std::string> gains = {
+      "robot.motor_pd.kp=[80, 80, 80, 80, 80, 240, 160, 40, 40, 80, 80, 240, 160, 40, 40, 40, 40, "
+      "80, 40, 40, 80]",
+      "robot.motor_pd.kd=[1.6, 1.6, 1.6, 1.6, 1.6, 4.8, 3.2, 0.8, 0.8, 1.6, 1.6, 4.8, 3.2, 0.8, "
+      "0.8, 0.8, 0.8, 1.6, 0.8, 0.8, 1.6]"};
+  std::vector<std::string> sets = {"bridge.lock_step=true", "bridge.dds.profile=unitree_hg"};
+  sets.insert(sets.end(), gains.begin(), gains.end());
+  const Result r = RunPair("humanoid_stand_pd.yaml", Dds(sets), Dds(sets));
   ExpectCleanGoalOverDds(r);
   EXPECT_EQ(r.controller["torques_limited"], 0);
 }

@@ -297,7 +297,7 @@ TEST(HumanoidTest, MotorPdTurnsTheMotorsIntoJointServosWithTheirOwnTorqueLimit) 
   const int joint = m->actuator_trnid[2 * hip];
   const int qadr = m->jnt_qposadr[joint], dof = m->jnt_dofadr[joint];
   const double kp = config.robot.motor_pd.kp[hip], kd = config.robot.motor_pd.kd[hip];
-  ASSERT_EQ(kp, 240.0);
+  ASSERT_EQ(kp, 480.0);  // four times the motor's gear
   DataPtr d(mj_makeData(m.get()));
   const int key = KeyframeId(m.get(), "stand", "planner");
   mj_resetDataKeyframe(m.get(), d.get(), key);
@@ -309,7 +309,7 @@ TEST(HumanoidTest, MotorPdTurnsTheMotorsIntoJointServosWithTheirOwnTorqueLimit) 
   mj_forward(m.get(), d.get());
   const double torque = d->actuator_force[hip] * m->actuator_gear[6 * hip];
   EXPECT_NEAR(torque, kp * (-0.1 + 0.3) - kd * 0.5, 1e-9);
-  d->ctrl[hip] = 0.3;  // 0.6 rad: 144 N m asked, 120 N m the motor has
+  d->ctrl[hip] = 0.3;  // 0.6 rad: 288 N m asked, 120 N m the motor has
   mj_forward(m.get(), d.get());
   EXPECT_NEAR(d->actuator_force[hip] * m->actuator_gear[6 * hip], 120.0, 1e-9);
   EXPECT_EQ(m->actuator_ctrlrange[2 * hip], m->jnt_range[2 * joint]);
