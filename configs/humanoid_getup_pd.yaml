@@ -2,8 +2,8 @@
 # --set model.keyframe=prone, on its front, and stands: configs/humanoid_stand_pd.yaml's robot (its
 # servos at the former, half gains) and costs with 30 samples at twice the noise (sigma 0.2: 14/15
 # from the back, 10/10 from the front; at 0.1, 5/10 from the back). No contact schedule or motion
-# reference: the stand costs are all there is. Falls are not checked (it starts on the floor);
-# success is the torso above 1.1 m at some time and within 0.3 m of the origin at the end.
+# reference: the stand costs are all there is. Falls are not checked, as it starts on the floor.
+# Success is the torso above 1.1 m at some time and within 0.3 m of the origin at the end.
 # docs/ROBOTS.md.
 model:
   file: /usr/share/mujoco/model/humanoid/humanoid.xml

@@ -24,7 +24,7 @@ robot:
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
   # configs/humanoid_stand_pd.yaml's former real-time planner: 16 samples at sigma 0.07 fit the
-  # 10 ms period on 2 cores; synchronous 10/10 as the 30 at 0.1 (docs/TASKS.md)
+  # 10 ms period on 2 cores; synchronous 10/10 as the 30 at 0.1, docs/TASKS.md
   samples: 16
   horizon: 50
   dt: 0.01

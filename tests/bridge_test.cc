@@ -393,9 +393,9 @@ TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
   // motor's (gear x control range), so the 100 N shove at 1 s is taken as in one process. Both
   // sides run the servos at kp twice each motor's gear (kd kp/50), half the config's: with those
   // the config's 30 samples at sigma 0.1 never ask a motor for more than it has in this lock-step
-  // run, so a limited command would be a safety limit tighter than the motor's. (At the config's
+  // run, so a limited command would be a safety limit tighter than the motor's. At the config's
   // gains they ask for more 495 times, and the layer cuts them to the motor's own limit, as the
-  // motor would.)
+  // motor itself would
   const std::vector<std::string> gains = {
       "robot.motor_pd.kp=[80, 80, 80, 80, 80, 240, 160, 40, 40, 80, 80, 240, 160, 40, 40, 40, 40, "
       "80, 40, 40, 80]",
