@@ -396,14 +396,13 @@ TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
   // run, so a limited command would be a safety limit tighter than the motor's. At the config's
   // gains they ask for more 495 times, and the layer cuts them to the motor's own limit, as the
   // motor itself would
-  const std::vector<std::string> gains = {
-      "robot.motor_pd.kp=[80, 80, 80, 80, 80, 240, 160, 40, 40, 80, 80, 240, 160, 40, 40, 40, 40, "
-      "80, 40, 40, 80]",
-      "robot.motor_pd.kd=[1.6, 1.6, 1.6, 1.6, 1.6, 4.8, 3.2, 0.8, 0.8, 1.6, 1.6, 4.8, 3.2, 0.8, "
-      "0.8, 0.8, 0.8, 1.6, 0.8, 0.8, 1.6]"};
-  std::vector<std::string> sets = {"bridge.lock_step=true", "bridge.dds.profile=unitree_hg"};
-  sets.insert(sets.end(), gains.begin(), gains.end());
-  const Result r = RunPair("humanoid_stand_pd.yaml", Dds(sets), Dds(sets));
+  const std::vector<std::string> sets = Dds(
+      {"bridge.lock_step=true", "bridge.dds.profile=unitree_hg",
+       "robot.motor_pd.kp=[80, 80, 80, 80, 80, 240, 160, 40, 40, 80, 80, 240, 160, 40, 40, 40, 40, "
+       "80, 40, 40, 80]",
+       "robot.motor_pd.kd=[1.6, 1.6, 1.6, 1.6, 1.6, 4.8, 3.2, 0.8, 0.8, 1.6, 1.6, 4.8, 3.2, 0.8, "
+       "0.8, 0.8, 0.8, 1.6, 0.8, 0.8, 1.6]"});
+  const Result r = RunPair("humanoid_stand_pd.yaml", sets, sets);
   ExpectCleanGoalOverDds(r);
   EXPECT_EQ(r.controller["torques_limited"], 0);
 }
