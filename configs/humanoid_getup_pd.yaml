@@ -28,10 +28,10 @@ model:
 robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
-    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left
-    kp: [80, 80, 80,  80, 80, 240, 160, 40, 40,  80, 80, 240, 160, 40, 40,  40, 40, 80, 40, 40, 80]
-    kd: [1.6, 1.6, 1.6,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,  1.6, 1.6, 4.8, 3.2, 0.8, 0.8,
-         0.8, 0.8, 1.6, 0.8, 0.8, 1.6]
+    # kp twice each motor's gear (hips y 240 N m/rad, knees 160, abdomen and hips x z 80, ankles
+    # and shoulders 40), kd kp/50
+    kp_per_gear: 2
+    kd_per_kp: 0.02
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
   samples: 30

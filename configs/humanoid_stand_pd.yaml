@@ -17,14 +17,12 @@ model:
 robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
-    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
-    # kp four times each motor's gear, kd kp/50, as the walk's (docs/ROBOTS.md): with the 30
-    # samples at sigma 0.1 below, the 200 N shove 18/20; the former 16 at sigma 0.07 with half these
-    # gains took 6/10
-    kp: [160, 160, 160,  160, 160, 480, 320, 80, 80,  160, 160, 480, 320, 80, 80,
-         80, 80, 160, 80, 80, 160]
-    kd: [3.2, 3.2, 3.2,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,
-         1.6, 1.6, 3.2, 1.6, 1.6, 3.2]
+    # kp four times each motor's gear (hips y 480 N m/rad, knees 320, abdomen and hips x z 160,
+    # ankles and shoulders 80), kd kp/50, as the walk's (docs/ROBOTS.md): with the 30 samples at
+    # sigma 0.1 below, the 200 N shove 18/20; the former 16 at sigma 0.07 with half these gains
+    # took 6/10
+    kp_per_gear: 4
+    kd_per_kp: 0.02
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
   samples: 30

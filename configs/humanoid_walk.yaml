@@ -20,15 +20,13 @@ model:
 robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
-    # abdomen y z x; right hip x z y, knee, ankle x y; left the same; right shoulder 1 2, elbow; left.
-    # kp four times each motor's gear, kd kp/50: twice the former gains. At those a stance
-    # knee sagged 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can
-    # follow; these walk 17/20 with 2 falls against 14/20 with 5, 6x the gear 4/10. docs/ROBOTS.md
-    # has the runs
-    kp: [160, 160, 160,  160, 160, 480, 320, 80, 80,  160, 160, 480, 320, 80, 80,
-         80, 80, 160, 80, 80, 160]
-    kd: [3.2, 3.2, 3.2,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,  3.2, 3.2, 9.6, 6.4, 1.6, 1.6,
-         1.6, 1.6, 3.2, 1.6, 1.6, 3.2]
+    # kp four times each motor's gear (hips y 480 N m/rad, knees 320, abdomen and hips x z 160,
+    # ankles and shoulders 80), kd kp/50: twice the former gains. At those a stance knee sagged
+    # 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can follow;
+    # these walk 17/20 with 2 falls against 14/20 with 5, 6x the gear 4/10. docs/ROBOTS.md has the
+    # runs
+    kp_per_gear: 4
+    kd_per_kp: 0.02
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
   samples: 30

@@ -397,11 +397,7 @@ TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
   // gains they ask for more 495 times, and the layer cuts them to the motor's own limit, as the
   // motor itself would
   const std::vector<std::string> sets = Dds(
-      {"bridge.lock_step=true", "bridge.dds.profile=unitree_hg",
-       "robot.motor_pd.kp=[80, 80, 80, 80, 80, 240, 160, 40, 40, 80, 80, 240, 160, 40, 40, 40, 40, "
-       "80, 40, 40, 80]",
-       "robot.motor_pd.kd=[1.6, 1.6, 1.6, 1.6, 1.6, 4.8, 3.2, 0.8, 0.8, 1.6, 1.6, 4.8, 3.2, 0.8, "
-       "0.8, 0.8, 0.8, 1.6, 0.8, 0.8, 1.6]"});
+      {"bridge.lock_step=true", "bridge.dds.profile=unitree_hg", "robot.motor_pd.kp_per_gear=2"});
   const Result r = RunPair("humanoid_stand_pd.yaml", sets, sets);
   ExpectCleanGoalOverDds(r);
   EXPECT_EQ(r.controller["torques_limited"], 0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -290,14 +291,16 @@ TEST_F(HumanoidGaitTest, SixJointLegsTurnTheirFeetWithTheHipRotation) {
 // joint torque (actuator force x gear) is kp (u - q) - kd qdot below the limit and gear x 1 N m
 // (ctrlrange [-1, 1], gain 1) above it; the keyframe's ctrl holds the standing angles; the robot
 // description reads the servo's gains in joint units; a list of the wrong length is rejected.
+// The config gives its gains by rule: kp 4 x the gear (the hip's 120), kd kp/50.
 TEST(HumanoidTest, MotorPdTurnsTheMotorsIntoJointServosWithTheirOwnTorqueLimit) {
   const RunConfig config = LoadRunConfig(kConfigs + "humanoid_stand_pd.yaml");
+  ASSERT_EQ(config.robot.motor_pd.kp_per_gear, 4.0);
+  ASSERT_EQ(config.robot.motor_pd.kd_per_kp, 0.02);
   ModelPtr m = LoadPlannerModel(config);
   const int hip = mj_name2id(m.get(), mjOBJ_ACTUATOR, "right_hip_y");
   const int joint = m->actuator_trnid[2 * hip];
   const int qadr = m->jnt_qposadr[joint], dof = m->jnt_dofadr[joint];
-  const double kp = config.robot.motor_pd.kp[hip], kd = config.robot.motor_pd.kd[hip];
-  ASSERT_EQ(kp, 480.0);  // four times the motor's gear
+  const double kp = 480.0, kd = 9.6;
   DataPtr d(mj_makeData(m.get()));
   const int key = KeyframeId(m.get(), "stand", "planner");
   mj_resetDataKeyframe(m.get(), d.get(), key);
@@ -322,6 +325,56 @@ TEST(HumanoidTest, MotorPdTurnsTheMotorsIntoJointServosWithTheirOwnTorqueLimit) 
                                    {"robot.motor_pd={kp: [1, 2], kd: [1, 2]}"}));
   });
   EXPECT_NE(e.find("robot.motor_pd.kp': has 2 entries; allowed 1 or 21"), std::string::npos) << e;
+}
+
+// The gain rules give each motor the gains its list would: kp = kp_per_gear x gear and kd =
+// kd_per_kp x kp, bit for bit the model the per-actuator lists of the same values make (gears 20
+// to 120, so kp 40 to 240 and kd 0.8 to 4.8). A rule beside its list, a kd list of the wrong
+// length and a gain without the other are rejected by name.
+TEST(HumanoidTest, MotorPdGainRulesMakeTheModelTheirListsMake) {
+  const std::string file = kConfigs + "humanoid_stand_pd.yaml";
+  ModelPtr by_rule =
+      LoadPlannerModel(LoadRunConfig(file, {"robot.motor_pd={kp_per_gear: 2, kd_per_kp: 0.02}"}));
+  ModelPtr plain(mj_loadXML("/usr/share/mujoco/model/humanoid/humanoid.xml", nullptr, nullptr, 0));
+  ASSERT_TRUE(plain);
+  std::string kp = "[", kd = "[";
+  for (int i = 0; i < plain->nu; ++i) {
+    const double g = plain->actuator_gear[6 * i];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? ", " : "", 2 * g);
+    kp += buf;
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? ", " : "", 2 * g / 50);
+    kd += buf;
+  }
+  ModelPtr by_list =
+      LoadPlannerModel(LoadRunConfig(file, {"robot.motor_pd={kp: " + kp + "], kd: " + kd + "]}"}));
+  ASSERT_EQ(by_rule->nu, 21);
+  for (int i = 0; i < by_rule->nu; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(by_rule->actuator_biasprm[i * mjNBIAS + k],
+                by_list->actuator_biasprm[i * mjNBIAS + k])
+          << i;
+    }
+    EXPECT_EQ(by_rule->actuator_gainprm[i * mjNGAIN], by_list->actuator_gainprm[i * mjNGAIN]) << i;
+    EXPECT_EQ(by_rule->actuator_forcerange[2 * i + 1], by_list->actuator_forcerange[2 * i + 1])
+        << i;
+    EXPECT_EQ(by_rule->actuator_forcerange[2 * i + 1], 1.0) << i;  // gear x 1 N m at the joint
+  }
+  const RobotDescription robot =
+      RobotDescription::FromModel(by_rule.get(), LoadRunConfig(file).robot, "test");
+  const int knee = mj_name2id(by_rule.get(), mjOBJ_ACTUATOR, "left_knee");
+  EXPECT_NEAR(robot.kp[knee], 160.0, 1e-12);  // the knee's gear is 80
+  const auto error = [&](const std::string& set) {
+    return ErrorOf([&] { LoadPlannerModel(LoadRunConfig(file, {set})); });
+  };
+  std::string e = error("robot.motor_pd.kp=[100]");
+  EXPECT_NE(e.find("robot.motor_pd.kp_per_gear"), std::string::npos) << e;
+  EXPECT_NE(e.find("only without a kp list"), std::string::npos) << e;
+  e = error("robot.motor_pd={kp_per_gear: 2, kd: [1, 2]}");
+  EXPECT_NE(e.find("robot.motor_pd.kd': has 2 entries; allowed 1 or 21"), std::string::npos) << e;
+  e = error("robot.motor_pd={kp_per_gear: 2}");
+  EXPECT_NE(e.find("robot.motor_pd.kd"), std::string::npos) << e;
+  EXPECT_NE(e.find("is missing"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -98,10 +98,13 @@ void ActuatorServoGains(const mjModel* m, int i, double* kp, double* kd) {
 }
 
 void ApplyMotorPd(mjModel* m, const MotorPdConfig& pd) {
-  if (pd.kp.empty()) return;
-  const int n = static_cast<int>(pd.kp.size());
-  if (n != 1 && n != m->nu)
+  if (pd.kp.empty() && pd.kp_per_gear <= 0) return;
+  const int n = static_cast<int>(pd.kp.size()), nd = static_cast<int>(pd.kd.size());
+  if (pd.kp_per_gear <= 0 && n != 1 && n != m->nu)
     throw ConfigError("field 'robot.motor_pd.kp': has " + std::to_string(n) +
+                      " entries; allowed 1 or " + std::to_string(m->nu) + " (one per actuator)");
+  if (pd.kd_per_kp <= 0 && nd != 1 && nd != m->nu)
+    throw ConfigError("field 'robot.motor_pd.kd': has " + std::to_string(nd) +
                       " entries; allowed 1 or " + std::to_string(m->nu) + " (one per actuator)");
   for (int i = 0; i < m->nu; ++i) {
     const int j = m->actuator_trnid[2 * i];
@@ -112,8 +115,9 @@ void ApplyMotorPd(mjModel* m, const MotorPdConfig& pd) {
         (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE))
       throw ConfigError("field 'robot.motor_pd': '" + who +
                         "' is not a torque motor on a hinge or slide joint");
-    const double kp = pd.kp[n == 1 ? 0 : i], kd = pd.kd[n == 1 ? 0 : i];
     const double g = m->actuator_gear[6 * i], gain = m->actuator_gainprm[i * mjNGAIN];
+    const double kp = pd.kp_per_gear > 0 ? pd.kp_per_gear * std::abs(g) : pd.kp[n == 1 ? 0 : i];
+    const double kd = pd.kd_per_kp > 0 ? pd.kd_per_kp * kp : pd.kd[nd == 1 ? 0 : i];
     double* fr = m->actuator_forcerange + 2 * i;
     const double* cr = m->actuator_ctrlrange + 2 * i;
     // Force limit: the motor's own, gain * ctrlrange (tightened by a force range it had).

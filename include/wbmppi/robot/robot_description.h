@@ -24,17 +24,34 @@ inline constexpr int kMaxFeet = 8;
 /// position actuator whose control is its joint's target angle [rad] and whose joint torque is
 /// kp (u - q) - kd qdot, limited to the motor's own torque range (gain * ctrlrange * gear). Applied
 /// to the planner's and the plant's model alike, like the servo loop inside a real robot's drives.
-/// One value for every motor, or one per actuator (actuator order); empty = off.
+/// The gains are lists (one value for every motor, or one per actuator, actuator order) or rules
+/// read from the model: kp = kp_per_gear * the motor's gear, kd = kd_per_kp * kp. Each gain takes
+/// either its list or its rule; kp and kd are both given or both not (off).
 struct MotorPdConfig {
   std::vector<double> kp;  ///< [N m/rad]
   std::vector<double> kd;  ///< [N m s/rad]
+  /// > 0: kp of each motor = this * its gear [N m/rad per unit of gear], instead of the kp list.
+  /// A motor's gear is its torque at full control, so one value gives every joint the same
+  /// stiffness relative to its strength.
+  double kp_per_gear = 0;
+  double kd_per_kp = 0;  ///< > 0: kd of each motor = this * its kp [s], instead of the kd list
 };
 
 template <class V>
 void Visit(V& v, MotorPdConfig& c) {
   v.Doubles("kp", c.kp, 0, kMaxJoints, 0.0, 1e6);
   v.Doubles("kd", c.kd, 0, kMaxJoints, 0.0, 1e6);
-  if (c.kp.size() != c.kd.size())
+  v.Double("kp_per_gear", c.kp_per_gear, 0.0, 1e4);
+  v.Double("kd_per_kp", c.kd_per_kp, 0.0, 10.0);
+  if (!c.kp.empty() && c.kp_per_gear > 0)
+    v.Fail("kp_per_gear", "is allowed only without a kp list (set kp_per_gear 0 to use the list)");
+  if (!c.kd.empty() && c.kd_per_kp > 0)
+    v.Fail("kd_per_kp", "is allowed only without a kd list (set kd_per_kp 0 to use the list)");
+  const bool kp = !c.kp.empty() || c.kp_per_gear > 0, kd = !c.kd.empty() || c.kd_per_kp > 0;
+  if (kp != kd)
+    v.Fail(kp ? "kd" : "kp", std::string("is missing: kp (or kp_per_gear) and kd (or kd_per_kp) ") +
+                                 "are given together or not at all");
+  if (!c.kp.empty() && !c.kd.empty() && c.kp.size() != c.kd.size())
     v.Fail("kd", "has " + std::to_string(c.kd.size()) + " entries; allowed as many as kp (" +
                      std::to_string(c.kp.size()) + ")");
 }
