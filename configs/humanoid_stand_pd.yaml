@@ -18,15 +18,17 @@ robot:
   root_body: torso
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
     # kp four times each motor's gear (hips y 480 N m/rad, knees 320, abdomen and hips x z 160,
-    # ankles and shoulders 80), kd kp/50, as the walk's (docs/ROBOTS.md): with the 30 samples at
-    # sigma 0.1 below, the 200 N shove 18/20; the former 16 at sigma 0.07 with half these gains
-    # took 6/10
+    # ankles and shoulders 80), kd kp/50, as the walk's (docs/ROBOTS.md): with 30 samples at sigma
+    # 0.1, the 200 N shove 18/20; the former 16 at sigma 0.07 with half these gains took 6/10
     kp_per_gear: 4
     kd_per_kp: 0.02
   feet: [right_right_foot, left_right_foot, left_left_foot, right_left_foot]
 planner:
-  samples: 30
-  horizon: 50
+  # 0.8 s ahead, 18 samples: the same physics steps per iteration as 30 samples of 0.5 s. The
+  # longer plan sees a fall coming in time to step: seeds 1-20 at 200 N to the left 20/20, to the
+  # right 19/20, forward 100 N 20/20, where 0.5 s made 18/20, 16/20 and 10/20 (docs/ROBOTS.md)
+  samples: 18
+  horizon: 80
   dt: 0.01
   knots: 4
   interpolation: cubic
@@ -35,8 +37,8 @@ planner:
   weighting: normalized
   rate_hz: 100
   # Real time: the rollouts get 95 % of the 10 ms period and one that would end later is not
-  # started (30 samples take about 17 ms on 2 cores, so about 17 run), as in humanoid_walk.yaml.
-  # Lock step ignores it and runs all 30
+  # started (18 samples take about 17 ms on 2 cores, so about 10 run), as in humanoid_walk.yaml.
+  # Lock step ignores it and runs all 18
   time_budget: 0.95
   seed: 42
   # Real time: plan from the state predicted the measured latency ahead (5-9 ms). Lock step has no

@@ -70,7 +70,7 @@ TEST(CliTest, BadInputExitsNonZeroNamingTheProblem) {
   const Result humanoid = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
                                  "/configs/humanoid_stand_pd.yaml --iterations 2 --json");
   EXPECT_EQ(humanoid.code, 0) << humanoid.output;
-  EXPECT_NE(humanoid.output.find("\"samples\":30"), std::string::npos) << humanoid.output;
+  EXPECT_NE(humanoid.output.find("\"samples\":18"), std::string::npos) << humanoid.output;
   // bench reduces a walk to its trot phase and keeps the terms that count there: the humanoid
   // walk's terms limited to later phases were once refused as naming phases it no longer had.
   const Result walk = RunCli("bench --config " + std::string(WBMPPI_SOURCE_DIR) +
