@@ -392,14 +392,14 @@ TEST_F(BridgeTest, OverDdsTheHumanoidStandsThroughItsShoveOnUnitreeHg) {
   // topics: the robot applies the model's own servos, and the safety layer's torque limit is each
   // motor's (gear x control range), so the 100 N shove at 1 s is taken as in one process. Both
   // sides run the servos at kp twice each motor's gear (kd kp/50), half the config's, and plan 30
-  // samples 0.5 s ahead, the config's former planner: with those no command asks a motor for more
-  // than it has in this lock-step run, so a limited command would be a safety limit tighter than
-  // the motor's. With the config's gains they ask for more 495 times, and with these gains but
-  // the config's 18 samples 0.8 s ahead 477 times; the layer cuts them to the motor's own limit,
-  // as the motor itself would
+  // samples at sigma 0.1 0.5 s ahead, the config's former planner: with those no command asks a
+  // motor for more than it has in this lock-step run, so a limited command would be a safety limit
+  // tighter than the motor's. With the config's gains they ask for more 495 times, and with these
+  // gains but 18 samples 0.8 s ahead 477 times; the layer cuts them to the motor's own limit, as
+  // the motor itself would
   const std::vector<std::string> sets =
       Dds({"bridge.lock_step=true", "bridge.dds.profile=unitree_hg", "robot.motor_pd.kp_per_gear=2",
-           "planner.samples=30", "planner.horizon=50"});
+           "planner.samples=30", "planner.horizon=50", "planner.sigma=[0.1]"});
   const Result r = RunPair("humanoid_stand_pd.yaml", sets, sets);
   ExpectCleanGoalOverDds(r);
   EXPECT_EQ(r.controller["torques_limited"], 0);
