@@ -27,14 +27,14 @@ planner:
   # 0.8 s ahead, 18 samples: the same physics steps per iteration as 30 samples of 0.5 s. The
   # longer plan sees a fall coming in time to step: with sigma 0.15 below, seeds 1-20 at 200 N to
   # the left 20/20, to the right 20/20, forward 100 N 19/20, where 30 samples 0.5 s ahead at sigma
-  # 0.1 made 18/20, 16/20 and 10/20 (docs/ROBOTS.md)
+  # 0.1 made 18/20, 16/20 and 10/20. docs/ROBOTS.md has the runs
   samples: 18
   horizon: 80
   dt: 0.01
   knots: 4
   interpolation: cubic
   # Every joint target [rad]. 0.15 finds the step a 200 N forward shove needs: seeds 1-20 17/20,
-  # where 0.1 made 7/20; 0.2 drifts more standing (up to 0.29 m off after 100 N forward)
+  # where 0.1 made 7/20; 0.2 drifts more standing, up to 0.29 m off after 100 N forward
   sigma: [0.15]
   lambda: 0.1
   weighting: normalized

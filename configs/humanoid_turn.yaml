@@ -21,8 +21,8 @@ robot:
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
     # kp four times each motor's gear (hips y 480 N m/rad, knees 320, abdomen and hips x z 160,
     # ankles and shoulders 80), kd kp/50: twice the former gains. At those a stance knee sagged
-    # 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can follow;
-    # with these the turn and walk succeed 17/20 with 1 fall against 14/20 with 4. docs/ROBOTS.md
+    # 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can follow.
+    # With these the turn and walk succeed 17/20 with 1 fall against 14/20 with 4. docs/ROBOTS.md
     # has the runs
     kp_per_gear: 4
     kd_per_kp: 0.02

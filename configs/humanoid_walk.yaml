@@ -22,8 +22,8 @@ robot:
   motor_pd:   # joint torque = kp (target - angle) - kd rate, within each motor's gear x [-1, 1] N m
     # kp four times each motor's gear (hips y 480 N m/rad, knees 320, abdomen and hips x z 160,
     # ankles and shoulders 80), kd kp/50: twice the former gains. At those a stance knee sagged
-    # 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can follow;
-    # these walk 17/20 with 2 falls against 14/20 with 5, 6x the gear 4/10. docs/ROBOTS.md has the
+    # 0.1-0.27 rad under its load, every other step, faster than the plan's offsets can follow.
+    # These walk 17/20 with 2 falls against 14/20 with 5, 6x the gear 4/10. docs/ROBOTS.md has the
     # runs
     kp_per_gear: 4
     kd_per_kp: 0.02
