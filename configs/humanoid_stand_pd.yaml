@@ -40,7 +40,7 @@ planner:
   weighting: normalized
   rate_hz: 100
   # Real time: the rollouts get 95 % of the 10 ms period and one that would end later is not
-  # started (18 samples take about 17 ms on 2 cores, so about 10 run), as in humanoid_walk.yaml.
+  # started (18 samples take about 15 ms on 2 cores, so about 11 run), as in humanoid_walk.yaml.
   # Lock step ignores it and runs all 18
   time_budget: 0.95
   seed: 42
