@@ -100,12 +100,14 @@ void ActuatorServoGains(const mjModel* m, int i, double* kp, double* kd) {
 void ApplyMotorPd(mjModel* m, const MotorPdConfig& pd) {
   if (pd.kp.empty() && pd.kp_per_gear <= 0) return;
   const int n = static_cast<int>(pd.kp.size()), nd = static_cast<int>(pd.kd.size());
-  if (pd.kp_per_gear <= 0 && n != 1 && n != m->nu)
-    throw ConfigError("field 'robot.motor_pd.kp': has " + std::to_string(n) +
-                      " entries; allowed 1 or " + std::to_string(m->nu) + " (one per actuator)");
-  if (pd.kd_per_kp <= 0 && nd != 1 && nd != m->nu)
-    throw ConfigError("field 'robot.motor_pd.kd': has " + std::to_string(nd) +
-                      " entries; allowed 1 or " + std::to_string(m->nu) + " (one per actuator)");
+  const auto check_list = [m](const char* field, int size, bool by_rule) {
+    if (!by_rule && size != 1 && size != m->nu)
+      throw ConfigError(std::string("field 'robot.motor_pd.") + field + "': has " +
+                        std::to_string(size) + " entries; allowed 1 or " + std::to_string(m->nu) +
+                        " (one per actuator)");
+  };
+  check_list("kp", n, pd.kp_per_gear > 0);
+  check_list("kd", nd, pd.kd_per_kp > 0);
   for (int i = 0; i < m->nu; ++i) {
     const int j = m->actuator_trnid[2 * i];
     const char* name = mj_id2name(m, mjOBJ_ACTUATOR, i);
